@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The one place that lists rubble's subcommands (REBOUND/LAMMPS style
+// registry). A stage adds its entry here and provides the add function in its
+// own folder's public CLI header.
+#include "commands.hpp"
+
+namespace rubble::app {
+
+const std::vector<Command>& builtin_commands() {
+  static const std::vector<Command> commands = {
+      {"inspect", add_inspect_command},
+      {"formats", add_formats_command},
+  };
+  return commands;
+}
+
+}  // namespace rubble::app

@@ -1,0 +1,22 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rubble_core: what two or more stages share (units, configuration, HDF5 and the
+# file formats, XDMF, logging and progress, random streams, MPI). Nothing here
+# knows about any one stage.
+add_library(rubble_core
+  src/atomic_write.cpp
+  src/config.cpp
+  src/formats.cpp
+  src/h5.cpp
+  src/log.cpp
+  src/mpi.cpp
+  src/progress.cpp
+  src/provenance.cpp
+  src/random.cpp
+  src/units.cpp
+  src/xdmf.cpp
+  ${RUBBLE_VERSION_CPP})
+add_dependencies(rubble_core rubble_version_stamp)
+target_include_directories(rubble_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rubble_core
+  PUBLIC rubble_options tomlplusplus::tomlplusplus Eigen3::Eigen
+  PRIVATE HDF5::HDF5 MPI::MPI_CXX)

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// MPI start-up and shut-down that works under mpirun and without it (a
+// singleton run: one rank). The `rubble` executable holds one MpiSession for
+// its lifetime; library code asks rank() and size().
+#pragma once
+
+namespace rubble::mpi {
+
+class Session {
+ public:
+  /// Initialises MPI (thread level "funneled": only the main thread calls MPI)
+  /// unless it already is; tells the logger this process's rank.
+  Session(int& argc, char**& argv);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  /// Finalises MPI if this session initialised it.
+  ~Session();
+
+ private:
+  bool owns_ = false;
+};
+
+/// This process's rank in MPI_COMM_WORLD (0 without an MPI session).
+int rank();
+/// Number of ranks (1 without an MPI session).
+int size();
+/// True when MPI has been initialised and not finalised.
+bool active();
+
+}  // namespace rubble::mpi

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/core/mpi.hpp"
+
+#include <mpi.h>
+
+#include "rubble/core/error.hpp"
+#include "rubble/core/log.hpp"
+
+namespace rubble::mpi {
+
+bool active() {
+  int init = 0, fin = 0;
+  MPI_Initialized(&init);
+  MPI_Finalized(&fin);
+  return init && !fin;
+}
+
+int rank() {
+  if (!active()) return 0;
+  int r = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &r);
+  return r;
+}
+
+int size() {
+  if (!active()) return 1;
+  int s = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &s);
+  return s;
+}
+
+Session::Session(int& argc, char**& argv) {
+  int init = 0;
+  MPI_Initialized(&init);
+  if (!init) {
+    int provided = 0;
+    if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+      throw RunError("MPI could not be initialised (is Open MPI installed? apt-get install openmpi-bin)");
+    owns_ = true;
+  }
+  log::set_rank(rank(), size());
+}
+
+Session::~Session() {
+  if (owns_ && active()) MPI_Finalize();
+}
+
+}  // namespace rubble::mpi

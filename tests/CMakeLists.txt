@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Test suite (CTest). Labels: unit, verification, cli, python; slow runs carry
+# `validation` and are left out of ./workflows/test.sh (run them with
+# ./workflows/test.sh --validation).
+include(GoogleTest)
+
+add_library(rubble_test_support STATIC support/sample_files.cpp)
+target_link_libraries(rubble_test_support PUBLIC rubble_core)
+
+add_executable(rubble_core_tests
+  core/test_config.cpp
+  core/test_dependencies.cpp
+  core/test_formats.cpp
+  core/test_h5.cpp
+  core/test_progress.cpp
+  core/test_random.cpp
+  core/test_units.cpp
+  core/test_xdmf.cpp)
+target_link_libraries(rubble_core_tests PRIVATE rubble_test_support GTest::gtest_main HDF5::HDF5 MPI::MPI_CXX
+  GSL::gsl SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared Boost::headers CLI11::CLI11)
+gtest_discover_tests(rubble_core_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+# Fixture: sample files of every format plus broken ones, for the CLI and Python tests.
+add_executable(rubble_make_test_files tools/make_test_files.cpp)
+target_link_libraries(rubble_make_test_files PRIVATE rubble_test_support HDF5::HDF5)
+set(RUBBLE_TEST_FILES ${CMAKE_CURRENT_BINARY_DIR}/files)
+add_test(NAME make_test_files COMMAND rubble_make_test_files ${RUBBLE_TEST_FILES})
+set_tests_properties(make_test_files PROPERTIES FIXTURES_SETUP test_files LABELS "cli")
+
+# CLI tests: expect.sh RC REGEX -- command...
+set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.sh)
+set(RUBBLE $<TARGET_FILE:rubble>)
+function(rubble_cli_test name rc regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT} ${rc} "${regex}" -- ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES FIXTURES_REQUIRED test_files LABELS "cli")
+endfunction()
+rubble_cli_test(help 0 "Subcommands:.*inspect" ${RUBBLE} --help)
+rubble_cli_test(version 0 "^rubble [0-9]" ${RUBBLE} --version)
+rubble_cli_test(unknown_option 2 "--frobnicate" ${RUBBLE} inspect --frobnicate ${RUBBLE_TEST_FILES}/state.h5)
+rubble_cli_test(inspect_state 0 "rubble-state v1.*time 0.25 s, step 42.*PartType0 64.*/PartType0/Density +\\[64\\] +float64 +kg/m\\^3 +min 2700"
+                ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/state.h5)
+rubble_cli_test(inspect_bodies 0 "rubble-bodies v1.*/PartType1/Radii" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/bodies.h5)
+rubble_cli_test(inspect_fragments 0 "rubble-fragments v1.*/Statistics/size/CDF" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/fragments.h5)
+rubble_cli_test(validate_good 0 "valid rubble-state v1" ${RUBBLE} inspect --validate ${RUBBLE_TEST_FILES}/state.h5)
+rubble_cli_test(inspect_truncated 2 "rubble: error: .*truncated.h5: HDF5 file is truncated or damaged" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/truncated.h5)
+rubble_cli_test(inspect_text 2 "rubble: error: .*notes.h5: not an HDF5 file" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/notes.h5)
+rubble_cli_test(inspect_foreign 2 "rubble: error: .*foreign.h5: an HDF5 file, but not a rubble file" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/foreign.h5)
+rubble_cli_test(inspect_missing_dataset 2 "does not conform to rubble-state: /PartType0/Density: missing" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/missing_density.h5)
+rubble_cli_test(validate_missing_dataset 2 "1 problem:.*/PartType0/Density: missing" ${RUBBLE} inspect --validate ${RUBBLE_TEST_FILES}/missing_density.h5)
+rubble_cli_test(inspect_no_file 2 "rubble: error: .*absent.h5: no such file" ${RUBBLE} inspect ${RUBBLE_TEST_FILES}/absent.h5)
+rubble_cli_test(verbose_detail 2 "detail: .*truncated" ${RUBBLE} inspect -v ${RUBBLE_TEST_FILES}/truncated.h5)
+
+# MPI: the executable works as a singleton (above) and under mpirun with 2 ranks.
+find_program(MPIRUN NAMES mpirun)
+if(MPIRUN)
+  add_test(NAME cli.mpirun_two_ranks COMMAND ${EXPECT} 0 "valid rubble-state v1.*valid rubble-state v1" --
+           ${MPIRUN} --oversubscribe -np 2 ${RUBBLE} inspect --validate ${RUBBLE_TEST_FILES}/state.h5)
+  set_tests_properties(cli.mpirun_two_ranks PROPERTIES FIXTURES_REQUIRED test_files LABELS "cli"
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif()
+
+# Python readers: h5py sees the Gadget header yt needs, yt loads the file, the XDMF names real datasets.
+add_test(NAME python.gadget_header_and_yt
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readers.py ${RUBBLE_TEST_FILES})
+set_tests_properties(python.gadget_header_and_yt PROPERTIES FIXTURES_REQUIRED test_files LABELS "python")
+
+# docs/formats.md embeds the schemas; it must match the code.
+add_test(NAME docs.formats_schema
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_formats_doc.py
+                 ${CMAKE_SOURCE_DIR}/docs/formats.md $<TARGET_FILE:rubble>)
+set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
