@@ -47,6 +47,7 @@ endif()
 target_link_libraries(rubble_options INTERFACE OpenMP::OpenMP_CXX)
 
 add_subdirectory(core)
+add_subdirectory(hydro)
 add_subdirectory(apps)
 
 if(RUBBLE_TESTS)

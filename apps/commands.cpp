@@ -4,10 +4,13 @@
 // own folder's public CLI header.
 #include "commands.hpp"
 
+#include "rubble/hydro/hydro.hpp"
+
 namespace rubble::app {
 
 const std::vector<Command>& builtin_commands() {
   static const std::vector<Command> commands = {
+      {"hydro", [](CLI::App& app, Context&) { hydro::add_hydro_command(app); }},
       {"inspect", add_inspect_command},
       {"formats", add_formats_command},
   };

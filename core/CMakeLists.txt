@@ -12,6 +12,7 @@ add_library(rubble_core
   src/progress.cpp
   src/provenance.cpp
   src/random.cpp
+  src/sfc.cpp
   src/units.cpp
   src/xdmf.cpp
   ${RUBBLE_VERSION_CPP})

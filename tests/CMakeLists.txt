@@ -69,3 +69,15 @@ add_test(NAME docs.formats_schema
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_formats_doc.py
                  ${CMAKE_SOURCE_DIR}/docs/formats.md $<TARGET_FILE:rubble>)
 set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
+
+add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp)
+target_link_libraries(rubble_hydro_tests PRIVATE rubble_hydro GTest::gtest_main)
+gtest_discover_tests(rubble_hydro_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+rubble_cli_test(hydro_materials 0 "basalt +tillotson.*seed 001.*aluminium" ${RUBBLE} hydro materials)
+rubble_cli_test(hydro_eos 0 "pressure +9.94361e\\+09 Pa.*regime +compressed"
+                ${RUBBLE} hydro eos basalt --density 3200 --energy "1 MJ/kg")
+rubble_cli_test(hydro_eos_units 0 "density +2500 kg/m\\^3.*regime +hybrid" ${RUBBLE} hydro eos basalt --density "2.5 g/cm^3" --energy 1e7)
+rubble_cli_test(hydro_eos_unknown 2 "unknown material 'basal' \\(the library has: basalt" ${RUBBLE} hydro eos basal --density 3000 --energy 0)
+rubble_cli_test(hydro_eos_bad_unit 2 "--density: '3 km' is a length, expected a density" ${RUBBLE} hydro eos basalt --density "3 km" --energy 0)
+rubble_cli_test(formats_unknown 2 "unknown format 'rubble-stat'" ${RUBBLE} formats rubble-stat)

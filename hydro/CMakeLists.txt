@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rubble_hydro: the SPH fragmentation stage.
+add_library(rubble_hydro
+  src/cli.cpp
+  src/eos.cpp
+  src/kernels.cpp
+  src/materials.cpp
+  src/neighbours.cpp)
+target_include_directories(rubble_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11)

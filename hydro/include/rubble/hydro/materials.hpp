@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The shipped material library: published parameter sets, each with its
+// source. Scenes name a material from here and may override any parameter.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rubble/hydro/eos.hpp"
+
+namespace rubble::hydro {
+
+struct MaterialEntry {
+  std::string name;
+  std::string description;
+  std::string source;
+  EquationOfState eos;
+};
+
+/// Every shipped material, in the order `rubble hydro materials` lists them.
+const std::vector<MaterialEntry>& material_library();
+/// The library entry of that name, or nullptr.
+const MaterialEntry* find_material(std::string_view name);
+
+struct EosParameter {
+  std::string key;    ///< as in scenes: "rho0", "A", "E_iv", ...
+  double value;       ///< SI
+  std::string units;  ///< "kg/m^3", "Pa", "J/kg", "1"
+};
+/// The parameters of an EOS, for printing and for /Materials in state files.
+std::vector<EosParameter> eos_parameters(const EquationOfState& eos);
+
+/// The reference (uncompressed) density of an EOS, 0 for an ideal gas.
+double reference_density(const EquationOfState& eos);
+
+}  // namespace rubble::hydro

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/materials.hpp"
+
+#include <cmath>
+
+namespace rubble::hydro {
+namespace {
+
+// Sound-speed floor for the Tillotson sets: 1 % of the bulk sound speed
+// sqrt(A/rho0) (rubble's choice, docs/decisions.md); scenes can change it.
+Tillotson tillotson(double rho0, double A, double B, double E0, double E_iv, double E_cv, double a, double b,
+                    double alpha, double beta) {
+  Tillotson t{rho0, A, B, E0, E_iv, E_cv, a, b, alpha, beta, 0.0};
+  t.sound_speed_min = 0.01 * std::sqrt(A / rho0);
+  return t;
+}
+
+std::vector<MaterialEntry> make_library() {
+  return {
+      {"basalt", "basalt target (Tillotson)",
+       "seed 001 (miluphcuda thesis) Table 1, target column; Benz & Asphaug 1999 give the same set with "
+       "rho0 = 2700 kg/m^3",
+       tillotson(2860.0, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0)},
+      {"aluminium", "aluminium impactor (Tillotson)", "seed 001 (miluphcuda thesis) Table 1, projectile column",
+       tillotson(2700.0, 7.52e10, 6.50e10, 5.0e6, 3.0e6, 1.39e7, 0.5, 1.63, 5.0, 5.0)},
+      {"granite_core", "granite-like core of the contact-binary target (Tillotson)",
+       "seed 002 Table 1; rho0 = 2630 kg/m^3, the inner-core bulk density of seed 002",
+       tillotson(2630.0, 7.1e10, 7.5e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0)},
+      {"granite", "granite (Tillotson)", "Melosh 1989, Impact Cratering, Table AII.3",
+       tillotson(2680.0, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 0.5, 1.3, 5.0, 5.0)},
+      {"iron", "iron, 130 kbar phase (Tillotson)", "Tillotson 1962 as tabulated in Melosh 1989, Table AII.3",
+       tillotson(7860.0, 1.28e11, 1.05e11, 9.5e6, 1.42e6, 8.45e6, 0.5, 1.5, 5.0, 5.0)},
+      {"ice", "pure water ice (Tillotson)", "Melosh 1989, Impact Cratering, Table AII.3",
+       tillotson(917.0, 9.47e9, 1.33e10, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0)},
+      {"water", "liquid water (stiffened gas, gamma = 4.4, p_inf = 600 MPa)",
+       "Harlow & Amsden 1971; used by Saurel & Abgrall 1999", StiffenedGas{4.4, 6e8, 0.0}},
+      {"ideal_gas", "ideal gas, gamma = 1.4 (verification problems)", "gamma of a diatomic gas",
+       IdealGas{1.4, 0.0}},
+  };
+}
+
+}  // namespace
+
+const std::vector<MaterialEntry>& material_library() {
+  static const std::vector<MaterialEntry> lib = make_library();
+  return lib;
+}
+
+const MaterialEntry* find_material(std::string_view name) {
+  for (const auto& m : material_library())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+std::vector<EosParameter> eos_parameters(const EquationOfState& eos) {
+  struct Visitor {
+    std::vector<EosParameter> operator()(const IdealGas& e) const {
+      return {{"gamma", e.gamma, "1"}, {"sound_speed_min", e.sound_speed_min, "m/s"}};
+    }
+    std::vector<EosParameter> operator()(const StiffenedGas& e) const {
+      return {{"gamma", e.gamma, "1"}, {"p_inf", e.p_inf, "Pa"}, {"sound_speed_min", e.sound_speed_min, "m/s"}};
+    }
+    std::vector<EosParameter> operator()(const Murnaghan& e) const {
+      return {{"rho0", e.rho0, "kg/m^3"}, {"K0", e.K0, "Pa"}, {"n", e.n, "1"},
+              {"sound_speed_min", e.sound_speed_min, "m/s"}};
+    }
+    std::vector<EosParameter> operator()(const Tillotson& e) const {
+      return {{"rho0", e.rho0, "kg/m^3"}, {"A", e.A, "Pa"},         {"B", e.B, "Pa"},
+              {"E0", e.E0, "J/kg"},       {"E_iv", e.E_iv, "J/kg"}, {"E_cv", e.E_cv, "J/kg"},
+              {"a", e.a, "1"},            {"b", e.b, "1"},          {"alpha", e.alpha, "1"},
+              {"beta", e.beta, "1"},      {"sound_speed_min", e.sound_speed_min, "m/s"}};
+    }
+  };
+  return std::visit(Visitor{}, eos);
+}
+
+double reference_density(const EquationOfState& eos) {
+  if (auto* t = std::get_if<Tillotson>(&eos)) return t->rho0;
+  if (auto* m = std::get_if<Murnaghan>(&eos)) return m->rho0;
+  return 0.0;
+}
+
+}  // namespace rubble::hydro

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace rubble::hydro {
+
+void CellList::build(std::span<const double> positions, std::span<const double> support) {
+  x_ = positions;
+  H_ = support;
+  std::size_t n = support.size();
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, Hmax = 0.0;
+  if (n > 0) {
+    for (int d = 0; d < 3; ++d) lo[d] = hi[d] = positions[d];
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = std::min(lo[d], positions[3 * i + d]);
+        hi[d] = std::max(hi[d], positions[3 * i + d]);
+      }
+      Hmax = std::max(Hmax, support[i]);
+    }
+  }
+  // Cell edge >= the largest support radius; grown if the grid would have far
+  // more cells than particles (a sparse cloud of fragments), which keeps the
+  // memory O(N) and the search correct.
+  cell_ = Hmax > 0 ? Hmax : 1.0;
+  double ext[3];
+  for (int d = 0; d < 3; ++d) ext[d] = std::max(hi[d] - lo[d], 0.0);
+  const double max_cells = 2.0 * static_cast<double>(n) + 64.0;
+  for (;;) {
+    double cells = 1.0;
+    for (int d = 0; d < 3; ++d) cells *= std::floor(ext[d] / cell_) + 1.0;
+    if (cells <= max_cells) break;
+    cell_ *= std::cbrt(cells / max_cells) * 1.0001;
+  }
+  inv_cell_ = 1.0 / cell_;
+  for (int d = 0; d < 3; ++d) {
+    origin_[d] = lo[d];
+    dims_[d] = static_cast<int>(std::floor(ext[d] / cell_)) + 1;
+  }
+  std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  cell_of_.resize(n);
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    int cx = coord(positions[3 * i], 0), cy = coord(positions[3 * i + 1], 1), cz = coord(positions[3 * i + 2], 2);
+    std::size_t c = (static_cast<std::size_t>(cz) * dims_[1] + cy) * dims_[0] + cx;
+    cell_of_[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+std::vector<std::vector<std::uint32_t>> brute_force_neighbours(std::span<const double> x,
+                                                               std::span<const double> H) {
+  std::size_t n = H.size();
+  std::vector<std::vector<std::uint32_t>> out(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j) continue;
+      double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      double h = std::max(H[i], H[j]);
+      if (dx * dx + dy * dy + dz * dz < h * h) out[i].push_back(static_cast<std::uint32_t>(j));
+    }
+  return out;
+}
+
+}  // namespace rubble::hydro

@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Cell-list neighbour search against the O(N^2) brute-force search, for
+// uniform, strongly varying and sparse smoothing lengths; and the Morton
+// order is a permutation that keeps keys sorted.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rubble/core/random.hpp"
+#include "rubble/core/sfc.hpp"
+#include "rubble/hydro/neighbours.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+
+namespace {
+void compare(const std::vector<double>& x, const std::vector<double>& H) {
+  CellList cl;
+  cl.build(x, H);
+  auto ref = brute_force_neighbours(x, H);
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < H.size(); ++i) {
+    std::vector<std::uint32_t> got;
+    cl.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+      EXPECT_NEAR(r2, dx * dx + dy * dy + dz * dz, 1e-12);
+      got.push_back(j);
+    });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, ref[i]) << "particle " << i;
+    total += got.size();
+    // Symmetry of the gather-scatter criterion.
+    for (auto j : ref[i]) ASSERT_TRUE(std::binary_search(ref[j].begin(), ref[j].end(), i));
+  }
+  EXPECT_GT(total, 0u);
+}
+}  // namespace
+
+TEST(Neighbours, UniformSmoothingLengthsMatchBruteForce) {
+  auto s = RandomStreams(1).stream("positions");
+  std::vector<double> x, H;
+  for (int i = 0; i < 1500; ++i) {
+    for (int d = 0; d < 3; ++d) x.push_back(s.uniform(-1, 1));
+    H.push_back(0.2);
+  }
+  compare(x, H);
+}
+
+TEST(Neighbours, VariableSmoothingLengthsMatchBruteForce) {
+  auto s = RandomStreams(2).stream("positions");
+  std::vector<double> x, H;
+  for (int i = 0; i < 1500; ++i) {
+    double r = std::pow(s.uniform(), 2.0);  // dense core, sparse halo
+    double th = std::acos(s.uniform(-1, 1)), ph = s.uniform(0, 2 * M_PI);
+    x.insert(x.end(), {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
+    H.push_back(0.02 + 0.3 * r * s.uniform());  // h varies by more than 10x
+  }
+  compare(x, H);
+}
+
+TEST(Neighbours, SparseCloudKeepsTheGridSmall) {
+  // Two small clumps far apart: the grid must not have (distance/H)^3 cells.
+  auto s = RandomStreams(3).stream("positions");
+  std::vector<double> x, H;
+  for (int i = 0; i < 400; ++i) {
+    double off = i < 200 ? 0.0 : 1e4;
+    for (int d = 0; d < 3; ++d) x.push_back(off + s.uniform(0, 1));
+    H.push_back(0.3);
+  }
+  CellList cl;
+  cl.build(x, H);
+  EXPECT_LE(cl.cells(), 2 * 400u + 64u);
+  compare(x, H);
+}
+
+TEST(SpaceFillingCurve, MortonOrderIsASortedPermutation) {
+  EXPECT_EQ(sfc::morton_encode(1, 0, 0), 1u);
+  EXPECT_EQ(sfc::morton_encode(0, 1, 0), 2u);
+  EXPECT_EQ(sfc::morton_encode(0, 0, 1), 4u);
+  EXPECT_EQ(sfc::morton_encode(3, 3, 3), 63u);
+  auto s = RandomStreams(4).stream("positions");
+  std::vector<double> x;
+  for (int i = 0; i < 1000; ++i)
+    for (int d = 0; d < 3; ++d) x.push_back(s.uniform(-5, 5));
+  auto order = sfc::morton_order(x);
+  auto keys = sfc::morton_keys(x);
+  std::vector<std::uint32_t> sorted(order);
+  std::sort(sorted.begin(), sorted.end());
+  for (std::uint32_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
+  for (std::size_t k = 1; k < order.size(); ++k) ASSERT_LE(keys[order[k - 1]], keys[order[k]]);
+}
