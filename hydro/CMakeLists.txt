@@ -4,7 +4,12 @@ add_library(rubble_hydro
   src/cli.cpp
   src/eos.cpp
   src/kernels.cpp
+  src/lattice.cpp
+  src/leapfrog.cpp
   src/materials.cpp
-  src/neighbours.cpp)
+  src/neighbours.cpp
+  src/particles.cpp
+  src/problems.cpp
+  src/sph.cpp)
 target_include_directories(rubble_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11)

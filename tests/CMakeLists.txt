@@ -71,6 +71,9 @@ add_test(NAME docs.formats_schema
 set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
 
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp)
+add_executable(rubble_hydro_verification hydro/test_conservation.cpp hydro/test_sedov.cpp hydro/test_sod.cpp)
+target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main)
+gtest_discover_tests(rubble_hydro_verification PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
 target_link_libraries(rubble_hydro_tests PRIVATE rubble_hydro GTest::gtest_main)
 gtest_discover_tests(rubble_hydro_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 

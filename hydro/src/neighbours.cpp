@@ -3,24 +3,46 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace rubble::hydro {
 
-void CellList::build(std::span<const double> positions, std::span<const double> support) {
-  x_ = positions;
+void CellList::build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box) {
+  const double* base = positions.data();
+  build_impl(PositionView{base, base + 1, base + 2, 3}, support, box);
+}
+
+void CellList::build(const double* x, const double* y, const double* z, std::span<const double> support,
+                     const PeriodicBox& box) {
+  build_impl(PositionView{x, y, z, 1}, support, box);
+}
+
+void CellList::build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box) {
+  p_ = p;
   H_ = support;
+  box_ = box;
   std::size_t n = support.size();
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, Hmax = 0.0;
   if (n > 0) {
-    for (int d = 0; d < 3; ++d) lo[d] = hi[d] = positions[d];
+    for (int d = 0; d < 3; ++d) lo[d] = hi[d] = p(0, d);
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], positions[3 * i + d]);
-        hi[d] = std::max(hi[d], positions[3 * i + d]);
+        lo[d] = std::min(lo[d], p(i, d));
+        hi[d] = std::max(hi[d], p(i, d));
       }
       Hmax = std::max(Hmax, support[i]);
     }
   }
+  for (int d = 0; d < 3; ++d)
+    if (box.periodic[d]) {
+      if (box.length(d) < 3.0 * Hmax)
+        throw std::invalid_argument("periodic axis " + std::to_string(d) + ": period " + std::to_string(box.length(d)) +
+                                    " is less than three support radii (" + std::to_string(3.0 * Hmax) +
+                                    "); enlarge the box or reduce the smoothing length");
+      lo[d] = box.lo[d];
+      hi[d] = box.hi[d];
+    }
   // Cell edge >= the largest support radius; grown if the grid would have far
   // more cells than particles (a sparse cloud of fragments), which keeps the
   // memory O(N) and the search correct.
@@ -34,16 +56,21 @@ void CellList::build(std::span<const double> positions, std::span<const double> 
     if (cells <= max_cells) break;
     cell_ *= std::cbrt(cells / max_cells) * 1.0001;
   }
-  inv_cell_ = 1.0 / cell_;
   for (int d = 0; d < 3; ++d) {
     origin_[d] = lo[d];
     dims_[d] = static_cast<int>(std::floor(ext[d] / cell_)) + 1;
+    if (box.periodic[d]) {
+      // Whole cells tile the period, each at least one support radius wide; at
+      // least three so that the 27-cell stencil never visits a cell twice.
+      dims_[d] = std::max(3, static_cast<int>(std::floor(box.length(d) / cell_)));
+    }
+    inv_cell_[d] = box.periodic[d] ? dims_[d] / box.length(d) : 1.0 / cell_;
   }
   std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   cell_of_.resize(n);
   cell_start_.assign(ncell + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    int cx = coord(positions[3 * i], 0), cy = coord(positions[3 * i + 1], 1), cz = coord(positions[3 * i + 2], 2);
+    int cx = coord(p(i, 0), 0), cy = coord(p(i, 1), 1), cz = coord(p(i, 2), 2);
     std::size_t c = (static_cast<std::size_t>(cz) * dims_[1] + cy) * dims_[0] + cx;
     cell_of_[i] = static_cast<std::uint32_t>(c);
     ++cell_start_[c + 1];
@@ -55,13 +82,19 @@ void CellList::build(std::span<const double> positions, std::span<const double> 
 }
 
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(std::span<const double> x,
-                                                               std::span<const double> H) {
+                                                               std::span<const double> H, const PeriodicBox& box) {
+  auto image = [&](double v, int d) {
+    if (!box.periodic[d]) return v;
+    double L = box.length(d);
+    return v - L * std::round(v / L);
+  };
   std::size_t n = H.size();
   std::vector<std::vector<std::uint32_t>> out(n);
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j) continue;
-      double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      double dx = image(x[3 * i] - x[3 * j], 0), dy = image(x[3 * i + 1] - x[3 * j + 1], 1),
+             dz = image(x[3 * i + 2] - x[3 * j + 2], 2);
       double h = std::max(H[i], H[j]);
       if (dx * dx + dy * dy + dz * dz < h * h) out[i].push_back(static_cast<std::uint32_t>(j));
     }

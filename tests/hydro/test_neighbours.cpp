@@ -89,3 +89,36 @@ TEST(SpaceFillingCurve, MortonOrderIsASortedPermutation) {
   for (std::uint32_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(sorted[k], k);
   for (std::size_t k = 1; k < order.size(); ++k) ASSERT_LE(keys[order[k - 1]], keys[order[k]]);
 }
+
+TEST(Neighbours, PeriodicBoxMatchesBruteForceWithNearestImages) {
+  auto s = RandomStreams(5).stream("positions");
+  PeriodicBox box;
+  box.periodic[0] = true;  // x and z periodic, y open
+  box.periodic[2] = true;
+  box.lo[0] = -1.0; box.hi[0] = 1.0;
+  box.lo[2] = 0.0;  box.hi[2] = 0.9;
+  std::vector<double> x, H;
+  for (int i = 0; i < 1200; ++i) {
+    x.insert(x.end(), {s.uniform(-1.0, 1.0), s.uniform(-0.5, 0.5), s.uniform(0.0, 0.9)});
+    H.push_back(0.1 + 0.1 * s.uniform());
+  }
+  CellList cl;
+  cl.build(x, H, box);
+  auto ref = brute_force_neighbours(x, H, box);
+  std::size_t across = 0;
+  for (std::size_t i = 0; i < H.size(); ++i) {
+    std::vector<std::uint32_t> got;
+    cl.for_each_neighbour(i, [&](std::uint32_t j, double dx, double, double dz, double) {
+      got.push_back(j);
+      EXPECT_LE(std::fabs(dx), 1.0);
+      EXPECT_LE(std::fabs(dz), 0.45);
+      if (std::fabs(x[3 * i] - x[3 * j]) > 1.0) ++across;  // found through the boundary
+    });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, ref[i]) << "particle " << i;
+  }
+  EXPECT_GT(across, 0u);
+  // A period shorter than three support radii is refused.
+  std::vector<double> big(H.size(), 0.4);
+  EXPECT_THROW(cl.build(x, big, box), std::invalid_argument);
+}

@@ -12,11 +12,35 @@
 
 namespace rubble::hydro {
 
+/// Periodic boundaries: along each periodic axis the domain is [lo, hi) and
+/// distances use the nearest image. The period must be at least three times
+/// the largest support radius.
+struct PeriodicBox {
+  bool periodic[3] = {false, false, false};
+  double lo[3] = {0, 0, 0};
+  double hi[3] = {0, 0, 0};
+  bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
+  double length(int d) const { return hi[d] - lo[d]; }
+};
+
+/// Positions are read through strided views: x of particle i is
+/// x[i * stride] (stride 3 for N×3 arrays, 1 for separate coordinate arrays).
+struct PositionView {
+  const double* x;
+  const double* y;
+  const double* z;
+  std::size_t stride;
+  double operator()(std::size_t i, int d) const { return (d == 0 ? x : d == 1 ? y : z)[i * stride]; }
+};
+
 class CellList {
  public:
   /// Builds the grid. positions: N×3 row-major; support: N support radii.
   /// Both must stay alive and unchanged while the list is used.
-  void build(std::span<const double> positions, std::span<const double> support);
+  void build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box = {});
+  /// The same for separate coordinate arrays (structure of arrays).
+  void build(const double* x, const double* y, const double* z, std::span<const double> support,
+             const PeriodicBox& box = {});
 
   /// Calls f(j, dx, dy, dz, r2) for every neighbour j != i, with dx = x_i - x_j.
   template <class F>
@@ -26,8 +50,11 @@ class CellList {
   double cell_size() const { return cell_; }
 
  private:
-  std::span<const double> x_, H_;
-  double cell_ = 0.0, inv_cell_ = 0.0;
+  void build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box);
+  PositionView p_{nullptr, nullptr, nullptr, 1};
+  std::span<const double> H_;
+  PeriodicBox box_;
+  double cell_ = 0.0, inv_cell_[3] = {0, 0, 0};
   double origin_[3] = {0, 0, 0};
   int dims_[3] = {0, 0, 0};
   std::vector<std::uint32_t> cell_start_;  // CSR: particles of cell c are order_[cell_start_[c] .. cell_start_[c+1])
@@ -38,32 +65,78 @@ class CellList {
 
 /// Reference O(N^2) search with the same criterion, for tests.
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(std::span<const double> positions,
-                                                               std::span<const double> support);
+                                                               std::span<const double> support,
+                                                               const PeriodicBox& box = {});
 
 // ------------------------------------------------------------------ inline
 
 inline int CellList::coord(double x, int d) const {
-  int c = static_cast<int>((x - origin_[d]) * inv_cell_);
+  int c = static_cast<int>((x - origin_[d]) * inv_cell_[d]);
   return c < 0 ? 0 : (c >= dims_[d] ? dims_[d] - 1 : c);
 }
 
 template <class F>
 void CellList::for_each_neighbour(std::size_t i, F&& f) const {
-  const double xi = x_[3 * i], yi = x_[3 * i + 1], zi = x_[3 * i + 2], Hi = H_[i];
+  const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
   const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
-  for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
-    for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky)
-      for (int kx = cx > 0 ? cx - 1 : 0; kx <= (cx + 1 < dims_[0] ? cx + 1 : cx); ++kx) {
+  const std::size_t s = p_.stride;
+  if (!box_.any()) {
+    for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
+      for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky)
+        for (int kx = cx > 0 ? cx - 1 : 0; kx <= (cx + 1 < dims_[0] ? cx + 1 : cx); ++kx) {
+          std::size_t c = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0] + kx;
+          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+            std::uint32_t j = order_[k];
+            if (j == i) continue;
+            double dx = xi - p_.x[j * s], dy = yi - p_.y[j * s], dz = zi - p_.z[j * s];
+            double r2 = dx * dx + dy * dy + dz * dz;
+            double H = Hi > H_[j] ? Hi : H_[j];
+            if (r2 < H * H) f(j, dx, dy, dz, r2);
+          }
+        }
+    return;
+  }
+  // Periodic: cells wrap along periodic axes, distances use the nearest image.
+  const double L[3] = {box_.length(0), box_.length(1), box_.length(2)};
+  auto wrap = [&](int k, int d, bool& skip) {
+    skip = false;
+    if (k >= 0 && k < dims_[d]) return k;
+    if (!box_.periodic[d]) {
+      skip = true;
+      return 0;
+    }
+    return k < 0 ? k + dims_[d] : k - dims_[d];
+  };
+  auto image = [&](double v, int d) {
+    if (!box_.periodic[d]) return v;
+    if (v > 0.5 * L[d]) return v - L[d];
+    if (v < -0.5 * L[d]) return v + L[d];
+    return v;
+  };
+  for (int oz = -1; oz <= 1; ++oz) {
+    bool sz;
+    int kz = wrap(cz + oz, 2, sz);
+    if (sz) continue;
+    for (int oy = -1; oy <= 1; ++oy) {
+      bool sy;
+      int ky = wrap(cy + oy, 1, sy);
+      if (sy) continue;
+      for (int ox = -1; ox <= 1; ++ox) {
+        bool sx;
+        int kx = wrap(cx + ox, 0, sx);
+        if (sx) continue;
         std::size_t c = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0] + kx;
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
           std::uint32_t j = order_[k];
           if (j == i) continue;
-          double dx = xi - x_[3 * j], dy = yi - x_[3 * j + 1], dz = zi - x_[3 * j + 2];
+          double dx = image(xi - p_.x[j * s], 0), dy = image(yi - p_.y[j * s], 1), dz = image(zi - p_.z[j * s], 2);
           double r2 = dx * dx + dy * dy + dz * dz;
           double H = Hi > H_[j] ? Hi : H_[j];
           if (r2 < H * H) f(j, dx, dy, dz, r2);
         }
       }
+    }
+  }
 }
 
 }  // namespace rubble::hydro

@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Verification problems with known solutions: initial conditions and the
+// reference solutions they are compared with (tests, benchmarks and the
+// accuracy-versus-time study use the same set-ups).
+#pragma once
+
+#include "rubble/hydro/particles.hpp"
+#include "rubble/hydro/sph.hpp"
+
+namespace rubble::hydro::problems {
+
+// ------------------------------------------------------------------ Riemann
+
+struct Primitive {
+  double rho, u, p;
+};
+
+/// Exact solution of the Riemann problem for an ideal gas (Toro 2009,
+/// "Riemann Solvers and Numerical Methods for Fluid Dynamics", ch. 4).
+class ExactRiemann {
+ public:
+  ExactRiemann(Primitive left, Primitive right, double gamma);
+  double p_star() const { return p_star_; }
+  double u_star() const { return u_star_; }
+  /// The solution at x/t = s (interface at x = 0).
+  Primitive sample(double s) const;
+
+ private:
+  double f(double p, const Primitive& k, double c, double& df) const;
+  Primitive L_, R_;
+  double g_, cL_, cR_, p_star_, u_star_;
+};
+
+/// A periodic 3-D shock tube: x in [-1, 1), left state for x < 0, right state
+/// for x >= 0 (a second, mirrored interface sits at x = +-1; its waves stay
+/// out of |x| < 0.5 until t = 0.35 for Sod). Equal-mass particles on cubic
+/// lattices with spacing dx_left and dx_left * (rho_L/rho_R)^(1/3).
+/// Returns the settings with the periodic box filled in.
+struct ShockTube {
+  Particles particles;
+  SphSettings settings;
+  std::vector<EquationOfState> materials;
+};
+ShockTube shock_tube(Primitive left, Primitive right, double gamma, double dx_left, double eta, KernelKind kernel);
+
+/// Sod's problem: (1, 0, 1) | (0.125, 0, 0.1), gamma = 1.4.
+ShockTube sod(double dx_left, KernelKind kernel = KernelKind::wendland_c2, double eta = 1.3);
+
+// ------------------------------------------------------------------ Sedov
+
+/// Sedov-Taylor point explosion: energy E in the particles within 2h of the
+/// centre of a uniform cube (side 1, density 1, cold), on a cubic lattice.
+struct Blast {
+  Particles particles;
+  SphSettings settings;
+  std::vector<EquationOfState> materials;
+  double energy;
+};
+Blast sedov(int cells_per_side, double gamma, double energy, KernelKind kernel = KernelKind::wendland_c2,
+            double eta = 1.3);
+/// xi0 of R = xi0 (E t^2/rho0)^(1/5) in 3-D: 1.15167 for gamma = 5/3 and
+/// 1.03275 for gamma = 7/5 (Kamm & Timmes 2007, alpha = 0.4936 and 0.8511).
+double sedov_xi0(double gamma);
+
+}  // namespace rubble::hydro::problems

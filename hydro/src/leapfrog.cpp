@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/leapfrog.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rubble::hydro {
+
+std::string describe_fault(const NumericalFault& f, const Particles& p) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "particle id %lld (index %zu, material %d): %s = %g",
+                static_cast<long long>(f.particle < p.n ? p.id[f.particle] : -1), f.particle,
+                f.particle < p.n ? p.material[f.particle] : -1, f.quantity.c_str(), f.value);
+  return buf;
+}
+
+Leapfrog::Leapfrog(Sph& sph, Particles& particles) : sph_(sph), p_(particles) {}
+
+void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit) {
+  d.resize(p_.state.size());
+  limit = sph_.derivatives(p_, y, d.data());
+  ++evaluations_;
+  // Keep only the XSPH part of dx/dt: the drift adds the current velocity,
+  // which after the correction differs from the one this evaluation saw.
+  const std::size_t n = p_.n;
+  for (int k = 0; k < 3; ++k)
+    for (std::size_t i = 0; i < n; ++i) d[(X + k) * n + i] -= y[(VX + k) * n + i];
+}
+
+void Leapfrog::start() {
+  evaluate(p_.state.data(), d_old_, limit_);
+  if (sph_.fault().found) throw NumericalError("initial state: " + describe_fault(sph_.fault(), p_), sph_.fault().particle);
+}
+
+void Leapfrog::wrap_and_clamp(double* y) {
+  const std::size_t n = p_.n;
+  const auto& box = sph_.settings().box;
+  for (int d = 0; d < 3; ++d) {
+    if (!box.periodic[d]) continue;
+    double lo = box.lo[d], L = box.length(d);
+    double* x = y + (X + d) * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (x[i] < lo) x[i] += L;
+      else if (x[i] >= lo + L) x[i] -= L;
+    }
+  }
+  double hmin = sph_.settings().h_min, hmax = sph_.settings().h_max;
+  double* h = y + H * n;
+  for (std::size_t i = 0; i < n; ++i) h[i] = std::clamp(h[i], hmin, hmax);
+}
+
+StepReport Leapfrog::step(double dt_max, Criterion why_max) {
+  StepReport r;
+  r.limit = limit_;
+  r.dt = limit_.dt;
+  if (dt_max < r.dt) {
+    r.dt = dt_max;
+    r.limit.criterion = why_max;
+  }
+  const double dt = r.dt;
+  const std::size_t n = p_.n;
+  double* y = p_.state.data();
+  backup_ = p_.state;
+  const double* d = d_old_.data();
+  // Drift positions; predict the other variables.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k)
+      y[(X + k) * n + i] += (y[(VX + k) * n + i] + d[(X + k) * n + i] + 0.5 * dt * d[(VX + k) * n + i]) * dt;
+    for (int v = VX; v < NVAR; ++v) y[v * n + i] += d[v * n + i] * dt;
+  }
+  wrap_and_clamp(y);
+  TimestepLimit next;
+  evaluate(y, d_new_, next);
+  if (sph_.fault().found) {
+    p_.state = backup_;
+    throw NumericalError(describe_fault(sph_.fault(), p_), sph_.fault().particle);
+  }
+  // Correct: q_{n+1} = q_pred + (dq_new - dq_old) dt/2.
+  const double* dn = d_new_.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (int v = VX; v < NVAR; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
+  wrap_and_clamp(y);
+  for (std::size_t k = 0; k < p_.state.size(); ++k)
+    if (!std::isfinite(y[k])) {
+      NumericalFault f{true, k % n, var_name(static_cast<int>(k / n)), y[k]};
+      p_.state = backup_;
+      throw NumericalError(describe_fault(f, p_), f.particle);
+    }
+  // As in every KDK scheme with prediction, the next step starts from the
+  // derivatives evaluated at (x_{n+1}, q_pred); a restart must restore them
+  // (they are written with each restartable state) to continue bit for bit.
+  std::swap(d_old_, d_new_);
+  limit_ = next;
+  return r;
+}
+
+}  // namespace rubble::hydro

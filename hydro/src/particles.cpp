@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/particles.hpp"
+
+#include "rubble/core/sfc.hpp"
+
+namespace rubble::hydro {
+
+const char* var_name(int v) {
+  static const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "density", "internal energy", "smoothing length"};
+  return v >= 0 && v < NVAR ? names[v] : "?";
+}
+
+void Particles::resize(std::size_t count) {
+  n = count;
+  state.assign(static_cast<std::size_t>(NVAR) * n, 0.0);
+  mass.assign(n, 0.0);
+  id.assign(n, 0);
+  material.assign(n, 0);
+  body.assign(n, 0);
+}
+
+namespace {
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::size_t offset, std::size_t n) {
+  std::vector<T> tmp(n);
+  for (std::size_t k = 0; k < n; ++k) tmp[k] = v[offset + order[k]];
+  for (std::size_t k = 0; k < n; ++k) v[offset + k] = tmp[k];
+}
+}  // namespace
+
+void Particles::reorder(const std::vector<std::uint32_t>& order) {
+  for (int v = 0; v < NVAR; ++v) permute(state, order, static_cast<std::size_t>(v) * n, n);
+  permute(mass, order, 0, n);
+  permute(id, order, 0, n);
+  permute(material, order, 0, n);
+  permute(body, order, 0, n);
+}
+
+void Particles::sort_along_curve() {
+  std::vector<double> xyz(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) xyz[3 * i + d] = var(X + d)[i];
+  reorder(sfc::morton_order(xyz));
+}
+
+Totals totals(const Particles& p, const double* s) {
+  Totals t;
+  const std::size_t n = p.n;
+  const double *x = s, *y = s + n, *z = s + 2 * n, *vx = s + 3 * n, *vy = s + 4 * n, *vz = s + 5 * n,
+               *u = s + U * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    double m = p.mass[i];
+    t.mass += m;
+    t.momentum[0] += m * vx[i];
+    t.momentum[1] += m * vy[i];
+    t.momentum[2] += m * vz[i];
+    t.angular_momentum[0] += m * (y[i] * vz[i] - z[i] * vy[i]);
+    t.angular_momentum[1] += m * (z[i] * vx[i] - x[i] * vz[i]);
+    t.angular_momentum[2] += m * (x[i] * vy[i] - y[i] * vx[i]);
+    t.kinetic_energy += 0.5 * m * (vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
+    t.internal_energy += m * u[i];
+  }
+  return t;
+}
+
+}  // namespace rubble::hydro

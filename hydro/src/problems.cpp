@@ -1,0 +1,190 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/problems.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "rubble/core/random.hpp"
+#include "rubble/hydro/lattice.hpp"
+
+namespace rubble::hydro::problems {
+
+ExactRiemann::ExactRiemann(Primitive left, Primitive right, double gamma) : L_(left), R_(right), g_(gamma) {
+  cL_ = std::sqrt(g_ * L_.p / L_.rho);
+  cR_ = std::sqrt(g_ * R_.p / R_.rho);
+  // Newton iteration from the two-rarefaction guess (Toro 4.46).
+  double z = (g_ - 1.0) / (2.0 * g_);
+  double p = std::pow((cL_ + cR_ - 0.5 * (g_ - 1.0) * (R_.u - L_.u)) / (cL_ / std::pow(L_.p, z) + cR_ / std::pow(R_.p, z)),
+                      1.0 / z);
+  for (int it = 0; it < 100; ++it) {
+    double dfl, dfr;
+    double fl = f(p, L_, cL_, dfl), fr = f(p, R_, cR_, dfr);
+    double next = p - (fl + fr + R_.u - L_.u) / (dfl + dfr);
+    if (next < 0) next = 1e-8 * p;
+    if (std::fabs(next - p) < 1e-14 * p) {
+      p = next;
+      break;
+    }
+    p = next;
+  }
+  p_star_ = p;
+  double dfl, dfr;
+  u_star_ = 0.5 * (L_.u + R_.u) + 0.5 * (f(p, R_, cR_, dfr) - f(p, L_, cL_, dfl));
+}
+
+double ExactRiemann::f(double p, const Primitive& k, double c, double& df) const {
+  if (p > k.p) {  // shock
+    double A = 2.0 / ((g_ + 1.0) * k.rho), B = (g_ - 1.0) / (g_ + 1.0) * k.p;
+    double s = std::sqrt(A / (p + B));
+    df = s * (1.0 - 0.5 * (p - k.p) / (p + B));
+    return (p - k.p) * s;
+  }
+  double e = (g_ - 1.0) / (2.0 * g_);  // rarefaction
+  df = 1.0 / (k.rho * c) * std::pow(p / k.p, -(g_ + 1.0) / (2.0 * g_));
+  return 2.0 * c / (g_ - 1.0) * (std::pow(p / k.p, e) - 1.0);
+}
+
+Primitive ExactRiemann::sample(double s) const {
+  const double g = g_, gm = (g - 1.0) / (g + 1.0);
+  if (s <= u_star_) {  // left of the contact
+    if (p_star_ > L_.p) {
+      double SL = L_.u - cL_ * std::sqrt((g + 1.0) / (2.0 * g) * p_star_ / L_.p + (g - 1.0) / (2.0 * g));
+      if (s <= SL) return L_;
+      return {L_.rho * (p_star_ / L_.p + gm) / (gm * p_star_ / L_.p + 1.0), u_star_, p_star_};
+    }
+    double SHL = L_.u - cL_, cstar = cL_ * std::pow(p_star_ / L_.p, (g - 1.0) / (2.0 * g)), STL = u_star_ - cstar;
+    if (s <= SHL) return L_;
+    if (s > STL) return {L_.rho * std::pow(p_star_ / L_.p, 1.0 / g), u_star_, p_star_};
+    double c = 2.0 / (g + 1.0) * (cL_ + 0.5 * (g - 1.0) * (L_.u - s));
+    return {L_.rho * std::pow(c / cL_, 2.0 / (g - 1.0)), 2.0 / (g + 1.0) * (cL_ + 0.5 * (g - 1.0) * L_.u + s),
+            L_.p * std::pow(c / cL_, 2.0 * g / (g - 1.0))};
+  }
+  if (p_star_ > R_.p) {
+    double SR = R_.u + cR_ * std::sqrt((g + 1.0) / (2.0 * g) * p_star_ / R_.p + (g - 1.0) / (2.0 * g));
+    if (s >= SR) return R_;
+    return {R_.rho * (p_star_ / R_.p + gm) / (gm * p_star_ / R_.p + 1.0), u_star_, p_star_};
+  }
+  double SHR = R_.u + cR_, cstar = cR_ * std::pow(p_star_ / R_.p, (g - 1.0) / (2.0 * g)), STR = u_star_ + cstar;
+  if (s >= SHR) return R_;
+  if (s < STR) return {R_.rho * std::pow(p_star_ / R_.p, 1.0 / g), u_star_, p_star_};
+  double c = 2.0 / (g + 1.0) * (cR_ - 0.5 * (g - 1.0) * (R_.u - s));
+  return {R_.rho * std::pow(c / cR_, 2.0 / (g - 1.0)), 2.0 / (g + 1.0) * (-cR_ + 0.5 * (g - 1.0) * R_.u + s),
+          R_.p * std::pow(c / cR_, 2.0 * g / (g - 1.0))};
+}
+
+namespace {
+void add_points(Particles& p, const std::vector<Point>& pts, double m, double rho, double u, double h,
+                std::size_t& k, std::vector<double>& tmp) {
+  (void)tmp;
+  for (const auto& q : pts) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[k] = q[static_cast<size_t>(d)];
+    p.var(RHO)[k] = rho;
+    p.var(U)[k] = u;
+    p.var(H)[k] = h;
+    p.mass[k] = m;
+    p.id[k] = static_cast<std::int64_t>(k);
+    ++k;
+  }
+}
+}  // namespace
+
+ShockTube shock_tube(Primitive left, Primitive right, double gamma, double dx_left, double eta, KernelKind kernel) {
+  ShockTube st;
+  double dx_right = dx_left * std::cbrt(left.rho / right.rho);
+  // The cross-section holds whole cells of both lattices and at least three
+  // support radii of the sparser side.
+  double H_max = 2.0 * eta * std::max(dx_left, dx_right);
+  double cell = std::max(dx_left, dx_right);
+  double W = std::ceil(3.2 * H_max / cell) * cell;
+  auto lp = cubic_lattice({-1.0, 0.0, 0.0}, {0.0, W, W}, dx_left);
+  auto rp = cubic_lattice({0.0, 0.0, 0.0}, {1.0, W, W}, dx_right);
+  // Make the right lattice's cross-section commensurate with the left one.
+  if (std::fabs(std::round(W / dx_left) * dx_left - W) > 1e-12 || std::fabs(std::round(W / dx_right) * dx_right - W) > 1e-12)
+    throw std::invalid_argument("shock_tube: cross-section not commensurate with both lattices");
+  st.particles.resize(lp.size() + rp.size());
+  double m = left.rho * dx_left * dx_left * dx_left;
+  std::size_t k = 0;
+  std::vector<double> tmp;
+  add_points(st.particles, lp, m, left.rho, left.p / ((gamma - 1.0) * left.rho), eta * dx_left, k, tmp);
+  add_points(st.particles, rp, m, right.rho, right.p / ((gamma - 1.0) * right.rho), eta * dx_right, k, tmp);
+  for (std::size_t i = 0; i < lp.size(); ++i) st.particles.var(VX)[i] = left.u;
+  for (std::size_t i = lp.size(); i < k; ++i) st.particles.var(VX)[i] = right.u;
+  st.settings.kernel = kernel;
+  for (int d = 0; d < 3; ++d) st.settings.box.periodic[d] = true;
+  st.settings.box.lo[0] = -1.0;
+  st.settings.box.hi[0] = 1.0;
+  st.settings.box.hi[1] = W;
+  st.settings.box.hi[2] = W;
+  st.settings.h_max = W / 6.0;  // keeps 2h within a third of the period
+  st.materials = {IdealGas{gamma, 0.0}};
+  auto& p = st.particles;
+  // Jitter: on a perfect lattice a one-dimensional expansion only pulls the
+  // layers apart, and once they are further apart than the smoothing length
+  // grows they decouple and the expansion stalls (tried: the Sod plateau
+  // comes out at p = 0.41 instead of 0.303 at every resolution). Displacing
+  // each particle by up to +-15 % of its spacing lets them rearrange.
+  RandomStreams rs(20240601);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    auto r = rs.stream("shock_tube_jitter", i);
+    double s = i < lp.size() ? dx_left : dx_right;
+    for (int d = 0; d < 3; ++d) {
+      double& x = p.var(X + d)[i];
+      x += 0.3 * s * r.uniform(-0.5, 0.5);
+      double lo = st.settings.box.lo[d], L = st.settings.box.length(d);
+      if (x < lo) x += L;
+      if (x >= lo + L) x -= L;
+    }
+  }
+  // Pressure-consistent start: the density is the kernel sum and u is set so
+  // that each particle has the pressure of its side (no start-up blip at the
+  // interface from densities that disagree with the particle positions).
+  {
+    Sph sph(st.settings, st.materials);
+    auto rho = sph.summed_density(p, p.state.data());
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double pressure = i < lp.size() ? left.p : right.p;
+      p.var(RHO)[i] = rho[i];
+      p.var(U)[i] = pressure / ((gamma - 1.0) * rho[i]);
+    }
+  }
+  p.sort_along_curve();
+  return st;
+}
+
+ShockTube sod(double dx_left, KernelKind kernel, double eta) {
+  return shock_tube({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4, dx_left, eta, kernel);
+}
+
+Blast sedov(int n, double gamma, double energy, KernelKind kernel, double eta) {
+  Blast b;
+  double dx = 1.0 / n;
+  auto pts = cubic_lattice({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, dx);
+  b.particles.resize(pts.size());
+  double m = dx * dx * dx, h = eta * dx;
+  std::size_t k = 0;
+  std::vector<double> tmp;
+  const double u_cold = 1e-6 * energy;  // a cold background (p ~ 1e-6 of the blast's)
+  add_points(b.particles, pts, m, 1.0, u_cold, h, k, tmp);
+  // Deposit E with kernel weights in the particles within 2h of the centre.
+  std::vector<double> w(pts.size(), 0.0);
+  double wsum = 0.0;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    double r = std::sqrt(pts[i][0] * pts[i][0] + pts[i][1] * pts[i][1] + pts[i][2] * pts[i][2]);
+    w[i] = kernel_value<WendlandC2>(r, h);
+    wsum += w[i];
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i) b.particles.var(U)[i] += energy * w[i] / (wsum * m);
+  b.settings.kernel = kernel;
+  b.materials = {IdealGas{gamma, 0.0}};
+  b.energy = energy;
+  b.particles.sort_along_curve();
+  return b;
+}
+
+double sedov_xi0(double gamma) {
+  if (std::fabs(gamma - 5.0 / 3.0) < 1e-9) return std::pow(0.4936, -0.2);
+  if (std::fabs(gamma - 1.4) < 1e-9) return std::pow(0.8511, -0.2);
+  throw std::invalid_argument("sedov_xi0: tabulated for gamma = 5/3 and 7/5 only");
+}
+
+}  // namespace rubble::hydro::problems

@@ -1,0 +1,90 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Verification: the 3-D Sod shock tube (ideal gas, gamma = 1.4) against the
+// exact Riemann solution (Toro 2009, ch. 4: p* = 0.30313, u* = 0.92745 for
+// Sod's states), at t = 0.2 in |x| < 0.5. L1 errors of density, velocity and
+// pressure are printed and must fall with resolution; the post-shock plateau
+// must match p* and u* within 5 % (the remaining error is the smearing of the
+// rarefaction tail and the contact over 2h, which falls with resolution). The
+// L1 bounds are regression guards about 20 % above the values measured when
+// the test was written (dx = 1/40: 0.029, 0.049, 0.039).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/problems.hpp"
+
+using namespace rubble::hydro;
+using problems::ExactRiemann;
+
+namespace {
+struct SodErrors {
+  double rho, v, p;       // L1 over particles with |x| < 0.5
+  double p_plateau, u_plateau;  // mean p and vx between the contact and the shock
+  std::size_t n;
+};
+
+SodErrors run_sod(double dx) {
+  auto st = problems::sod(dx);
+  Sph sph(st.settings, st.materials);
+  Leapfrog lf(sph, st.particles);
+  lf.start();
+  double t = 0.0, t_end = 0.2;
+  while (t < t_end) t += lf.step(t_end - t).dt;
+  lf.start();  // pressure and density of the final state
+  ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  const auto& p = st.particles;
+  SodErrors e{0, 0, 0, 0, 0, 0};
+  double sp = 0, su = 0;
+  std::size_t np = 0;
+  // Plateau between contact (u* t = 0.1855) and shock (1.7522 t = 0.3504), away from both.
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double x = p.var(X)[i];
+    if (std::fabs(x) >= 0.5) continue;
+    auto q = ex.sample(x / t);
+    e.rho += std::fabs(sph.density()[i] - q.rho);
+    e.v += std::fabs(p.var(VX)[i] - q.u);
+    e.p += std::fabs(sph.pressure()[i] - q.p);
+    ++e.n;
+    if (x > 0.22 && x < 0.32) {
+      sp += sph.pressure()[i];
+      su += p.var(VX)[i];
+      ++np;
+    }
+  }
+  e.rho /= e.n;
+  e.v /= e.n;
+  e.p /= e.n;
+  e.p_plateau = sp / np;
+  e.u_plateau = su / np;
+  std::printf("Sod dx = 1/%.0f: N = %zu, L1(rho) = %.4f, L1(v) = %.4f, L1(p) = %.4f, plateau p = %.5f, u = %.5f\n",
+              1.0 / dx, p.n, e.rho, e.v, e.p, e.p_plateau, e.u_plateau);
+  return e;
+}
+}  // namespace
+
+TEST(Sod, ExactRiemannSolverGivesToroValues) {
+  ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  EXPECT_NEAR(ex.p_star(), 0.30313, 5e-6);
+  EXPECT_NEAR(ex.u_star(), 0.92745, 5e-6);
+  auto far_left = ex.sample(-5.0), far_right = ex.sample(5.0);
+  EXPECT_DOUBLE_EQ(far_left.rho, 1.0);
+  EXPECT_DOUBLE_EQ(far_right.p, 0.1);
+  // Star densities (Toro Table 4.3, test 1): 0.42632 left of the contact, 0.26557 right.
+  EXPECT_NEAR(ex.sample(0.5).rho, 0.42632, 5e-5);
+  EXPECT_NEAR(ex.sample(1.2).rho, 0.26557, 5e-5);
+}
+
+TEST(Sod, ProfilesMatchTheExactSolutionAndConverge) {
+  SodErrors coarse = run_sod(1.0 / 20.0);
+  SodErrors fine = run_sod(1.0 / 40.0);
+  EXPECT_LT(fine.rho, coarse.rho);
+  EXPECT_LT(fine.v, coarse.v);
+  EXPECT_LT(fine.p, coarse.p);
+  EXPECT_LT(fine.rho, 0.035);
+  EXPECT_LT(fine.v, 0.06);
+  EXPECT_LT(fine.p, 0.047);
+  EXPECT_NEAR(fine.p_plateau, 0.30313, 0.05 * 0.30313);
+  EXPECT_NEAR(fine.u_plateau, 0.92745, 0.05 * 0.92745);
+}
