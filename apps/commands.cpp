@@ -10,7 +10,7 @@ namespace rubble::app {
 
 const std::vector<Command>& builtin_commands() {
   static const std::vector<Command> commands = {
-      {"hydro", [](CLI::App& app, Context&) { hydro::add_hydro_command(app); }},
+      {"hydro", [](CLI::App& app, Context& ctx) { hydro::add_hydro_command(app, ctx.exit_code); }},
       {"inspect", add_inspect_command},
       {"formats", add_formats_command},
   };

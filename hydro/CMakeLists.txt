@@ -10,6 +10,8 @@ add_library(rubble_hydro
   src/neighbours.cpp
   src/particles.cpp
   src/problems.cpp
+  src/scene.cpp
+  src/simulation.cpp
   src/sph.cpp)
 target_include_directories(rubble_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11)

@@ -71,7 +71,8 @@ add_test(NAME docs.formats_schema
 set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
 
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp)
-add_executable(rubble_hydro_verification hydro/test_conservation.cpp hydro/test_sedov.cpp hydro/test_sod.cpp)
+add_executable(rubble_hydro_verification hydro/test_conservation.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp)
+target_compile_definitions(rubble_hydro_verification PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main)
 gtest_discover_tests(rubble_hydro_verification PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
 target_link_libraries(rubble_hydro_tests PRIVATE rubble_hydro GTest::gtest_main)
@@ -84,3 +85,24 @@ rubble_cli_test(hydro_eos_units 0 "density +2500 kg/m\\^3.*regime +hybrid" ${RUB
 rubble_cli_test(hydro_eos_unknown 2 "unknown material 'basal' \\(the library has: basalt" ${RUBBLE} hydro eos basal --density 3000 --energy 0)
 rubble_cli_test(hydro_eos_bad_unit 2 "--density: '3 km' is a length, expected a density" ${RUBBLE} hydro eos basalt --density "3 km" --energy 0)
 rubble_cli_test(formats_unknown 2 "unknown format 'rubble-stat'" ${RUBBLE} formats rubble-stat)
+
+# hydro runs from the command line: scene errors, dt collapse, Ctrl-C.
+set(SCENES ${CMAKE_SOURCE_DIR}/workflows/scenes)
+rubble_cli_test(hydro_init 0 "wrote the initial state of 'master'" ${RUBBLE} hydro init ${SCENES}/master.toml --out ${CMAKE_CURRENT_BINARY_DIR}/master_initial.h5)
+rubble_cli_test(hydro_scene_unknown_key 2 "typo_scene.toml:5:1: missing key 'bodies.target.radius'"
+                ${RUBBLE} hydro run ${CMAKE_CURRENT_SOURCE_DIR}/data/typo_scene.toml)
+rubble_cli_test(hydro_scene_unknown_key_suggestion 2 "typo_scene.toml:9:1: unknown key 'bodies.target.radiuss' \\(did you mean 'radius'\\?\\)"
+                ${RUBBLE} hydro run ${CMAKE_CURRENT_SOURCE_DIR}/data/typo_scene.toml --set bodies.target.radius=5)
+rubble_cli_test(hydro_set_unknown_key 2 "--set bodies.target.radiuss: unknown key 'bodies.target.radiuss' \\(did you mean 'radius'\\?\\)"
+                ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml --set bodies.target.radiuss=3)
+rubble_cli_test(hydro_scene_bad_unit 2 "--set bodies.target.radius: key 'bodies.target.radius': '3 m/s' is a velocity, expected a length"
+                ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml "--set=bodies.target.radius=3 m/s")
+rubble_cli_test(hydro_scene_unknown_material 2 "no material 'basalts' in \\[materials\\] or the library \\(did you mean 'basalt'\\?\\)"
+                ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml --set bodies.target.material=basalts)
+rubble_cli_test(hydro_dt_collapse 1 "time step .* fell below numerics.dt_min = 1.000e-03 s \\(criterion courant, particle id [0-9]+\\).*last good state is .*last_good.h5"
+                ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml --out ${CMAKE_CURRENT_BINARY_DIR}/dt_collapse --set "numerics.dt_min=1 ms")
+rubble_cli_test(hydro_last_good_valid 0 "valid rubble-state" ${RUBBLE} inspect --validate ${CMAKE_CURRENT_BINARY_DIR}/dt_collapse/last_good.h5)
+set_tests_properties(cli.hydro_last_good_valid PROPERTIES DEPENDS cli.hydro_dt_collapse)
+add_test(NAME cli.hydro_interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh ${RUBBLE}
+         ${SCENES}/impact_fluid.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(cli.hydro_interrupt PROPERTIES LABELS "cli")

@@ -6,21 +6,27 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${RUBBLE_BUILD_DIR:-$root/build}"
+run="${RUBBLE_DEMO_DIR:-$root/runs/demo}"
 "$root/workflows/setup.sh"
 rubble="$build/bin/rubble"
 "$rubble" --version
 
 # The subcommands this build has, from `rubble --help`.
 available=$("$rubble" --help | awk '/^Subcommands:/ {on = 1; next} on && !NF {exit} on {print $1}')
-stages=(hydro handoff nbody orbits)
+has() { grep -qx "$1" <<<"$available"; }
+
 missing=()
-for s in "${stages[@]}"; do
-  grep -qx "$s" <<<"$available" || missing+=("$s")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "demo: the end-to-end campaign needs the stages ${stages[*]}."
-  echo "demo: not built yet: ${missing[*]}; so no campaign runs and no result is shown."
-  echo "demo: what this build does: $(tr '\n' ' ' <<<"$available")(see 'rubble --help', docs/formats.md)."
-  exit 0
+if has hydro; then
+  echo "demo: stage 1/4, hydro: aluminium sphere into a basalt half-sphere at 5 km/s (fluid only)"
+  "$rubble" hydro run "$root/workflows/scenes/impact_fluid.toml" --out "$run/hydro"
+  last=$(ls "$run"/hydro/state_*.h5 | sort | tail -1)
+  "$rubble" inspect --validate "$last"
+  echo "demo: hydro outputs in $run/hydro (open series.xmf in ParaView; steps.csv has the energy log)"
+else
+  missing+=(hydro)
 fi
-echo "demo: all stages are present, but the campaign workflow (workflows/Snakefile) is not written yet."
+for s in handoff nbody orbits; do has "$s" || missing+=("$s"); done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "demo: not built yet: ${missing[*]}; the campaign stops here, and no fragment, reaccumulation or"
+  echo "demo: impacting-mass result is shown."
+fi

@@ -438,6 +438,11 @@ std::optional<Table> Table::optional_table(std::string_view key) const {
   return Table(doc_, n->as_table(), full);
 }
 
+Table Table::section(std::string_view key) const {
+  if (!has(key)) const_cast<toml::table&>(as_table(node_)).insert(key, toml::table{});
+  return table(key);
+}
+
 std::vector<std::string> Table::table_names() const {
   std::vector<std::string> names;
   for (const auto& [k, node] : as_table(node_)) {

@@ -5,10 +5,16 @@
 #include <memory>
 #include <string>
 
+#include <omp.h>
+
 #include "rubble/core/error.hpp"
+#include "rubble/core/log.hpp"
+#include "rubble/core/progress.hpp"
+#include "rubble/core/provenance.hpp"
 #include "rubble/core/units.hpp"
 #include "rubble/hydro/hydro.hpp"
 #include "rubble/hydro/materials.hpp"
+#include "rubble/hydro/simulation.hpp"
 
 namespace rubble::hydro {
 namespace {
@@ -50,6 +56,66 @@ void run_eos(const EosOptions& o) {
   std::printf("regime       %s\n", std::string(regime_name(s.regime)).c_str());
 }
 
+struct RunCliOptions {
+  std::string scene, out = "output", until, restart;
+  int threads = 0;
+  std::vector<std::string> sets;
+};
+
+config::Document load_scene(const std::string& file, const std::vector<std::string>& sets) {
+  auto doc = config::Document::from_file(file);
+  for (const auto& s : sets) doc.apply_override(s);
+  return doc;
+}
+
+void set_threads(int threads) {
+  if (threads < 0) throw InputError("--threads: must be at least 1");
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+int run_run(const RunCliOptions& o) {
+  set_threads(o.threads);
+  auto doc = load_scene(o.scene, o.sets);
+  Scene scene = read_scene(doc, o.scene);
+  log::banner(current_provenance());
+  RunOptions ro;
+  ro.out_dir = o.out;
+  ro.restart = o.restart;
+  if (!o.until.empty()) {
+    try {
+      ro.until = units::parse_quantity_as(o.until, units::time);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--until: ") + e.what());
+    }
+    if (!(ro.until > 0)) throw InputError("--until: must be positive");
+  }
+  RunSummary s = run_scene(scene, doc, ro);
+  const char* how = s.end == RunEnd::finished          ? "finished"
+                    : s.end == RunEnd::interrupted     ? "interrupted"
+                    : s.end == RunEnd::step_limit      ? "stopped at run.max_steps"
+                                                       : "stopped at run.max_wall_time";
+  log::info("run ", how, " at t = ", format_sim_time(s.time), " after ", s.steps, " steps, ", s.evaluations,
+            " derivative evaluations, ", format_duration(s.wall_seconds), "; last state ", s.last_state.string());
+  if (s.end != RunEnd::finished)
+    log::info("continue with: rubble hydro run ", o.scene, " --out ", o.out, " --restart ", s.last_state.string());
+  return s.end == RunEnd::interrupted ? 130 : 0;
+}
+
+void run_init(const RunCliOptions& o) {
+  auto doc = load_scene(o.scene, o.sets);
+  Scene scene = read_scene(doc, o.scene);
+  Particles p = build_particles(scene);
+  std::vector<EquationOfState> eos;
+  for (const auto& m : scene.materials) eos.push_back(m.eos);
+  Sph sph(scene.sph, eos);
+  if (scene.initial_density_summation) {
+    auto rho = sph.summed_density(p, p.state.data());
+    std::copy(rho.begin(), rho.end(), p.var(RHO));
+  }
+  write_state(o.out, scene, doc, p, sph, nullptr, 0.0, 0);
+  log::info("wrote the initial state of '", scene.name, "' (", p.n, " particles) to ", o.out);
+}
+
 void run_materials() {
   for (const auto& m : material_library()) {
     std::printf("%-14s %-14s %s\n", m.name.c_str(), std::string(eos_name(m.eos)).c_str(), m.description.c_str());
@@ -67,9 +133,27 @@ void run_materials() {
 
 }  // namespace
 
-void add_hydro_command(CLI::App& parent) {
-  auto* hydro = parent.add_subcommand("hydro", "SPH fragmentation stage: material library and equations of state");
+void add_hydro_command(CLI::App& parent, int& exit_code) {
+  auto* hydro = parent.add_subcommand("hydro", "SPH fragmentation stage: run scenes, initial states, materials, EOS");
   hydro->require_subcommand(1);
+
+  auto ro = std::make_shared<RunCliOptions>();
+  auto* run = hydro->add_subcommand("run", "Run a scene: state files (with XDMF) at the output times, steps.csv, "
+                                           "the resolved scene");
+  run->add_option("SCENE", ro->scene, "Scene file (TOML; see docs/scenes.md)")->required();
+  run->add_option("--out", ro->out, "Output folder")->capture_default_str();
+  run->add_option("--threads", ro->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)");
+  run->add_option("--until", ro->until, "End time instead of the scene's (e.g. \"2 ms\")");
+  run->add_option("--restart", ro->restart, "Continue from this state file");
+  run->add_option("--set", ro->sets, "Override a scene key: --set key.path=value (repeatable)");
+  run->callback([ro, &exit_code] { exit_code = run_run(*ro); });
+
+  auto io = std::make_shared<RunCliOptions>();
+  auto* init = hydro->add_subcommand("init", "Build a scene's initial state and write it");
+  init->add_option("SCENE", io->scene, "Scene file (TOML)")->required();
+  init->add_option("--out", io->out, "State file to write")->required();
+  init->add_option("--set", io->sets, "Override a scene key: --set key.path=value (repeatable)");
+  init->callback([io] { run_init(*io); });
 
   auto* mats = hydro->add_subcommand("materials", "List the shipped material library with parameters and sources");
   mats->callback([] { run_materials(); });

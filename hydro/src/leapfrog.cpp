@@ -28,6 +28,23 @@ void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& 
     for (std::size_t i = 0; i < n; ++i) d[(X + k) * n + i] -= y[(VX + k) * n + i];
 }
 
+void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
+  p_.reorder(order);
+  const std::size_t n = p_.n;
+  std::vector<double> tmp(n);
+  for (int v = 0; v < NVAR; ++v) {
+    double* d = d_old_.data() + static_cast<std::size_t>(v) * n;
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = d[order[k]];
+    std::copy(tmp.begin(), tmp.end(), d);
+  }
+  // The limit's particle index refers to the old order.
+  for (std::size_t k = 0; k < n; ++k)
+    if (order[k] == limit_.particle) {
+      limit_.particle = k;
+      break;
+    }
+}
+
 void Leapfrog::start() {
   evaluate(p_.state.data(), d_old_, limit_);
   if (sph_.fault().found) throw NumericalError("initial state: " + describe_fault(sph_.fault(), p_), sph_.fault().particle);

@@ -74,6 +74,53 @@ std::vector<EosParameter> eos_parameters(const EquationOfState& eos) {
   return std::visit(Visitor{}, eos);
 }
 
+bool set_eos_parameter(EquationOfState& eos, const std::string& key, double v) {
+  struct Visitor {
+    const std::string& k;
+    double v;
+    bool operator()(IdealGas& e) const {
+      if (k == "gamma") e.gamma = v;
+      else if (k == "sound_speed_min") e.sound_speed_min = v;
+      else return false;
+      return true;
+    }
+    bool operator()(StiffenedGas& e) const {
+      if (k == "gamma") e.gamma = v;
+      else if (k == "p_inf") e.p_inf = v;
+      else if (k == "sound_speed_min") e.sound_speed_min = v;
+      else return false;
+      return true;
+    }
+    bool operator()(Murnaghan& e) const {
+      if (k == "rho0") e.rho0 = v;
+      else if (k == "K0") e.K0 = v;
+      else if (k == "n") e.n = v;
+      else if (k == "sound_speed_min") e.sound_speed_min = v;
+      else return false;
+      return true;
+    }
+    bool operator()(Tillotson& e) const {
+      double* f = k == "rho0" ? &e.rho0 : k == "A" ? &e.A : k == "B" ? &e.B : k == "E0" ? &e.E0
+                  : k == "E_iv" ? &e.E_iv : k == "E_cv" ? &e.E_cv : k == "a" ? &e.a : k == "b" ? &e.b
+                  : k == "alpha" ? &e.alpha : k == "beta" ? &e.beta : k == "sound_speed_min" ? &e.sound_speed_min
+                  : nullptr;
+      if (!f) return false;
+      *f = v;
+      return true;
+    }
+  };
+  return std::visit(Visitor{key, v}, eos);
+}
+
+bool make_eos(const std::string& model, EquationOfState& out) {
+  if (model == "ideal_gas") out = IdealGas{};
+  else if (model == "stiffened_gas") out = StiffenedGas{};
+  else if (model == "murnaghan") out = Murnaghan{};
+  else if (model == "tillotson") out = Tillotson{};
+  else return false;
+  return true;
+}
+
 double reference_density(const EquationOfState& eos) {
   if (auto* t = std::get_if<Tillotson>(&eos)) return t->rho0;
   if (auto* m = std::get_if<Murnaghan>(&eos)) return m->rho0;

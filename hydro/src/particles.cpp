@@ -36,12 +36,14 @@ void Particles::reorder(const std::vector<std::uint32_t>& order) {
   permute(body, order, 0, n);
 }
 
-void Particles::sort_along_curve() {
+std::vector<std::uint32_t> Particles::curve_order() const {
   std::vector<double> xyz(3 * n);
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) xyz[3 * i + d] = var(X + d)[i];
-  reorder(sfc::morton_order(xyz));
+  return sfc::morton_order(xyz);
 }
+
+void Particles::sort_along_curve() { reorder(curve_order()); }
 
 Totals totals(const Particles& p, const double* s) {
   Totals t;

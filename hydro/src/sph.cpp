@@ -230,6 +230,15 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
   resize(n);
   fault_ = NumericalFault{};
   const double* h = y + H * n;
+  // Positions and smoothing lengths must be finite before they go into the grid.
+  for (int v : {X, Y, Z, H})
+    for (std::size_t i = 0; i < n; ++i) {
+      double q = y[static_cast<std::size_t>(v) * n + i];
+      if (!std::isfinite(q) || (v == H && !(q > 0.0))) {
+        fault_ = {true, i, var_name(v), q};
+        return {};
+      }
+    }
   for (std::size_t i = 0; i < n; ++i) support_[i] = 2.0 * h[i];
   cells_.build(y + X * n, y + Y * n, y + Z * n, support_, settings_.box);
 
@@ -250,10 +259,6 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
       }
       if (!std::isfinite(u)) {
         fault_ = {true, i, "internal energy", u};
-        return {};
-      }
-      if (!(h[i] > 0.0) || !std::isfinite(h[i])) {
-        fault_ = {true, i, "smoothing length", h[i]};
         return {};
       }
       EosState s = evaluate(materials_[static_cast<std::size_t>(p.material[i])], rho, u);

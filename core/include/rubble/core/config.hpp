@@ -70,6 +70,9 @@ class Table {
   Table table(std::string_view key) const;
   /// A sub-table if present.
   std::optional<Table> optional_table(std::string_view key) const;
+  /// A sub-table of settings that all have defaults: an empty one if absent,
+  /// so that its getters still record the defaults they use.
+  Table section(std::string_view key) const;
   /// The keys of a table whose keys are names chosen by the user (for example
   /// [bodies.target], [bodies.impactor]); each must hold a table.
   std::vector<std::string> table_names() const;

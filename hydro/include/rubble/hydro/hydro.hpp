@@ -10,7 +10,8 @@ class App;
 
 namespace rubble::hydro {
 
-/// Adds `rubble hydro ...` (eos, materials) to the command line.
-void add_hydro_command(CLI::App& parent);
+/// Adds `rubble hydro ...` (run, init, eos, materials) to the command line;
+/// a run's exit code (130 after Ctrl-C) is stored in exit_code.
+void add_hydro_command(CLI::App& parent, int& exit_code);
 
 }  // namespace rubble::hydro

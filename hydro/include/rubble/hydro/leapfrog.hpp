@@ -53,6 +53,8 @@ class Leapfrog {
     d_old_ = std::move(d);
     limit_ = limit;
   }
+  /// Reorders the particles (and the kept derivatives with them).
+  void reorder(const std::vector<std::uint32_t>& order);
   /// Number of derivative evaluations so far.
   std::size_t evaluations() const { return evaluations_; }
 

@@ -31,6 +31,12 @@ struct EosParameter {
 /// The parameters of an EOS, for printing and for /Materials in state files.
 std::vector<EosParameter> eos_parameters(const EquationOfState& eos);
 
+/// Sets one parameter by its key; false if the EOS has no such parameter.
+bool set_eos_parameter(EquationOfState& eos, const std::string& key, double value);
+
+/// A default-constructed EOS of a model name ("tillotson", ...); false if unknown.
+bool make_eos(const std::string& model, EquationOfState& out);
+
 /// The reference (uncompressed) density of an EOS, 0 for an ideal gas.
 double reference_density(const EquationOfState& eos);
 

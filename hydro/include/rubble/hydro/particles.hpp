@@ -29,6 +29,8 @@ struct Particles {
   void reorder(const std::vector<std::uint32_t>& order);
   /// Sorts the particles along the Morton curve (neighbours near in memory).
   void sort_along_curve();
+  /// The Morton order of the current positions (apply it with reorder).
+  std::vector<std::uint32_t> curve_order() const;
 };
 
 /// Conserved totals of a state (deterministic: summed in index order).

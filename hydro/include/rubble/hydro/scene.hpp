@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Scenes: the TOML description of a hydro run (docs/scenes.md has every key,
+// workflows/scenes/master.toml is the commented example). A Scene is the
+// resolved, checked form; build_particles turns it into the initial state.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rubble/core/config.hpp"
+#include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/particles.hpp"
+#include "rubble/hydro/sph.hpp"
+
+namespace rubble::hydro {
+
+using Vec3 = std::array<double, 3>;
+
+struct SceneMaterial {
+  std::string name;    ///< the scene's name for it
+  std::string base;    ///< library entry it started from ("" if fully specified)
+  std::string source;  ///< where its parameters come from
+  EquationOfState eos;
+};
+
+enum class ShapeKind { sphere, half_sphere, box, ellipsoid, union_of };
+
+struct Shape {
+  ShapeKind kind = ShapeKind::sphere;
+  Vec3 center{0, 0, 0};
+  double radius = 0.0;           ///< sphere, half sphere
+  Vec3 normal{0, 0, 1};          ///< half sphere: the flat face's outward normal
+  Vec3 size{0, 0, 0};            ///< box edges
+  Vec3 semi_axes{0, 0, 0};       ///< ellipsoid
+  std::vector<Shape> parts;      ///< union
+  bool contains(const Vec3& x) const;
+  /// Axis-aligned bounding box.
+  void bounds(Vec3& lo, Vec3& hi) const;
+  /// The top of the shape along +z above its centre (for the impact helper).
+  double top() const;
+};
+
+enum class LatticeKind { cubic, hcp };
+
+struct SceneBody {
+  std::string name;
+  Shape shape;
+  std::size_t material = 0;  ///< index into Scene::materials
+  LatticeKind lattice = LatticeKind::cubic;
+  double spacing = 0.0;      ///< resolved spacing (from `spacing` or `particles`)
+  double jitter = 0.0;       ///< fraction of the spacing
+  double density = 0.0;
+  double energy = 0.0;       ///< initial specific internal energy
+  Vec3 velocity{0, 0, 0};
+  Vec3 angular_velocity{0, 0, 0};
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path file;
+  double end_time = 0.0;
+  std::uint64_t seed = 1;
+  std::int64_t max_steps = 0;           ///< 0: no limit
+  double max_wall_time = 0.0;           ///< s, 0: no limit
+  std::vector<double> output_times;     ///< increasing, the end time last
+  int compression = 0;
+  std::int64_t sort_every = 50;         ///< steps between space-filling-curve sorts
+  double eta = 1.3;                     ///< h = eta (m/rho)^(1/3)
+  double dt_min = 0.0;                  ///< s: a smaller step stops the run
+  bool initial_density_summation = false;
+  std::string integrator = "leapfrog";
+  SphSettings sph;
+  std::vector<SceneMaterial> materials;
+  std::vector<SceneBody> bodies;
+};
+
+/// Reads and checks a scene (overrides applied first, unknown keys rejected).
+/// The Document keeps the resolved configuration for the output files.
+Scene read_scene(config::Document& doc, const std::filesystem::path& file);
+
+/// Builds the initial particles of a scene (reproducible from its seed).
+Particles build_particles(const Scene& scene);
+
+}  // namespace rubble::hydro

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// A hydro run: the time loop, state files at the output times, the step log,
+// restart, and the safety nets (non-finite values, time-step collapse,
+// Ctrl-C, step and wall-time limits).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+
+#include "rubble/core/config.hpp"
+#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/scene.hpp"
+
+namespace rubble::hydro {
+
+struct RunOptions {
+  std::filesystem::path out_dir = "output";
+  double until = 0.0;                    ///< end time override (0: the scene's)
+  std::filesystem::path restart;         ///< state file to continue from
+};
+
+/// How a run ended.
+enum class RunEnd { finished, interrupted, step_limit, wall_time_limit };
+
+struct RunSummary {
+  RunEnd end = RunEnd::finished;
+  double time = 0.0;
+  std::int64_t steps = 0;
+  std::filesystem::path last_state;
+  std::size_t evaluations = 0;
+  double wall_seconds = 0.0;
+};
+
+/// Runs a scene (or continues it from a state file) and writes its outputs.
+/// Numerical failure writes the last good state and throws RunError.
+RunSummary run_scene(const Scene& scene, const config::Document& resolved, const RunOptions& options);
+
+/// Writes a rubble-state file of the current particles (with /Restart data
+/// when a leapfrog is given, so that a run continues bit for bit).
+void write_state(const std::filesystem::path& path, const Scene& scene, const config::Document& resolved,
+                 const Particles& p, Sph& sph, const Leapfrog* lf, double time, std::int64_t step);
+
+/// The particles, time and step (and restart derivatives if present) of a state file.
+struct StateFile {
+  Particles particles;
+  double time = 0.0;
+  std::int64_t step = 0;
+  std::optional<std::vector<double>> derivatives;
+  TimestepLimit limit;
+};
+StateFile read_state(const std::filesystem::path& path, const Scene& scene);
+
+}  // namespace rubble::hydro

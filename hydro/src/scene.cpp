@@ -1,0 +1,405 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/core/random.hpp"
+#include "rubble/hydro/lattice.hpp"
+#include "rubble/hydro/materials.hpp"
+
+namespace rubble::hydro {
+
+// ------------------------------------------------------------------ shapes
+
+bool Shape::contains(const Vec3& x) const {
+  Vec3 d{x[0] - center[0], x[1] - center[1], x[2] - center[2]};
+  switch (kind) {
+    case ShapeKind::sphere: return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius;
+    case ShapeKind::half_sphere:
+      return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < radius * radius &&
+             d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2] <= 0.0;
+    case ShapeKind::box:
+      return std::fabs(d[0]) < 0.5 * size[0] && std::fabs(d[1]) < 0.5 * size[1] && std::fabs(d[2]) < 0.5 * size[2];
+    case ShapeKind::ellipsoid: {
+      double s = 0;
+      for (int k = 0; k < 3; ++k) s += d[k] * d[k] / (semi_axes[k] * semi_axes[k]);
+      return s < 1.0;
+    }
+    case ShapeKind::union_of:
+      for (const auto& p : parts)
+        if (p.contains(d)) return true;  // parts are placed relative to the union's centre
+      return false;
+  }
+  return false;
+}
+
+void Shape::bounds(Vec3& lo, Vec3& hi) const {
+  switch (kind) {
+    case ShapeKind::sphere:
+    case ShapeKind::half_sphere:
+      for (int k = 0; k < 3; ++k) lo[k] = center[k] - radius, hi[k] = center[k] + radius;
+      return;
+    case ShapeKind::box:
+      for (int k = 0; k < 3; ++k) lo[k] = center[k] - 0.5 * size[k], hi[k] = center[k] + 0.5 * size[k];
+      return;
+    case ShapeKind::ellipsoid:
+      for (int k = 0; k < 3; ++k) lo[k] = center[k] - semi_axes[k], hi[k] = center[k] + semi_axes[k];
+      return;
+    case ShapeKind::union_of: {
+      double inf = std::numeric_limits<double>::infinity();
+      lo = {inf, inf, inf};
+      hi = {-inf, -inf, -inf};
+      for (const auto& p : parts) {
+        Vec3 a, b;
+        p.bounds(a, b);
+        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], center[k] + a[k]), hi[k] = std::max(hi[k], center[k] + b[k]);
+      }
+      return;
+    }
+  }
+}
+
+double Shape::top() const {
+  switch (kind) {
+    case ShapeKind::sphere: return radius;
+    case ShapeKind::half_sphere: return normal[2] > 0.5 ? 0.0 : radius;
+    case ShapeKind::box: return 0.5 * size[2];
+    case ShapeKind::ellipsoid: return semi_axes[2];
+    case ShapeKind::union_of: {
+      Vec3 lo, hi;
+      bounds(lo, hi);
+      return hi[2] - center[2];
+    }
+  }
+  return 0.0;
+}
+
+// ------------------------------------------------------------------ reading
+
+namespace {
+
+Vec3 vec3(const config::Table& t, std::string_view key, const units::Dimension& d, const Vec3& fallback,
+          bool required = false) {
+  std::vector<double> v = required ? t.quantity_array(key, d)
+                                   : t.quantity_array_or(key, d, {fallback[0], fallback[1], fallback[2]});
+  if (v.size() != 3) t.fail(key, "expected 3 values [x, y, z], got " + std::to_string(v.size()));
+  return {v[0], v[1], v[2]};
+}
+
+double positive(const config::Table& t, std::string_view key, const units::Dimension& d) {
+  double v = t.quantity(key, d);
+  if (!(v > 0)) t.fail(key, "must be positive");
+  return v;
+}
+
+Shape read_shape(const config::Table& t, bool in_union) {
+  Shape s;
+  std::string kind = t.choice("shape", {"sphere", "half_sphere", "box", "ellipsoid", "union"});
+  s.center = vec3(t, "center", units::length, {0, 0, 0});
+  if (kind == "sphere" || kind == "half_sphere") {
+    s.kind = kind == "sphere" ? ShapeKind::sphere : ShapeKind::half_sphere;
+    s.radius = positive(t, "radius", units::length);
+    if (s.kind == ShapeKind::half_sphere) {
+      s.normal = vec3(t, "normal", units::dimensionless, {0, 0, 1});
+      double n = std::sqrt(s.normal[0] * s.normal[0] + s.normal[1] * s.normal[1] + s.normal[2] * s.normal[2]);
+      if (!(n > 0)) t.fail("normal", "must not be the zero vector");
+      for (auto& c : s.normal) c /= n;
+    }
+  } else if (kind == "box") {
+    s.kind = ShapeKind::box;
+    s.size = vec3(t, "size", units::length, {0, 0, 0}, true);
+    for (double c : s.size)
+      if (!(c > 0)) t.fail("size", "every edge must be positive");
+  } else if (kind == "ellipsoid") {
+    s.kind = ShapeKind::ellipsoid;
+    s.semi_axes = vec3(t, "semi_axes", units::length, {0, 0, 0}, true);
+    for (double c : s.semi_axes)
+      if (!(c > 0)) t.fail("semi_axes", "every semi-axis must be positive");
+  } else {
+    if (in_union) t.fail("shape", "a union cannot contain another union");
+    s.kind = ShapeKind::union_of;
+    auto parts = t.table("parts");
+    for (const auto& name : parts.table_names()) s.parts.push_back(read_shape(parts.table(name), true));
+    if (s.parts.empty()) t.fail("parts", "a union needs at least one part");
+  }
+  return s;
+}
+
+std::size_t material_index(Scene& scene, const std::string& name) {
+  for (std::size_t k = 0; k < scene.materials.size(); ++k)
+    if (scene.materials[k].name == name) return k;
+  return scene.materials.size();
+}
+
+void read_material(Scene& scene, const config::Table& t, const std::string& name) {
+  SceneMaterial m;
+  m.name = name;
+  if (t.has("base")) {
+    m.base = t.get<std::string>("base");
+    const MaterialEntry* e = find_material(m.base);
+    if (!e) {
+      std::vector<std::string> names;
+      for (const auto& x : material_library()) names.push_back(x.name);
+      std::string hint = config::closest_match(m.base, names);
+      t.fail("base", "no library material '" + m.base + "'" + (hint.empty() ? "" : " (did you mean '" + hint + "'?)") +
+                         "; 'rubble hydro materials' lists them");
+    }
+    m.eos = e->eos;
+    m.source = e->source;
+    for (const auto& p : eos_parameters(m.eos)) {
+      double v = t.quantity_or(p.key, units::parse_unit(p.units).dimension, p.value);
+      if (v != p.value) m.source += "; " + p.key + " set by the scene";
+      set_eos_parameter(m.eos, p.key, v);
+    }
+  } else {
+    std::string model = t.choice("eos", {"ideal_gas", "stiffened_gas", "murnaghan", "tillotson"});
+    make_eos(model, m.eos);
+    m.source = "specified in the scene";
+    for (const auto& p : eos_parameters(m.eos)) {
+      double v = p.key == "sound_speed_min" ? t.quantity_or(p.key, units::velocity, 0.0)
+                                            : t.quantity(p.key, units::parse_unit(p.units).dimension);
+      set_eos_parameter(m.eos, p.key, v);
+    }
+  }
+  scene.materials.push_back(std::move(m));
+}
+
+}  // namespace
+
+Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
+  Scene sc;
+  sc.file = file;
+  auto root = doc.root();
+
+  auto run = root.table("run");
+  sc.name = run.get_or<std::string>("name", file.stem().string());
+  sc.end_time = run.quantity("end_time", units::time);
+  if (!(sc.end_time > 0)) run.fail("end_time", "must be positive");
+  sc.seed = static_cast<std::uint64_t>(run.get_or<std::int64_t>("seed", 1));
+  sc.max_steps = run.get_or<std::int64_t>("max_steps", 0);
+  sc.max_wall_time = run.quantity_or("max_wall_time", units::time, 0.0);
+
+  std::vector<double> times;
+  {
+    auto out = std::optional<config::Table>(root.section("output"));
+    times = out->quantity_array_or("times", units::time, {});
+    double every = out->quantity_or("every", units::time, 0.0);
+    if (every < 0) out->fail("every", "must be positive");
+    if (every > 0)
+      for (double t = every; t < sc.end_time * (1 - 1e-12); t += every) times.push_back(t);
+    sc.compression = out->get_or<int>("compression", 0);
+    if (sc.compression < 0 || sc.compression > 9) out->fail("compression", "gzip level must be 0..9");
+  }
+  for (double t : times)
+    if (!(t > 0) || t > sc.end_time) root.section("output").fail("times", "output times must lie in (0, end_time]");
+  times.push_back(sc.end_time);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  sc.output_times = times;
+
+  {
+    auto num = std::optional<config::Table>(root.section("numerics"));
+    std::string kernel = num->choice_or("kernel", {"cubic_spline", "wendland_c2", "wendland_c4", "wendland_c6"},
+                                        "wendland_c2");
+    parse_kernel(kernel, sc.sph.kernel);
+    sc.eta = num->get_or<double>("eta", 1.3);
+    if (!(sc.eta > 0.5 && sc.eta < 3.0)) num->fail("eta", "expected 0.5 < eta < 3 (h = eta (m/rho)^(1/3))");
+    sc.sph.density_summation = num->choice_or("density", {"continuity", "summation"}, "continuity") == "summation";
+    sc.initial_density_summation =
+        num->choice_or("initial_density", {"material", "summation"}, "material") == "summation";
+    sc.integrator = num->choice_or("integrator", {"leapfrog"}, "leapfrog");
+    sc.sph.courant = num->get_or<double>("courant", 0.3);
+    if (!(sc.sph.courant > 0 && sc.sph.courant <= 1)) num->fail("courant", "expected 0 < courant <= 1");
+    sc.sph.acceleration_factor = num->get_or<double>("acceleration_factor", 0.25);
+    sc.sph.smoothing_factor = num->get_or<double>("smoothing_factor", 0.2);
+    sc.sph.h_min = num->quantity_or("h_min", units::length, 0.0);
+    sc.sph.h_max = num->quantity_or("h_max", units::length, std::numeric_limits<double>::infinity());
+    sc.dt_min = num->quantity_or("dt_min", units::time, 1e-12 * sc.end_time);
+    sc.sort_every = num->get_or<std::int64_t>("sort_every", 50);
+    if (sc.sort_every < 1) num->fail("sort_every", "must be at least 1");
+  }
+
+  {
+    auto phys = std::optional<config::Table>(root.section("physics"));
+    sc.sph.alpha = phys->get_or<double>("viscosity_alpha", 1.0);
+    sc.sph.beta = phys->get_or<double>("viscosity_beta", 2.0);
+    sc.sph.balsara = phys->get_or<bool>("balsara", false);
+    sc.sph.xsph = phys->get_or<double>("xsph", 0.0);
+    sc.sph.conductivity = phys->get_or<double>("conductivity", 0.0);
+  }
+
+  if (auto mats = root.optional_table("materials"))
+    for (const auto& name : mats->table_names()) read_material(sc, mats->table(name), name);
+
+  auto bodies = root.table("bodies");
+  auto names = bodies.table_names();
+  if (names.empty()) bodies.fail("", "the scene has no bodies");
+  struct Pending {
+    std::size_t body;
+    config::Table table;
+  };
+  std::vector<Pending> impacts;
+  for (const auto& name : names) {
+    auto t = bodies.table(name);
+    SceneBody b;
+    b.name = name;
+    b.shape = read_shape(t, false);
+    std::string mat = t.get<std::string>("material");
+    std::size_t mi = material_index(sc, mat);
+    if (mi == sc.materials.size()) {
+      const MaterialEntry* e = find_material(mat);
+      if (!e) {
+        std::vector<std::string> cands;
+        for (const auto& m : sc.materials) cands.push_back(m.name);
+        for (const auto& m : material_library()) cands.push_back(m.name);
+        std::string hint = config::closest_match(mat, cands);
+        t.fail("material", "no material '" + mat + "' in [materials] or the library" +
+                               (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+      }
+      sc.materials.push_back({mat, mat, e->source, e->eos});
+    }
+    b.material = mi;
+    b.lattice = t.choice_or("lattice", {"cubic", "hcp"}, "cubic") == "hcp" ? LatticeKind::hcp : LatticeKind::cubic;
+    bool has_spacing = t.has("spacing"), has_count = t.has("particles");
+    if (has_spacing == has_count) t.fail("spacing", "give exactly one of 'spacing' (a length) or 'particles' (a count)");
+    if (has_spacing) b.spacing = positive(t, "spacing", units::length);
+    else {
+      auto n = t.get<std::int64_t>("particles");
+      if (n < 1) t.fail("particles", "must be at least 1");
+      b.spacing = -static_cast<double>(n);  // resolved when the lattice is built
+    }
+    b.jitter = t.get_or<double>("jitter", 0.0);
+    if (b.jitter < 0 || b.jitter >= 0.5) t.fail("jitter", "expected 0 <= jitter < 0.5 (fraction of the spacing)");
+    double rho_ref = reference_density(sc.materials[mi].eos);
+    b.density = rho_ref > 0 ? t.quantity_or("density", units::density, rho_ref) : t.quantity("density", units::density);
+    if (!(b.density > 0)) t.fail("density", "must be positive");
+    b.energy = t.quantity_or("energy", units::specific_energy, 0.0);
+    b.angular_velocity = vec3(t, "angular_velocity", units::frequency, {0, 0, 0});
+    if (auto imp = t.optional_table("impact")) {
+      if (t.has("velocity")) t.fail("velocity", "an impactor placed by [impact] gets its velocity from 'speed'");
+      impacts.push_back({sc.bodies.size(), *imp});
+    } else {
+      b.velocity = vec3(t, "velocity", units::velocity, {0, 0, 0});
+    }
+    sc.bodies.push_back(std::move(b));
+  }
+
+  // Impact helper: place the impactor so that it moves towards the top of the
+  // target at `angle` from the target's surface normal (+z), its lowest point
+  // `gap` above the tangent plane at the impact point.
+  for (auto& [bi, t] : impacts) {
+    SceneBody& imp = sc.bodies[bi];
+    std::string target = t.get<std::string>("target");
+    auto it = std::find_if(sc.bodies.begin(), sc.bodies.end(), [&](const SceneBody& b) { return b.name == target; });
+    if (it == sc.bodies.end() || it->name == imp.name) t.fail("target", "no other body named '" + target + "'");
+    double angle = t.quantity_or("angle", units::dimensionless, 0.0);
+    if (angle < 0 || angle >= 0.5 * constants::pi * (1 - 1e-9)) t.fail("angle", "expected 0 <= angle < 90 deg");
+    double speed = t.quantity("speed", units::velocity);
+    if (!(speed > 0)) t.fail("speed", "must be positive");
+    Vec3 lo, hi;
+    imp.shape.bounds(lo, hi);
+    double r = 0;
+    for (int k = 0; k < 3; ++k) r = std::max(r, 0.5 * (hi[k] - lo[k]));
+    double gap = t.quantity_or("gap", units::length, 0.0);
+    Vec3 P = it->shape.center;
+    P[2] += it->shape.top();
+    Vec3 dir{std::sin(angle), 0.0, -std::cos(angle)};
+    double d = (r + gap) / std::cos(angle);
+    for (int k = 0; k < 3; ++k) {
+      imp.shape.center[k] = P[k] - dir[k] * d;
+      imp.velocity[k] = speed * dir[k];
+    }
+  }
+  doc.check_unknown_keys();
+  return sc;
+}
+
+// ------------------------------------------------------------------ particles
+
+namespace {
+std::vector<Point> fill(const SceneBody& b, double dx) {
+  Vec3 lo, hi;
+  b.shape.bounds(lo, hi);
+  Point plo{lo[0], lo[1], lo[2]}, phi{hi[0] + dx, hi[1] + dx, hi[2] + dx};
+  auto pts = b.lattice == LatticeKind::hcp ? hcp_lattice(plo, phi, dx) : cubic_lattice(plo, phi, dx);
+  std::vector<Point> inside;
+  for (const auto& p : pts)
+    if (b.shape.contains({p[0], p[1], p[2]})) inside.push_back(p);
+  return inside;
+}
+
+double volume_per_particle(LatticeKind k, double dx) { return k == LatticeKind::hcp ? hcp_volume(dx) : cubic_volume(dx); }
+}  // namespace
+
+Particles build_particles(const Scene& sc) {
+  std::vector<Point> all;
+  std::vector<double> mass, hs, rho, u;
+  std::vector<Vec3> vel;
+  std::vector<std::int32_t> mat, body;
+  RandomStreams streams(sc.seed);
+  for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
+    const SceneBody& b = sc.bodies[bi];
+    double dx = b.spacing;
+    std::vector<Point> pts;
+    if (dx < 0) {  // a particle count: adjust the spacing until the count matches within 2 %
+      double target = -dx;
+      Vec3 lo, hi;
+      b.shape.bounds(lo, hi);
+      dx = std::cbrt((hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]) / target);
+      for (int it = 0; it < 30; ++it) {
+        pts = fill(b, dx);
+        double ratio = pts.empty() ? 8.0 : static_cast<double>(pts.size()) / target;
+        if (std::fabs(ratio - 1.0) < 0.02) break;
+        dx *= std::cbrt(ratio);
+      }
+    } else {
+      pts = fill(b, dx);
+    }
+    if (pts.empty())
+      throw InputError(sc.file.string() + ": body '" + b.name + "' holds no particle at spacing " + std::to_string(dx) +
+                       " m; reduce the spacing");
+    double m = b.density * volume_per_particle(b.lattice, dx);
+    double h = sc.eta * std::cbrt(volume_per_particle(b.lattice, dx));
+    std::string purpose = "lattice_jitter/" + b.name;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      Point q = pts[k];
+      if (b.jitter > 0) {
+        auto r = streams.stream(purpose, k);
+        for (auto& c : q) c += b.jitter * dx * r.uniform(-1.0, 1.0);
+      }
+      Vec3 rel{q[0] - b.shape.center[0], q[1] - b.shape.center[1], q[2] - b.shape.center[2]};
+      const Vec3& w = b.angular_velocity;
+      vel.push_back({b.velocity[0] + w[1] * rel[2] - w[2] * rel[1], b.velocity[1] + w[2] * rel[0] - w[0] * rel[2],
+                     b.velocity[2] + w[0] * rel[1] - w[1] * rel[0]});
+      all.push_back(q);
+      mass.push_back(m);
+      hs.push_back(h);
+      rho.push_back(b.density);
+      u.push_back(b.energy);
+      mat.push_back(static_cast<std::int32_t>(b.material));
+      body.push_back(static_cast<std::int32_t>(bi));
+    }
+  }
+  Particles p;
+  p.resize(all.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    for (int d = 0; d < 3; ++d) {
+      p.var(X + d)[i] = all[i][static_cast<size_t>(d)];
+      p.var(VX + d)[i] = vel[i][static_cast<size_t>(d)];
+    }
+    p.var(RHO)[i] = rho[i];
+    p.var(U)[i] = u[i];
+    p.var(H)[i] = hs[i];
+    p.mass[i] = mass[i];
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.material[i] = mat[i];
+    p.body[i] = body[i];
+  }
+  p.sort_along_curve();
+  return p;
+}
+
+}  // namespace rubble::hydro

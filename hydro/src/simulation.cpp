@@ -1,0 +1,310 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/simulation.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+
+#include "rubble/core/atomic_write.hpp"
+#include "rubble/core/formats.hpp"
+#include "rubble/core/log.hpp"
+#include "rubble/core/progress.hpp"
+#include "rubble/core/xdmf.hpp"
+#include "rubble/hydro/materials.hpp"
+
+namespace rubble::hydro {
+namespace {
+
+std::atomic<int> g_signal{0};
+extern "C" void on_signal(int sig) { g_signal = sig; }
+
+// Installs SIGINT/SIGTERM handlers for the lifetime of a run.
+struct SignalGuard {
+  void (*old_int)(int);
+  void (*old_term)(int);
+  SignalGuard() {
+    g_signal = 0;
+    old_int = std::signal(SIGINT, on_signal);
+    old_term = std::signal(SIGTERM, on_signal);
+  }
+  ~SignalGuard() {
+    std::signal(SIGINT, old_int);
+    std::signal(SIGTERM, old_term);
+  }
+};
+
+std::vector<double> interleave(const Particles& p, int first) {
+  std::vector<double> v(3 * p.n);
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int d = 0; d < 3; ++d) v[3 * i + d] = p.var(first + d)[i];
+  return v;
+}
+
+std::string state_name(int index) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "state_%04d.h5", index);
+  return buf;
+}
+
+}  // namespace
+
+void write_state(const std::filesystem::path& path, const Scene& scene, const config::Document& resolved,
+                 const Particles& p, Sph& sph, const Leapfrog* lf, double time, std::int64_t step) {
+  // Pressure, sound speed and the density used belong to this state: evaluate
+  // them here (the integrator's last evaluation was at the predicted state).
+  std::vector<double> scratch(p.state.size());
+  sph.derivatives(p, p.state.data(), scratch.data());
+  const NumericalFault& f = sph.fault();
+  if (f.found && f.quantity.rfind("rate of", 0) != 0)  // never put a non-finite state on disk
+    throw RunError("not writing " + path.string() + ": " + describe_fault(f, p));
+  std::vector<double> x = interleave(p, X), v = interleave(p, VX);
+  std::vector<double> density(sph.density(), sph.density() + p.n);
+  using formats::Column;
+  auto d = [](const std::vector<double>& a) { return std::span<const double>(a); };
+  formats::Writer w(path, formats::Format::state, formats::WriterOptions{scene.compression, true});
+  w.set_time(time, step);
+  w.set_parameters(resolved);
+  w.add_group("PartType0", p.n,
+              {
+                  Column{"Coordinates", "m", 3, d(x), ""},
+                  Column{"Velocities", "m/s", 3, d(v), ""},
+                  Column{"Masses", "kg", 1, d(p.mass), ""},
+                  Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(p.id), ""},
+                  Column{"Density", "kg/m^3", 1, d(density), ""},
+                  Column{"InternalEnergy", "J/kg", 1, std::span<const double>(p.var(U), p.n), ""},
+                  Column{"SmoothingLength", "m", 1, std::span<const double>(p.var(H), p.n), ""},
+                  Column{"Pressure", "Pa", 1, d(sph.pressure()), ""},
+                  Column{"SoundSpeed", "m/s", 1, d(sph.sound_speed()), ""},
+                  Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(p.material), ""},
+                  Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(p.body), ""},
+              });
+  for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+    const auto& m = scene.materials[k];
+    formats::MaterialRecord rec{m.name, static_cast<std::int64_t>(k), {}, {{"eos", std::string(eos_name(m.eos))}}};
+    if (!m.base.empty()) rec.texts.push_back({"base", m.base});
+    rec.texts.push_back({"source", m.source});
+    for (const auto& par : eos_parameters(m.eos)) rec.numbers.push_back({par.key, par.value});
+    w.add_material(rec);
+  }
+  {
+    // Restart data: the evolved variables as the integrator holds them and its
+    // last derivatives, so that a restart continues bit for bit.
+    auto r = w.file().create_group("Restart");
+    r.set_attribute("Integrator", scene.integrator);
+    r.write<double>("State", p.state, p.n);
+    if (lf) {
+      r.write<double>("Derivatives", lf->derivatives(), p.n);
+      r.set_attribute("LimitDt", lf->limit().dt);
+      r.set_attribute("LimitCriterion", static_cast<std::int64_t>(lf->limit().criterion));
+      r.set_attribute("LimitParticle", static_cast<std::int64_t>(lf->limit().particle));
+    }
+  }
+  w.commit();
+}
+
+StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
+  auto f = formats::open(path, formats::Format::state);
+  StateFile s;
+  s.time = formats::file_time(f);
+  s.step = formats::file_step(f);
+  auto x = formats::read_field<double>(f, "PartType0", "Coordinates", 3);
+  std::size_t n = x.size() / 3;
+  auto& p = s.particles;
+  p.resize(n);
+  p.mass = formats::read_field<double>(f, "PartType0", "Masses", 1);
+  p.id = formats::read_field<std::int64_t>(f, "PartType0", "ParticleIDs", 1);
+  p.material = formats::read_field<std::int32_t>(f, "PartType0", "MaterialIDs", 1);
+  p.body = formats::read_field<std::int32_t>(f, "PartType0", "BodyIDs", 1);
+  for (auto m : p.material)
+    if (m < 0 || static_cast<std::size_t>(m) >= scene.materials.size())
+      throw InputError(path.string() + ": MaterialIDs refer to material " + std::to_string(m) + " but the scene has " +
+                       std::to_string(scene.materials.size()) + "; restart with the scene that wrote the file");
+  if (f.has_group("Restart") && f.group("Restart").has_dataset("State")) {
+    auto r = f.group("Restart");
+    auto st = r.dataset("State");
+    if (st.rows() != static_cast<std::size_t>(NVAR) || st.cols() != n)
+      throw InputError(path.string() + ": /Restart/State has shape [" + std::to_string(st.rows()) + ", " +
+                       std::to_string(st.cols()) + "], expected [" + std::to_string(NVAR) + ", " + std::to_string(n) + "]");
+    p.state = st.read<double>();
+    if (r.has_dataset("Derivatives")) {
+      s.derivatives = r.dataset("Derivatives").read<double>();
+      s.limit.dt = r.attribute_double("LimitDt");
+      s.limit.criterion = static_cast<Criterion>(r.attribute_int("LimitCriterion"));
+      s.limit.particle = static_cast<std::size_t>(r.attribute_int("LimitParticle"));
+    }
+  } else {  // a state file without restart data (another tool wrote it): start from its fields
+    auto v = formats::read_field<double>(f, "PartType0", "Velocities", 3);
+    auto rho = formats::read_field<double>(f, "PartType0", "Density", 1);
+    auto u = formats::read_field<double>(f, "PartType0", "InternalEnergy", 1);
+    auto h = formats::read_field<double>(f, "PartType0", "SmoothingLength", 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int d = 0; d < 3; ++d) {
+        p.var(X + d)[i] = x[3 * i + d];
+        p.var(VX + d)[i] = v[3 * i + d];
+      }
+      p.var(RHO)[i] = rho[i];
+      p.var(U)[i] = u[i];
+      p.var(H)[i] = h[i];
+    }
+  }
+  return s;
+}
+
+RunSummary run_scene(const Scene& scene, const config::Document& resolved, const RunOptions& opt) {
+  namespace fs = std::filesystem;
+  const auto wall_start = std::chrono::steady_clock::now();
+  fs::create_directories(opt.out_dir);
+  write_text_atomically(opt.out_dir / "scene.resolved.toml", resolved.resolved_toml());
+  const double t_end = opt.until > 0 ? opt.until : scene.end_time;
+
+  std::vector<EquationOfState> eos;
+  for (const auto& m : scene.materials) eos.push_back(m.eos);
+  Sph sph(scene.sph, eos);
+
+  Particles p;
+  double t = 0.0;
+  std::int64_t step = 0;
+  std::optional<std::vector<double>> saved_derivatives;
+  TimestepLimit saved_limit;
+  if (!opt.restart.empty()) {
+    StateFile s = read_state(opt.restart, scene);
+    p = std::move(s.particles);
+    t = s.time;
+    step = s.step;
+    saved_derivatives = std::move(s.derivatives);
+    saved_limit = s.limit;
+    log::info("restart from ", opt.restart.string(), " at t = ", format_sim_time(t), ", step ", step,
+              saved_derivatives ? " (with integrator state: continues bit for bit)" : " (without integrator state)");
+  } else {
+    p = build_particles(scene);
+    if (scene.initial_density_summation) {
+      auto rho = sph.summed_density(p, p.state.data());
+      std::copy(rho.begin(), rho.end(), p.var(RHO));
+    }
+  }
+  log::info("scene '", scene.name, "': ", p.n, " particles, ", scene.bodies.size(), " bodies, ",
+            scene.materials.size(), " materials; integrator ", scene.integrator, ", kernel ",
+            kernel_name(scene.sph.kernel));
+  log::info("effects: ", sph.effects().describe());
+  log::info("fields: Coordinates Velocities Masses ParticleIDs Density InternalEnergy SmoothingLength Pressure "
+            "SoundSpeed MaterialIDs BodyIDs");
+  log::info("output: ", opt.out_dir.string(), ", ", scene.output_times.size(), " output times up to ",
+            format_sim_time(t_end));
+
+  Leapfrog lf(sph, p);
+  if (saved_derivatives) lf.set_derivatives(std::move(*saved_derivatives), saved_limit);
+  else lf.start();
+
+  // Output schedule: the scene's times after t, cut at t_end.
+  std::vector<double> outputs;
+  for (double to : scene.output_times)
+    if (to > t * (1 + 1e-12) && to < t_end * (1 - 1e-12)) outputs.push_back(to);
+  outputs.push_back(t_end);
+  int index = 0;
+  std::vector<fs::path> written;
+  for (const auto& e : fs::directory_iterator(opt.out_dir)) {  // continue the numbering of earlier states
+    auto name = e.path().filename().string();
+    if (name.rfind("state_", 0) == 0 && e.path().extension() == ".h5") {
+      int k = std::atoi(name.substr(6, 4).c_str());
+      if (!opt.restart.empty()) {
+        index = std::max(index, k + 1);
+        written.push_back(e.path());
+      }
+    }
+  }
+  std::sort(written.begin(), written.end());
+  auto write_output = [&](const char* why) {
+    fs::path path = opt.out_dir / state_name(index++);
+    write_state(path, scene, resolved, p, sph, &lf, t, step);
+    written.push_back(path);
+    xdmf::write_series(opt.out_dir / "series.xmf", written);
+    log::info("wrote ", path.string(), " (", why, ", t = ", format_sim_time(t), ", step ", step, ")");
+    return path;
+  };
+
+  // Step log.
+  fs::path log_path = opt.out_dir / "steps.csv";
+  std::ofstream steps(log_path, opt.restart.empty() ? std::ios::trunc : std::ios::app);
+  if (!steps) throw RunError("cannot write " + log_path.string());
+  if (opt.restart.empty())
+    steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,momentum_x,"
+             "momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,wall_time\n";
+  steps.precision(17);
+
+  RunSummary sum;
+  if (opt.restart.empty()) sum.last_state = write_output("initial state");
+  SignalGuard guard;
+  Progress progress("hydro", t, t_end);
+  std::size_t next = 0;
+  while (t < t_end) {
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (g_signal) {
+      sum.end = RunEnd::interrupted;
+      sum.last_state = write_output(g_signal == SIGINT ? "interrupted by Ctrl-C" : "terminated");
+      break;
+    }
+    if (scene.max_steps > 0 && step >= scene.max_steps) {
+      sum.end = RunEnd::step_limit;
+      sum.last_state = write_output("step limit run.max_steps reached");
+      break;
+    }
+    if (scene.max_wall_time > 0 && wall >= scene.max_wall_time) {
+      sum.end = RunEnd::wall_time_limit;
+      sum.last_state = write_output("wall-time limit run.max_wall_time reached");
+      break;
+    }
+    if (scene.sort_every > 0 && step > 0 && step % scene.sort_every == 0) lf.reorder(p.curve_order());
+
+    const double target = outputs[next];
+    StepReport r;
+    try {
+      r = lf.step(target - t, target == t_end ? Criterion::end_time : Criterion::output_time);
+    } catch (const NumericalError& e) {
+      fs::path last = opt.out_dir / "last_good.h5";
+      write_state(last, scene, resolved, p, sph, &lf, t, step);
+      throw RunError("step " + std::to_string(step + 1) + " at t = " + format_sim_time(t) + ": non-finite or impossible value: " +
+                     e.what() + "; the last good state is " + last.string());
+    }
+    if (r.dt < scene.dt_min && r.limit.criterion != Criterion::output_time && r.limit.criterion != Criterion::end_time) {
+      fs::path last = opt.out_dir / "last_good.h5";
+      write_state(last, scene, resolved, p, sph, &lf, t, step);
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "time step %.3e s fell below numerics.dt_min = %.3e s (criterion %s, particle id %lld)",
+                    r.dt, scene.dt_min, criterion_name(r.limit.criterion),
+                    static_cast<long long>(r.limit.particle < p.n ? p.id[r.limit.particle] : -1));
+      throw RunError(std::string(buf) + " at t = " + format_sim_time(t) + "; the last good state is " + last.string());
+    }
+    t += r.dt;
+    ++step;
+    bool reached = std::fabs(t - target) <= 1e-12 * std::max(std::fabs(target), 1e-300) || t > target;
+    if (reached) t = target;
+    Totals tot = totals(p, p.state.data());
+    double wall_now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    steps << step << ',' << t << ',' << r.dt << ',' << criterion_name(r.limit.criterion) << ','
+          << (r.limit.particle < p.n ? p.id[r.limit.particle] : -1) << ',' << tot.kinetic_energy << ','
+          << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.momentum[0] << ',' << tot.momentum[1]
+          << ',' << tot.momentum[2] << ',' << tot.angular_momentum[0] << ',' << tot.angular_momentum[1] << ','
+          << tot.angular_momentum[2] << ',' << wall_now << '\n';
+    if (step % 100 == 0) steps.flush();
+    progress.update(t, step, r.dt);
+    if (reached) {
+      sum.last_state = write_output(target == t_end ? "end time" : "output time");
+      ++next;
+    }
+  }
+  steps.flush();
+  progress.finish(t, step);
+  sum.time = t;
+  sum.steps = step;
+  sum.evaluations = lf.evaluations();
+  sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return sum;
+}
+
+}  // namespace rubble::hydro

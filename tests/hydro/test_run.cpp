@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Runs of scenes: restart continues bit for bit, a numerical fault names the
+// particle and restores the last good state, and the hard case (aluminium
+// sphere into a basalt half-sphere at 5 km/s, fluid only) runs to four
+// crossing times without NaN, time-step collapse or energy drift.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rubble/core/formats.hpp"
+#include "rubble/hydro/simulation.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path temp_dir() {
+  auto d = fs::temp_directory_path() / ("rubble_run_" + std::to_string(::getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+const char* kSmallImpact = R"(
+[run]
+name = "small_impact"
+end_time = "0.6 ms"
+[output]
+times = ["0.3 ms"]
+[numerics]
+sort_every = 7
+[physics]
+balsara = true
+xsph = 0.2
+[bodies.target]
+shape = "box"
+size = ["6 m", "6 m", "3 m"]
+center = [0, 0, "-1.5 m"]
+material = "basalt"
+spacing = "0.5 m"
+[bodies.impactor]
+shape = "sphere"
+radius = "0.8 m"
+material = "aluminium"
+spacing = "0.5 m"
+jitter = 0.1
+[bodies.impactor.impact]
+target = "target"
+angle = "30 deg"
+speed = "4 km/s"
+gap = "0.05 m"
+)";
+
+template <class T>
+std::vector<T> field(const fs::path& f, const char* name, std::size_t cols) {
+  return formats::read_field<T>(formats::open(f, formats::Format::state), "PartType0", name, cols);
+}
+}  // namespace
+
+TEST(Run, RestartContinuesBitForBit) {
+  auto dir = temp_dir();
+  auto doc = config::Document::from_string(kSmallImpact, "small_impact.toml");
+  Scene scene = read_scene(doc, "small_impact.toml");
+  RunOptions full;
+  full.out_dir = dir / "full";
+  RunSummary a = run_scene(scene, doc, full);
+  ASSERT_EQ(a.end, RunEnd::finished);
+  ASSERT_TRUE(fs::exists(dir / "full" / "state_0001.h5"));  // t = 0.3 ms
+  // Continue from the middle state in another folder.
+  fs::create_directories(dir / "restart");
+  fs::copy_file(dir / "full" / "state_0001.h5", dir / "restart" / "state_0001.h5");
+  RunOptions half;
+  half.out_dir = dir / "restart";
+  half.restart = dir / "restart" / "state_0001.h5";
+  RunSummary b = run_scene(scene, doc, half);
+  ASSERT_EQ(b.end, RunEnd::finished);
+  EXPECT_EQ(a.steps, b.steps);
+  auto fa = dir / "full" / "state_0002.h5", fb = dir / "restart" / "state_0002.h5";
+  EXPECT_EQ(field<double>(fa, "Coordinates", 3), field<double>(fb, "Coordinates", 3));
+  EXPECT_EQ(field<double>(fa, "Velocities", 3), field<double>(fb, "Velocities", 3));
+  EXPECT_EQ(field<double>(fa, "InternalEnergy", 1), field<double>(fb, "InternalEnergy", 1));
+  EXPECT_EQ(field<double>(fa, "Density", 1), field<double>(fb, "Density", 1));
+  EXPECT_EQ(field<std::int64_t>(fa, "ParticleIDs", 1), field<std::int64_t>(fb, "ParticleIDs", 1));
+  fs::remove_all(dir);
+}
+
+TEST(Run, NumericalFaultNamesTheParticleAndRestoresTheState) {
+  auto doc = config::Document::from_string(kSmallImpact, "small_impact.toml");
+  Scene scene = read_scene(doc, "small_impact.toml");
+  Particles p = build_particles(scene);
+  std::vector<EquationOfState> eos;
+  for (const auto& m : scene.materials) eos.push_back(m.eos);
+  Sph sph(scene.sph, eos);
+  Leapfrog lf(sph, p);
+  lf.start();
+  lf.step(1.0);
+  // A corrupted velocity makes the next drift produce a non-finite position.
+  p.var(VY)[5] = std::numeric_limits<double>::infinity();
+  std::vector<double> before = p.state;
+  try {
+    lf.step(1.0);
+    FAIL() << "no error for an infinite velocity";
+  } catch (const NumericalError& e) {
+    std::string m = e.what();
+    EXPECT_NE(m.find("particle id " + std::to_string(p.id[5])), std::string::npos) << m;
+    EXPECT_NE(m.find("y = "), std::string::npos) << m;
+    EXPECT_EQ(e.particle(), 5u);
+  }
+  EXPECT_EQ(std::memcmp(before.data(), p.state.data(), before.size() * sizeof(double)), 0)
+      << "the state before the failed step is restored";
+}
+
+TEST(Run, HardCaseImpactRunsStably) {
+  auto dir = temp_dir();
+  auto file = fs::path(RUBBLE_SOURCE_DIR) / "workflows/scenes/impact_fluid.toml";
+  auto doc = config::Document::from_file(file);
+  Scene scene = read_scene(doc, file);
+  RunOptions o;
+  o.out_dir = dir;
+  RunSummary s = run_scene(scene, doc, o);
+  EXPECT_EQ(s.end, RunEnd::finished);
+  EXPECT_DOUBLE_EQ(s.time, 3e-3);
+  // The step log: no collapse of dt, energy conserved to 1 %.
+  std::ifstream log(dir / "steps.csv");
+  std::string line;
+  std::getline(log, line);
+  double e0 = 0, e_last = 0, dt_first = 0, dt_min = 1e30;
+  int rows = 0;
+  while (std::getline(log, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> c;
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    double dt = std::stod(c[2]), e = std::stod(c[7]);
+    if (rows == 0) {
+      e0 = e;
+      dt_first = dt;
+    }
+    if (c[3] == "courant" || c[3] == "acceleration" || c[3] == "smoothing_length") dt_min = std::min(dt_min, dt);
+    e_last = e;
+    ++rows;
+  }
+  std::printf("hard case: %d steps, dt %.3e .. min %.3e, energy change %+.2e\n", rows, dt_first, dt_min,
+              (e_last - e0) / e0);
+  EXPECT_GT(dt_min, 0.2 * dt_first);
+  EXPECT_LT(std::fabs(e_last - e0) / e0, 1e-2);
+  for (const auto& name : {"Density", "Pressure", "InternalEnergy"})
+    for (double v : field<double>(dir / "state_0003.h5", name, 1)) ASSERT_TRUE(std::isfinite(v)) << name;
+  fs::remove_all(dir);
+}
