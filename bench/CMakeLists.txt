@@ -1,1 +1,5 @@
-# benchmarks are added with the stages
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Benchmark programs: they print figures; docs/performance.md records them.
+add_executable(rubble_hydro_bench hydro_bench.cpp)
+target_link_libraries(rubble_hydro_bench PRIVATE rubble_hydro)
+set_target_properties(rubble_hydro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

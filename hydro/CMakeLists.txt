@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # rubble_hydro: the SPH fragmentation stage.
 add_library(rubble_hydro
+  src/arkode.cpp
   src/cli.cpp
   src/eos.cpp
   src/kernels.cpp
@@ -14,4 +15,4 @@ add_library(rubble_hydro
   src/simulation.cpp
   src/sph.cpp)
 target_include_directories(rubble_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11)
+target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11 SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)

@@ -79,6 +79,18 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   order_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  px_.resize(n);
+  py_.resize(n);
+  pz_.resize(n);
+  pH_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    std::uint32_t i = order_[k];
+    px_[k] = p(i, 0);
+    py_[k] = p(i, 1);
+    pz_[k] = p(i, 2);
+    pH_[k] = support[i];
+  }
 }
 
 std::vector<std::vector<std::uint32_t>> brute_force_neighbours(std::span<const double> x,

@@ -210,7 +210,19 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     sc.sph.density_summation = num->choice_or("density", {"continuity", "summation"}, "continuity") == "summation";
     sc.initial_density_summation =
         num->choice_or("initial_density", {"material", "summation"}, "material") == "summation";
-    sc.integrator = num->choice_or("integrator", {"leapfrog"}, "leapfrog");
+    sc.integrator = num->choice_or("integrator", {"leapfrog", "arkode"}, "leapfrog");
+    if (sc.integrator == "arkode") {
+      auto a = num->section("arkode");
+      sc.arkode.method = a.choice_or("method", {"heun_euler_2_1", "bogacki_shampine_3_2", "cash_karp_5_4",
+                                                "dormand_prince_5_4"}, "dormand_prince_5_4");
+      sc.arkode.rtol = a.get_or<double>("rtol", 1e-4);
+      if (!(sc.arkode.rtol > 0)) a.fail("rtol", "must be positive");
+      sc.arkode.atol_position = a.quantity_or("atol_position", units::length, 1e-6);
+      sc.arkode.atol_velocity = a.quantity_or("atol_velocity", units::velocity, 1e-3);
+      sc.arkode.atol_density = a.quantity_or("atol_density", units::density, 1e-3);
+      sc.arkode.atol_energy = a.quantity_or("atol_energy", units::specific_energy, 1.0);
+      sc.arkode.atol_smoothing_length = a.quantity_or("atol_smoothing_length", units::length, 1e-6);
+    }
     sc.sph.courant = num->get_or<double>("courant", 0.3);
     if (!(sc.sph.courant > 0 && sc.sph.courant <= 1)) num->fail("courant", "expected 0 < courant <= 1");
     sc.sph.acceleration_factor = num->get_or<double>("acceleration_factor", 0.25);

@@ -54,8 +54,14 @@ std::string state_name(int index) {
 
 }  // namespace
 
+std::unique_ptr<Integrator> make_integrator(const Scene& scene, Sph& sph, Particles& p) {
+  if (scene.integrator == "arkode") return make_arkode(sph, p, scene.arkode);
+  return std::make_unique<LeapfrogIntegrator>(sph, p);
+}
+
 void write_state(const std::filesystem::path& path, const Scene& scene, const config::Document& resolved,
-                 const Particles& p, Sph& sph, const Leapfrog* lf, double time, std::int64_t step) {
+                 const Particles& p, Sph& sph, const Integrator* integrator, double time, std::int64_t step) {
+  const Leapfrog* lf = integrator ? integrator->leapfrog() : nullptr;
   // Pressure, sound speed and the density used belong to this state: evaluate
   // them here (the integrator's last evaluation was at the predicted state).
   std::vector<double> scratch(p.state.size());
@@ -197,9 +203,11 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   log::info("output: ", opt.out_dir.string(), ", ", scene.output_times.size(), " output times up to ",
             format_sim_time(t_end));
 
-  Leapfrog lf(sph, p);
-  if (saved_derivatives) lf.set_derivatives(std::move(*saved_derivatives), saved_limit);
-  else lf.start();
+  auto integrator = make_integrator(scene, sph, p);
+  Integrator& in = *integrator;
+  auto* leap = dynamic_cast<LeapfrogIntegrator*>(integrator.get());
+  if (saved_derivatives && leap) leap->impl().set_derivatives(std::move(*saved_derivatives), saved_limit);
+  else in.start(t);
 
   // Output schedule: the scene's times after t, cut at t_end.
   std::vector<double> outputs;
@@ -221,7 +229,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   std::sort(written.begin(), written.end());
   auto write_output = [&](const char* why) {
     fs::path path = opt.out_dir / state_name(index++);
-    write_state(path, scene, resolved, p, sph, &lf, t, step);
+    write_state(path, scene, resolved, p, sph, &in, t, step);
     written.push_back(path);
     xdmf::write_series(opt.out_dir / "series.xmf", written);
     log::info("wrote ", path.string(), " (", why, ", t = ", format_sim_time(t), ", step ", step, ")");
@@ -259,21 +267,24 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
       sum.last_state = write_output("wall-time limit run.max_wall_time reached");
       break;
     }
-    if (scene.sort_every > 0 && step > 0 && step % scene.sort_every == 0) lf.reorder(p.curve_order());
+    // Re-sort along the curve; ARKODE restarts its history when sorted, so it
+    // is sorted at output times only.
+    if (leap && step > 0 && step % scene.sort_every == 0) in.reorder(p.curve_order());
 
     const double target = outputs[next];
     StepReport r;
     try {
-      r = lf.step(target - t, target == t_end ? Criterion::end_time : Criterion::output_time);
+      r = in.step(target - t, target == t_end ? Criterion::end_time : Criterion::output_time);
     } catch (const NumericalError& e) {
       fs::path last = opt.out_dir / "last_good.h5";
-      write_state(last, scene, resolved, p, sph, &lf, t, step);
+      write_state(last, scene, resolved, p, sph, &in, t, step);
       throw RunError("step " + std::to_string(step + 1) + " at t = " + format_sim_time(t) + ": non-finite or impossible value: " +
                      e.what() + "; the last good state is " + last.string());
     }
-    if (r.dt < scene.dt_min && r.limit.criterion != Criterion::output_time && r.limit.criterion != Criterion::end_time) {
+    if (r.dt < scene.dt_min && r.limit.criterion != Criterion::output_time && r.limit.criterion != Criterion::end_time &&
+        t + r.dt < target) {
       fs::path last = opt.out_dir / "last_good.h5";
-      write_state(last, scene, resolved, p, sph, &lf, t, step);
+      write_state(last, scene, resolved, p, sph, &in, t, step);
       char buf[200];
       std::snprintf(buf, sizeof buf, "time step %.3e s fell below numerics.dt_min = %.3e s (criterion %s, particle id %lld)",
                     r.dt, scene.dt_min, criterion_name(r.limit.criterion),
@@ -296,13 +307,14 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     if (reached) {
       sum.last_state = write_output(target == t_end ? "end time" : "output time");
       ++next;
+      if (!leap && t < t_end) in.reorder(p.curve_order());
     }
   }
   steps.flush();
   progress.finish(t, step);
   sum.time = t;
   sum.steps = step;
-  sum.evaluations = lf.evaluations();
+  sum.evaluations = in.evaluations();
   sum.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return sum;
 }

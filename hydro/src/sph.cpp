@@ -34,6 +34,7 @@ const char* criterion_name(Criterion c) {
     case Criterion::smoothing_length: return "smoothing_length";
     case Criterion::output_time: return "output_time";
     case Criterion::end_time: return "end_time";
+    case Criterion::error_control: return "error_control";
     case Criterion::none: return "none";
   }
   return "?";
@@ -45,6 +46,7 @@ Sph::Sph(const SphSettings& settings, std::vector<EquationOfState> materials)
 void Sph::resize(std::size_t n) {
   if (support_.size() == n) return;
   support_.resize(n);
+  hinv_.resize(n);
   pressure_.resize(n);
   sound_speed_.resize(n);
   neighbours_.resize(n);
@@ -121,6 +123,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double* u = y + U * n;
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
+  const double* hinv = hinv_.data();
   TimestepLimit best;
   std::size_t pairs = 0;
 #pragma omp parallel
@@ -135,12 +138,14 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       std::uint32_t count = 0;
       cells_.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
         ++count;
-        double r = std::sqrt(r2);
-        if (r == 0.0) return;
+        if (r2 == 0.0) return;
+        const double r = std::sqrt(r2), rinv = 1.0 / r;
         const double hj = h[j];
         // Each particle's pressure term with its own kernel (Springel & Hernquist
         // 2002, without grad-h terms); viscosity with the mean gradient.
-        const double gi = kernel_derivative<K>(r, hi) / r, gj = kernel_derivative<K>(r, hj) / r;
+        const double hii = hinv[i], hij = hinv[j];
+        const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
+        const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
         const double g = 0.5 * (gi + gj);
         double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
         double vdotr = ux * dx + uy * dy + uz * dz;
@@ -166,7 +171,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           du += m[j] * alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
         }
         if constexpr (Xsph) {
-          double w = 0.5 * (kernel_value<K>(r, hi) + kernel_value<K>(r, hj)) * m[j] / (0.5 * (rhoi + rho[j]));
+          double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) * m[j] /
+                     (0.5 * (rhoi + rho[j]));
           sx -= w * ux;
           sy -= w * uy;
           sz -= w * uz;
@@ -239,7 +245,11 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
         return {};
       }
     }
-  for (std::size_t i = 0; i < n; ++i) support_[i] = 2.0 * h[i];
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    support_[i] = 2.0 * h[i];
+    hinv_[i] = 1.0 / h[i];
+  }
   cells_.build(y + X * n, y + Y * n, y + Z * n, support_, settings_.box);
 
   return with_kernel(settings_.kernel, [&](auto kernel) -> TimestepLimit {
@@ -250,29 +260,35 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     } else {
       density_ = y + RHO * n;
     }
-    // Equation of state, and the state's own sanity.
+    // Equation of state, and the state's own sanity (the lowest faulty index
+    // is reported, whatever the thread count).
+    std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i) {
       double rho = density_[i], u = y[U * n + i];
-      if (!(rho > 0.0) || !std::isfinite(rho)) {
-        fault_ = {true, i, "density", rho};
-        return {};
-      }
-      if (!std::isfinite(u)) {
-        fault_ = {true, i, "internal energy", u};
-        return {};
+      if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(u)) {
+        bad = std::min(bad, i);
+        continue;
       }
       EosState s = evaluate(materials_[static_cast<std::size_t>(p.material[i])], rho, u);
       pressure_[i] = s.pressure;
       sound_speed_[i] = s.sound_speed;
     }
+    if (bad < n) {
+      double rho = density_[bad], u = y[U * n + bad];
+      fault_ = (!(rho > 0.0) || !std::isfinite(rho)) ? NumericalFault{true, bad, "density", rho}
+                                                      : NumericalFault{true, bad, "internal energy", u};
+      return {};
+    }
     if (effects_.balsara) balsara_loop<K>(p, y);
     TimestepLimit limit;
     limit = dispatch<K>(p, y, dydt);
+    std::size_t first = static_cast<std::size_t>(NVAR) * n;
+#pragma omp parallel for schedule(static) reduction(min : first)
     for (std::size_t k = 0; k < static_cast<std::size_t>(NVAR) * n; ++k)
-      if (!std::isfinite(dydt[k])) {
-        fault_ = {true, k % n, std::string("rate of ") + var_name(static_cast<int>(k / n)), dydt[k]};
-        break;
-      }
+      if (!std::isfinite(dydt[k])) first = std::min(first, k);
+    if (first < static_cast<std::size_t>(NVAR) * n)
+      fault_ = {true, first % n, std::string("rate of ") + var_name(static_cast<int>(first / n)), dydt[first]};
     return limit;
   });
 }

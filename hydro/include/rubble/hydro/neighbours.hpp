@@ -60,6 +60,9 @@ class CellList {
   std::vector<std::uint32_t> cell_start_;  // CSR: particles of cell c are order_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_of_;
+  // Positions and support radii copied in cell order, so that the distance
+  // test runs over contiguous memory (and vectorises).
+  std::vector<double> px_, py_, pz_, pH_;
   int coord(double x, int d) const;
 };
 
@@ -79,21 +82,36 @@ template <class F>
 void CellList::for_each_neighbour(std::size_t i, F&& f) const {
   const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
   const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
-  const std::size_t s = p_.stride;
   if (!box_.any()) {
+    const double* px = px_.data();
+    const double* py = py_.data();
+    const double* pz = pz_.data();
+    const double* pH = pH_.data();
     for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
-      for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky)
-        for (int kx = cx > 0 ? cx - 1 : 0; kx <= (cx + 1 < dims_[0] ? cx + 1 : cx); ++kx) {
-          std::size_t c = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0] + kx;
-          for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
+        // The three cells along x of a row are contiguous in cell order.
+        const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
+        const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
+        const std::uint32_t begin = cell_start_[row + kx0], end = cell_start_[row + kx1 + 1];
+        for (std::uint32_t k0 = begin; k0 < end; k0 += 64) {
+          const std::uint32_t k1 = end - k0 < 64 ? end : k0 + 64;
+          double r2s[64];
+          bool hit[64];
+          for (std::uint32_t k = k0; k < k1; ++k) {  // vectorised distance test
+            double dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
+            double r2 = dx * dx + dy * dy + dz * dz;
+            double H = Hi > pH[k] ? Hi : pH[k];
+            r2s[k - k0] = r2;
+            hit[k - k0] = r2 < H * H;
+          }
+          for (std::uint32_t k = k0; k < k1; ++k) {
+            if (!hit[k - k0]) continue;
             std::uint32_t j = order_[k];
             if (j == i) continue;
-            double dx = xi - p_.x[j * s], dy = yi - p_.y[j * s], dz = zi - p_.z[j * s];
-            double r2 = dx * dx + dy * dy + dz * dz;
-            double H = Hi > H_[j] ? Hi : H_[j];
-            if (r2 < H * H) f(j, dx, dy, dz, r2);
+            f(j, xi - px[k], yi - py[k], zi - pz[k], r2s[k - k0]);
           }
         }
+      }
     return;
   }
   // Periodic: cells wrap along periodic axes, distances use the nearest image.
@@ -127,12 +145,13 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
         if (sx) continue;
         std::size_t c = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0] + kx;
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
-          std::uint32_t j = order_[k];
-          if (j == i) continue;
-          double dx = image(xi - p_.x[j * s], 0), dy = image(yi - p_.y[j * s], 1), dz = image(zi - p_.z[j * s], 2);
+          double dx = image(xi - px_[k], 0), dy = image(yi - py_[k], 1), dz = image(zi - pz_[k], 2);
           double r2 = dx * dx + dy * dy + dz * dz;
-          double H = Hi > H_[j] ? Hi : H_[j];
-          if (r2 < H * H) f(j, dx, dy, dz, r2);
+          double H = Hi > pH_[k] ? Hi : pH_[k];
+          if (r2 < H * H) {
+            std::uint32_t j = order_[k];
+            if (j != i) f(j, dx, dy, dz, r2);
+          }
         }
       }
     }

@@ -11,6 +11,7 @@
 
 #include "rubble/core/config.hpp"
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/integrator.hpp"
 #include "rubble/hydro/particles.hpp"
 #include "rubble/hydro/sph.hpp"
 
@@ -70,7 +71,8 @@ struct Scene {
   double eta = 1.3;                     ///< h = eta (m/rho)^(1/3)
   double dt_min = 0.0;                  ///< s: a smaller step stops the run
   bool initial_density_summation = false;
-  std::string integrator = "leapfrog";
+  std::string integrator = "leapfrog";  ///< leapfrog or arkode
+  ArkodeSettings arkode;
   SphSettings sph;
   std::vector<SceneMaterial> materials;
   std::vector<SceneBody> bodies;

@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "rubble/core/config.hpp"
-#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/integrator.hpp"
 #include "rubble/hydro/scene.hpp"
 
 namespace rubble::hydro {
@@ -35,10 +35,13 @@ struct RunSummary {
 /// Numerical failure writes the last good state and throws RunError.
 RunSummary run_scene(const Scene& scene, const config::Document& resolved, const RunOptions& options);
 
-/// Writes a rubble-state file of the current particles (with /Restart data
-/// when a leapfrog is given, so that a run continues bit for bit).
+/// Writes a rubble-state file of the current particles (with the leapfrog's
+/// derivatives in /Restart when it is one, so that a run continues bit for bit).
 void write_state(const std::filesystem::path& path, const Scene& scene, const config::Document& resolved,
-                 const Particles& p, Sph& sph, const Leapfrog* lf, double time, std::int64_t step);
+                 const Particles& p, Sph& sph, const Integrator* integrator, double time, std::int64_t step);
+
+/// The integrator a scene asks for.
+std::unique_ptr<Integrator> make_integrator(const Scene& scene, Sph& sph, Particles& p);
 
 /// The particles, time and step (and restart derivatives if present) of a state file.
 struct StateFile {

@@ -61,7 +61,7 @@ struct Effects {
 };
 Effects effects_of(const SphSettings& s);
 
-enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, none };
+enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, none };
 const char* criterion_name(Criterion c);
 
 struct TimestepLimit {
@@ -121,7 +121,7 @@ class Sph {
   Effects effects_;
   std::vector<EquationOfState> materials_;
   CellList cells_;
-  std::vector<double> support_, pressure_, sound_speed_, summed_density_, balsara_;
+  std::vector<double> support_, hinv_, pressure_, sound_speed_, summed_density_, balsara_;
   std::vector<std::uint32_t> neighbours_;
   const double* density_ = nullptr;
   NumericalFault fault_;

@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// hydro benchmark: particle-updates per second (one update = one particle's
+// full derivative evaluation) of the fluid scene for N particles at a given
+// neighbour number and thread count, per integrator step and per derivative
+// evaluation; and peak resident memory per particle.
+//
+//   rubble_hydro_bench [--n N] [--neighbours K] [--threads T] [--steps S] [--kernel NAME]
+//
+// The set-up is a jittered cubic lattice of basalt (Tillotson) at rest with a
+// velocity perturbation, so the viscosity is active, in a cube of side 1 m.
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "rubble/core/random.hpp"
+#include "rubble/hydro/lattice.hpp"
+#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/materials.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+
+int main(int argc, char** argv) {
+  std::size_t n_target = 100000;
+  double neighbours = 100;
+  int threads = omp_get_max_threads(), steps = 10;
+  std::string kernel = "wendland_c2";
+  for (int k = 1; k + 1 < argc; k += 2) {
+    std::string a = argv[k];
+    if (a == "--n") n_target = std::strtoull(argv[k + 1], nullptr, 10);
+    else if (a == "--neighbours") neighbours = std::atof(argv[k + 1]);
+    else if (a == "--threads") threads = std::atoi(argv[k + 1]);
+    else if (a == "--steps") steps = std::atoi(argv[k + 1]);
+    else if (a == "--kernel") kernel = argv[k + 1];
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  omp_set_num_threads(threads);
+  int side = static_cast<int>(std::lround(std::cbrt(static_cast<double>(n_target))));
+  double dx = 1.0 / side;
+  auto pts = cubic_lattice({0, 0, 0}, {1, 1, 1}, dx);
+  const auto& basalt = std::get<Tillotson>(find_material("basalt")->eos);
+  // neighbours within 2h: (4 pi/3) (2 eta)^3 = K  =>  eta = (3K/(4 pi))^(1/3) / 2
+  double eta = 0.5 * std::cbrt(3.0 * neighbours / (4.0 * M_PI));
+  Particles p;
+  p.resize(pts.size());
+  RandomStreams rs(1);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    auto r = rs.stream("bench", i);
+    for (int d = 0; d < 3; ++d) {
+      p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)] + 0.1 * dx * r.uniform(-1, 1);
+      p.var(VX + d)[i] = 10.0 * r.normal();
+    }
+    p.var(RHO)[i] = basalt.rho0;
+    p.var(U)[i] = 1e5;
+    p.var(H)[i] = eta * dx;
+    p.mass[i] = basalt.rho0 * dx * dx * dx;
+    p.id[i] = static_cast<std::int64_t>(i);
+  }
+  p.sort_along_curve();
+  SphSettings s;
+  if (!parse_kernel(kernel, s.kernel)) {
+    std::fprintf(stderr, "unknown kernel %s\n", kernel.c_str());
+    return 2;
+  }
+  Sph sph(s, {basalt});
+  Leapfrog lf(sph, p);
+  lf.start();
+  auto t0 = std::chrono::steady_clock::now();
+  std::size_t e0 = lf.evaluations();
+  for (int k = 0; k < steps; ++k) lf.step(1.0);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t evals = lf.evaluations() - e0;
+  double mean_ngb = static_cast<double>(sph.pair_count()) / static_cast<double>(p.n);
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  double rss_bytes = static_cast<double>(ru.ru_maxrss) * 1024.0;
+  double updates = static_cast<double>(p.n) * static_cast<double>(evals);
+  std::printf("N %zu neighbours %.1f kernel %s threads %d integrator leapfrog steps %d evaluations %zu wall %.3f s | "
+              "updates/s %.3e | updates/core-s %.3e | particle-steps/core-s %.3e | peak RSS/N %.0f B\n",
+              p.n, mean_ngb, kernel.c_str(), threads, steps, evals, wall, updates / wall,
+              updates / wall / threads, static_cast<double>(p.n) * steps / wall / threads, rss_bytes / p.n);
+  return 0;
+}
