@@ -5,6 +5,7 @@
 // evaluation; and peak resident memory per particle.
 //
 //   rubble_hydro_bench [--n N] [--neighbours K] [--threads T] [--steps S] [--kernel NAME]
+//                      [--integrator leapfrog|arkode] [--method TABLE]
 //
 // The set-up is a jittered cubic lattice of basalt (Tillotson) at rest with a
 // velocity perturbation, so the viscosity is active, in a cube of side 1 m.
@@ -20,7 +21,7 @@
 
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
-#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/integrator.hpp"
 #include "rubble/hydro/materials.hpp"
 
 using namespace rubble;
@@ -30,7 +31,7 @@ int main(int argc, char** argv) {
   std::size_t n_target = 100000;
   double neighbours = 100;
   int threads = omp_get_max_threads(), steps = 10;
-  std::string kernel = "wendland_c2";
+  std::string kernel = "wendland_c2", integrator = "leapfrog", method = "dormand_prince_5_4";
   for (int k = 1; k + 1 < argc; k += 2) {
     std::string a = argv[k];
     if (a == "--n") n_target = std::strtoull(argv[k + 1], nullptr, 10);
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
     else if (a == "--threads") threads = std::atoi(argv[k + 1]);
     else if (a == "--steps") steps = std::atoi(argv[k + 1]);
     else if (a == "--kernel") kernel = argv[k + 1];
+    else if (a == "--integrator") integrator = argv[k + 1];
+    else if (a == "--method") method = argv[k + 1];
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
       return 2;
@@ -72,21 +75,37 @@ int main(int argc, char** argv) {
     return 2;
   }
   Sph sph(s, {basalt});
-  Leapfrog lf(sph, p);
-  lf.start();
+  // Calibrate eta so that the mean neighbour count is the one asked for.
+  for (int it = 0; it < 3; ++it) {
+    std::vector<double> d(p.state.size());
+    sph.derivatives(p, p.state.data(), d.data());
+    double mean = static_cast<double>(sph.pair_count()) / static_cast<double>(p.n);
+    double f = std::cbrt(neighbours / mean);
+    for (std::size_t i = 0; i < p.n; ++i) p.var(H)[i] *= f;
+  }
+  std::unique_ptr<Integrator> in;
+  if (integrator == "arkode") {
+    ArkodeSettings a;
+    a.method = method;
+    in = make_arkode(sph, p, a);
+  } else {
+    in = std::make_unique<LeapfrogIntegrator>(sph, p);
+  }
+  in->start(0.0);
   auto t0 = std::chrono::steady_clock::now();
-  std::size_t e0 = lf.evaluations();
-  for (int k = 0; k < steps; ++k) lf.step(1.0);
+  std::size_t e0 = in->evaluations();
+  for (int k = 0; k < steps; ++k) in->step(1.0, Criterion::end_time);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::size_t evals = lf.evaluations() - e0;
+  std::size_t evals = in->evaluations() - e0;
   double mean_ngb = static_cast<double>(sph.pair_count()) / static_cast<double>(p.n);
   struct rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   double rss_bytes = static_cast<double>(ru.ru_maxrss) * 1024.0;
   double updates = static_cast<double>(p.n) * static_cast<double>(evals);
-  std::printf("N %zu neighbours %.1f kernel %s threads %d integrator leapfrog steps %d evaluations %zu wall %.3f s | "
+  std::printf("N %zu neighbours %.1f kernel %s threads %d integrator %s steps %d evaluations %zu wall %.3f s | "
               "updates/s %.3e | updates/core-s %.3e | particle-steps/core-s %.3e | peak RSS/N %.0f B\n",
-              p.n, mean_ngb, kernel.c_str(), threads, steps, evals, wall, updates / wall,
+              p.n, mean_ngb, kernel.c_str(), threads, (integrator == "arkode" ? method : integrator).c_str(), steps, evals,
+              wall, updates / wall,
               updates / wall / threads, static_cast<double>(p.n) * steps / wall / threads, rss_bytes / p.n);
   return 0;
 }

@@ -71,10 +71,12 @@ add_test(NAME docs.formats_schema
 set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
 
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp)
-add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp)
+add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp)
 target_compile_definitions(rubble_hydro_verification PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main)
-gtest_discover_tests(rubble_hydro_verification PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(rubble_hydro_verification TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
+# Long validation runs (./workflows/test.sh --validation): suites named *Validation.
+gtest_discover_tests(rubble_hydro_verification TEST_FILTER "*Validation.*" TEST_PREFIX "validation." PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
 target_link_libraries(rubble_hydro_tests PRIVATE rubble_hydro GTest::gtest_main)
 gtest_discover_tests(rubble_hydro_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
@@ -84,6 +86,8 @@ rubble_cli_test(hydro_eos 0 "pressure +9.94361e\\+09 Pa.*regime +compressed"
 rubble_cli_test(hydro_eos_units 0 "density +2500 kg/m\\^3.*regime +hybrid" ${RUBBLE} hydro eos basalt --density "2.5 g/cm^3" --energy 1e7)
 rubble_cli_test(hydro_eos_unknown 2 "unknown material 'basal' \\(the library has: basalt" ${RUBBLE} hydro eos basal --density 3000 --energy 0)
 rubble_cli_test(hydro_eos_bad_unit 2 "--density: '3 km' is a length, expected a density" ${RUBBLE} hydro eos basalt --density "3 km" --energy 0)
+rubble_cli_test(hydro_eos_scene 0 "material +target_basalt.*regime +compressed"
+                ${RUBBLE} hydro eos target_basalt --scene ${CMAKE_SOURCE_DIR}/workflows/scenes/master.toml --density 3000 --energy 1e5)
 rubble_cli_test(formats_unknown 2 "unknown format 'rubble-stat'" ${RUBBLE} formats rubble-stat)
 
 # hydro runs from the command line: scene errors, dt collapse, Ctrl-C.

@@ -20,7 +20,7 @@ namespace rubble::hydro {
 namespace {
 
 struct EosOptions {
-  std::string material, density, energy;
+  std::string material, density, energy, scene;
 };
 
 const MaterialEntry& material_or_error(const std::string& name) {
@@ -40,7 +40,23 @@ double quantity_option(const std::string& text, const units::Dimension& d, const
 }
 
 void run_eos(const EosOptions& o) {
-  const MaterialEntry& m = material_or_error(o.material);
+  MaterialEntry m;
+  if (!o.scene.empty()) {  // a material of a scene, with the scene's overrides
+    auto doc = config::Document::from_file(o.scene);
+    Scene sc = read_scene(doc, o.scene);
+    std::string names;
+    bool found = false;
+    for (const auto& sm : sc.materials) {
+      names += (names.empty() ? "" : ", ") + sm.name;
+      if (sm.name == o.material) {
+        m = MaterialEntry{sm.name, "from " + o.scene, sm.source, sm.eos};
+        found = true;
+      }
+    }
+    if (!found) throw InputError(o.scene + ": no material '" + o.material + "' in the scene (it has: " + names + ")");
+  } else {
+    m = material_or_error(o.material);
+  }
   double rho = quantity_option(o.density, units::density, "--density");
   double u = quantity_option(o.energy, units::specific_energy, "--energy");
   if (!(rho > 0)) throw InputError("--density: must be positive, got " + o.density);
@@ -163,6 +179,7 @@ void add_hydro_command(CLI::App& parent, int& exit_code) {
   eos->add_option("MATERIAL", opts->material, "Material name (see 'rubble hydro materials')")->required();
   eos->add_option("--density", opts->density, "Density, e.g. 3000 or \"3 g/cm^3\" (SI if no unit)")->required();
   eos->add_option("--energy", opts->energy, "Specific internal energy, e.g. 1e6 or \"1 MJ/kg\"")->required();
+  eos->add_option("--scene", opts->scene, "Take MATERIAL from this scene (with its parameter overrides)");
   eos->callback([opts] { run_eos(*opts); });
 }
 

@@ -74,8 +74,7 @@ Primitive ExactRiemann::sample(double s) const {
 
 namespace {
 void add_points(Particles& p, const std::vector<Point>& pts, double m, double rho, double u, double h,
-                std::size_t& k, std::vector<double>& tmp) {
-  (void)tmp;
+                std::size_t& k) {
   for (const auto& q : pts) {
     for (int d = 0; d < 3; ++d) p.var(X + d)[k] = q[static_cast<size_t>(d)];
     p.var(RHO)[k] = rho;
@@ -104,9 +103,8 @@ ShockTube shock_tube(Primitive left, Primitive right, double gamma, double dx_le
   st.particles.resize(lp.size() + rp.size());
   double m = left.rho * dx_left * dx_left * dx_left;
   std::size_t k = 0;
-  std::vector<double> tmp;
-  add_points(st.particles, lp, m, left.rho, left.p / ((gamma - 1.0) * left.rho), eta * dx_left, k, tmp);
-  add_points(st.particles, rp, m, right.rho, right.p / ((gamma - 1.0) * right.rho), eta * dx_right, k, tmp);
+  add_points(st.particles, lp, m, left.rho, left.p / ((gamma - 1.0) * left.rho), eta * dx_left, k);
+  add_points(st.particles, rp, m, right.rho, right.p / ((gamma - 1.0) * right.rho), eta * dx_right, k);
   for (std::size_t i = 0; i < lp.size(); ++i) st.particles.var(VX)[i] = left.u;
   for (std::size_t i = lp.size(); i < k; ++i) st.particles.var(VX)[i] = right.u;
   st.settings.kernel = kernel;
@@ -162,9 +160,8 @@ Blast sedov(int n, double gamma, double energy, KernelKind kernel, double eta) {
   b.particles.resize(pts.size());
   double m = dx * dx * dx, h = eta * dx;
   std::size_t k = 0;
-  std::vector<double> tmp;
   const double u_cold = 1e-6 * energy;  // a cold background (p ~ 1e-6 of the blast's)
-  add_points(b.particles, pts, m, 1.0, u_cold, h, k, tmp);
+  add_points(b.particles, pts, m, 1.0, u_cold, h, k);
   // Deposit E with kernel weights in the particles within 2h of the centre.
   std::vector<double> w(pts.size(), 0.0);
   double wsum = 0.0;
@@ -179,6 +176,47 @@ Blast sedov(int n, double gamma, double energy, KernelKind kernel, double eta) {
   b.energy = energy;
   b.particles.sort_along_curve();
   return b;
+}
+
+Blast noh(int n, double radius, double gamma, KernelKind kernel, double eta) {
+  Blast b;
+  double dx = radius / n;
+  auto all = cubic_lattice({-radius, -radius, -radius}, {radius, radius, radius}, dx);
+  std::vector<Point> pts;
+  for (const auto& q : all)
+    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] < radius * radius) pts.push_back(q);
+  b.particles.resize(pts.size());
+  std::size_t k = 0;
+  add_points(b.particles, pts, dx * dx * dx, 1.0, 1e-6, eta * dx, k);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    double r = std::sqrt(pts[i][0] * pts[i][0] + pts[i][1] * pts[i][1] + pts[i][2] * pts[i][2]);
+    for (int d = 0; d < 3; ++d) b.particles.var(VX + d)[i] = -pts[i][static_cast<std::size_t>(d)] / r;
+  }
+  b.settings.kernel = kernel;
+  b.materials = {IdealGas{gamma, 0.0}};
+  b.energy = 0.0;
+  b.particles.sort_along_curve();
+  return b;
+}
+
+double shock_radius(const Particles& p, const double* density, double r_max, int bins) {
+  std::vector<double> sum(static_cast<std::size_t>(bins), 0.0);
+  std::vector<int> count(static_cast<std::size_t>(bins), 0);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double r = std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
+    auto b = static_cast<std::size_t>(r / r_max * bins);
+    if (b >= sum.size()) continue;
+    sum[b] += density[i];
+    ++count[b];
+  }
+  std::size_t best = 0;
+  double best_rho = 0.0;
+  for (std::size_t b = 0; b < sum.size(); ++b)
+    if (count[b] > 0 && sum[b] / count[b] > best_rho) {
+      best_rho = sum[b] / count[b];
+      best = b;
+    }
+  return (static_cast<double>(best) + 0.5) * r_max / bins;
 }
 
 double sedov_xi0(double gamma) {

@@ -184,7 +184,8 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
 
   std::vector<double> times;
   {
-    auto out = std::optional<config::Table>(root.section("output"));
+    config::Table out_table = root.section("output");
+    const config::Table* out = &out_table;
     times = out->quantity_array_or("times", units::time, {});
     double every = out->quantity_or("every", units::time, 0.0);
     if (every < 0) out->fail("every", "must be positive");
@@ -201,7 +202,8 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
   sc.output_times = times;
 
   {
-    auto num = std::optional<config::Table>(root.section("numerics"));
+    config::Table num_table = root.section("numerics");
+    const config::Table* num = &num_table;
     std::string kernel = num->choice_or("kernel", {"cubic_spline", "wendland_c2", "wendland_c4", "wendland_c6"},
                                         "wendland_c2");
     parse_kernel(kernel, sc.sph.kernel);
@@ -235,7 +237,8 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
   }
 
   {
-    auto phys = std::optional<config::Table>(root.section("physics"));
+    config::Table phys_table = root.section("physics");
+    const config::Table* phys = &phys_table;
     sc.sph.alpha = phys->get_or<double>("viscosity_alpha", 1.0);
     sc.sph.beta = phys->get_or<double>("viscosity_beta", 2.0);
     sc.sph.balsara = phys->get_or<bool>("balsara", false);

@@ -8,36 +8,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <vector>
 
 #include "rubble/hydro/leapfrog.hpp"
 #include "rubble/hydro/problems.hpp"
 
 using namespace rubble::hydro;
 
-namespace {
-double shock_radius(const Particles& p, const Sph& sph) {
-  const int nb = 60;
-  const double rmax = 0.5;
-  std::vector<double> sum(nb, 0.0);
-  std::vector<int> count(nb, 0);
-  for (std::size_t i = 0; i < p.n; ++i) {
-    double r = std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
-    int b = static_cast<int>(r / rmax * nb);
-    if (b >= nb) continue;
-    sum[b] += sph.density()[i];
-    ++count[b];
-  }
-  int best = 0;
-  double best_rho = 0.0;
-  for (int b = 0; b < nb; ++b)
-    if (count[b] > 0 && sum[b] / count[b] > best_rho) {
-      best_rho = sum[b] / count[b];
-      best = b;
-    }
-  return (best + 0.5) * rmax / nb;
-}
-}  // namespace
 
 TEST(Sedov, ShockRadiusFollowsTheSimilaritySolution) {
   const double gamma = 5.0 / 3.0, E = 1.0;
@@ -51,7 +27,7 @@ TEST(Sedov, ShockRadiusFollowsTheSimilaritySolution) {
   for (double t_check : {0.02, 0.035}) {
     while (t < t_check) t += lf.step(t_check - t).dt;
     lf.start();
-    double R = shock_radius(b.particles, sph);
+    double R = problems::shock_radius(b.particles, sph.density(), 0.5, 60);
     double R_exact = xi0 * std::pow(E * t * t, 0.2);
     std::printf("Sedov t = %.3f: shock radius %.4f, similarity solution %.4f (%+.1f %%)\n", t, R, R_exact,
                 100.0 * (R / R_exact - 1.0));

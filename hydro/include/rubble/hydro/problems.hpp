@@ -61,5 +61,16 @@ Blast sedov(int cells_per_side, double gamma, double energy, KernelKind kernel =
 /// xi0 of R = xi0 (E t^2/rho0)^(1/5) in 3-D: 1.15167 for gamma = 5/3 and
 /// 1.03275 for gamma = 7/5 (Kamm & Timmes 2007, alpha = 0.4936 and 0.8511).
 double sedov_xi0(double gamma);
+/// The blast's shock radius: the centre of the densest shell of a radial
+/// profile with `bins` shells over [0, r_max].
+double shock_radius(const Particles& p, const double* density, double r_max, int bins);
+
+// ------------------------------------------------------------------ Noh
+
+/// Noh's implosion in 3-D: a cold gas sphere (density 1) of radius R falling
+/// in at unit speed. The shock moves out at 1/3 and the shocked gas has
+/// density ((gamma+1)/(gamma-1))^3 = 64 for gamma = 5/3 (Noh 1987).
+Blast noh(int cells_across_radius, double radius, double gamma, KernelKind kernel = KernelKind::wendland_c2,
+          double eta = 1.3);
 
 }  // namespace rubble::hydro::problems

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The price of accuracy for hydro: error against wall time over resolution x
+// kernel x integrator x tolerance, for Sod (L1 density error against the
+// exact Riemann solution at t = 0.2) and Sedov (relative error of the shock
+// radius at t = 0.035 against the similarity solution). Writes CSV to stdout:
+//   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error
+//
+//   rubble_hydro_accuracy [--problems sod,sedov] [--sod-res 20,30,40] [--sedov-res 16,20,24]
+//                         [--kernels cubic_spline,wendland_c2] [--integrators leapfrog,dormand_prince_5_4:1e-3]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "rubble/hydro/integrator.hpp"
+#include "rubble/hydro/problems.hpp"
+
+using namespace rubble::hydro;
+
+namespace {
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) out.push_back(item);
+  return out;
+}
+
+struct Choice {
+  std::string name;  // leapfrog or an ARKODE table
+  double rtol = 0;
+};
+
+std::unique_ptr<Integrator> make(const Choice& c, Sph& sph, Particles& p) {
+  if (c.name == "leapfrog") return std::make_unique<LeapfrogIntegrator>(sph, p);
+  ArkodeSettings a;
+  a.method = c.name;
+  a.rtol = c.rtol;
+  a.atol_position = 1e-3 * c.rtol;
+  a.atol_velocity = c.rtol;
+  a.atol_density = c.rtol;
+  a.atol_energy = c.rtol;
+  a.atol_smoothing_length = 1e-3 * c.rtol;
+  return make_arkode(sph, p, a);
+}
+
+double run(Integrator& in, double t_end) {
+  in.start(0.0);
+  double t = 0;
+  while (t < t_end) t += in.step(t_end - t, Criterion::end_time).dt;
+  return t;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> problems_list{"sod", "sedov"}, kernels{"cubic_spline", "wendland_c2", "wendland_c4"};
+  std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"};
+  std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
+                                       "dormand_prince_5_4:1e-5"};
+  for (int k = 1; k + 1 < argc; k += 2) {
+    std::string a = argv[k], v = argv[k + 1];
+    if (a == "--problems") problems_list = split(v);
+    else if (a == "--sod-res") sod_res = split(v);
+    else if (a == "--sedov-res") sedov_res = split(v);
+    else if (a == "--kernels") kernels = split(v);
+    else if (a == "--integrators") integrators = split(v);
+    else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
+  }
+  std::printf("problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error\n");
+  for (const auto& prob : problems_list)
+    for (const auto& res : prob == "sod" ? sod_res : sedov_res)
+      for (const auto& kname : kernels)
+        for (const auto& ispec : integrators) {
+          KernelKind kernel;
+          if (!parse_kernel(kname, kernel)) {
+            std::fprintf(stderr, "unknown kernel %s\n", kname.c_str());
+            return 2;
+          }
+          Choice c;
+          auto colon = ispec.find(':');
+          c.name = ispec.substr(0, colon);
+          if (colon != std::string::npos) c.rtol = std::stod(ispec.substr(colon + 1));
+          int r = std::stoi(res);
+          double error = 0;
+          std::size_t n = 0, evals = 0;
+          auto t0 = std::chrono::steady_clock::now();
+          if (prob == "sod") {
+            auto st = problems::sod(1.0 / r, kernel);
+            Sph sph(st.settings, st.materials);
+            auto in = make(c, sph, st.particles);
+            double t = run(*in, 0.2);
+            evals = in->evaluations();
+            std::vector<double> d(st.particles.state.size());
+            sph.derivatives(st.particles, st.particles.state.data(), d.data());
+            problems::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+            std::size_t m = 0;
+            for (std::size_t i = 0; i < st.particles.n; ++i) {
+              double x = st.particles.var(X)[i];
+              if (std::fabs(x) >= 0.5) continue;
+              error += std::fabs(sph.density()[i] - ex.sample(x / t).rho);
+              ++m;
+            }
+            error /= m;
+            n = st.particles.n;
+          } else {
+            auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel);
+            Sph sph(b.settings, b.materials);
+            auto in = make(c, sph, b.particles);
+            double t = run(*in, 0.035);
+            evals = in->evaluations();
+            std::vector<double> d(b.particles.state.size());
+            sph.derivatives(b.particles, b.particles.state.data(), d.data());
+            // Shock radius: the densest of 100 shells over [0, 0.5] (as the Sedov test).
+            double R = problems::shock_radius(b.particles, sph.density(), 0.5, 100);
+            double Rx = problems::sedov_xi0(5.0 / 3.0) * std::pow(t * t, 0.2);
+            error = std::fabs(R / Rx - 1.0);
+            n = b.particles.n;
+          }
+          double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g\n", prob.c_str(), r, kname.c_str(), c.name.c_str(), c.rtol, n,
+                      evals, wall, error);
+          std::fflush(stdout);
+        }
+  return 0;
+}

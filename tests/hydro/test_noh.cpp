@@ -1,0 +1,74 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Noh's implosion in 3-D (gamma = 5/3), a hard case. Reference: the shocked
+// gas has density ((gamma+1)/(gamma-1))^3 = 64 behind the shock at r = t/3
+// (Noh 1987).
+//  - NohStability (default suite): the run reaches t = 0.6 without blowing up
+//    at the centre: finite values, no time-step collapse, density bounded.
+//  - NohDensity (label `validation`): the mean density between a quarter and
+//    three quarters of the shock radius must be within 15 % of 64. It does
+//    not pass yet: SPH's wall heating and shock smearing leave the shocked gas
+//    under-compressed at affordable resolutions (docs/hydro.md has the figures).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rubble/hydro/leapfrog.hpp"
+#include "rubble/hydro/problems.hpp"
+
+using namespace rubble::hydro;
+
+namespace {
+struct NohResult {
+  double mean_shell_density, max_density, dt_first, dt_min;
+  std::size_t n, shell;
+  int steps;
+};
+
+NohResult run_noh(int cells) {
+  // Radius 1.2: the free outer edge is at 0.6 at the end, well outside the shock.
+  auto b = problems::noh(cells, 1.2, 5.0 / 3.0);
+  Sph sph(b.settings, b.materials);
+  Leapfrog lf(sph, b.particles);
+  lf.start();
+  const double t_end = 0.6;
+  NohResult res{0, 0, lf.limit().dt, 1e30, b.particles.n, 0, 0};
+  double t = 0;
+  while (t < t_end) {
+    StepReport r = lf.step(t_end - t, Criterion::end_time);
+    if (r.limit.criterion != Criterion::end_time) res.dt_min = std::min(res.dt_min, r.dt);
+    t += r.dt;
+    ++res.steps;
+  }
+  lf.start();
+  const auto& p = b.particles;
+  double rs = t / 3.0, sum = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double r = std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
+    double rho = sph.density()[i];
+    EXPECT_TRUE(std::isfinite(rho) && std::isfinite(p.var(U)[i])) << i;
+    res.max_density = std::max(res.max_density, rho);
+    if (r > 0.25 * rs && r < 0.75 * rs) {
+      sum += rho;
+      ++res.shell;
+    }
+  }
+  res.mean_shell_density = res.shell ? sum / res.shell : 0.0;
+  std::printf("Noh: N = %zu, %d steps, dt %.2e -> min %.2e; mean density in 0.25-0.75 r_shock = %.2f (exact 64) "
+              "from %zu particles, max %.1f\n",
+              res.n, res.steps, res.dt_first, res.dt_min, res.mean_shell_density, res.shell, res.max_density);
+  return res;
+}
+}  // namespace
+
+TEST(Noh, NohStability) {
+  NohResult r = run_noh(20);  // spacing 0.06
+  EXPECT_LT(r.max_density, 2.0 * 64.0);
+  EXPECT_GT(r.dt_min, 1e-2 * r.dt_first);
+}
+
+TEST(NohValidation, NohDensity) {
+  NohResult r = run_noh(30);  // spacing 0.04
+  ASSERT_GT(r.shell, 100u);
+  EXPECT_NEAR(r.mean_shell_density, 64.0, 0.15 * 64.0);
+}
