@@ -8,6 +8,7 @@
 
 #include <filesystem>
 
+#include "../support/temp_dir.hpp"
 #include "../support/sample_files.hpp"
 #include "rubble/core/formats.hpp"
 
@@ -16,13 +17,7 @@ using formats::Format;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path temp_dir() {
-  auto d = fs::temp_directory_path() / ("rubble_fmt_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return samples::temp_dir("rubble_fmt"); }
 
 bool has_problem(const formats::Report& r, const std::string& text) {
   for (const auto& p : r.problems)

@@ -9,19 +9,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../support/temp_dir.hpp"
 #include "rubble/core/h5.hpp"
 
 using namespace rubble;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path temp_dir() {
-  auto d = fs::temp_directory_path() / ("rubble_h5_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return samples::temp_dir("rubble_h5"); }
 }  // namespace
 
 TEST(H5, RoundTripArraysAttributesAndStrings) {

@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "../support/temp_dir.hpp"
 #include "../support/sample_files.hpp"
 #include "rubble/core/h5.hpp"
 #include "rubble/core/xdmf.hpp"
@@ -23,13 +24,7 @@ std::string slurp(const fs::path& p) {
   ss << in.rdbuf();
   return ss.str();
 }
-fs::path temp_dir() {
-  auto d = fs::temp_directory_path() / ("rubble_xdmf_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return samples::temp_dir("rubble_xdmf"); }
 }  // namespace
 
 TEST(Xdmf, SidecarReferencesExistingDatasets) {

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/temp_dir.hpp"
 #include "rubble/core/formats.hpp"
 #include "rubble/hydro/simulation.hpp"
 
@@ -20,13 +21,7 @@ using namespace rubble::hydro;
 namespace fs = std::filesystem;
 
 namespace {
-fs::path temp_dir() {
-  auto d = fs::temp_directory_path() / ("rubble_run_" + std::to_string(::getpid()) + "_" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir() { return samples::temp_dir("rubble_run"); }
 
 const char* kSmallImpact = R"(
 [run]
