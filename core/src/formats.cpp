@@ -403,7 +403,6 @@ struct Writer::Impl {
   std::optional<Provenance> provenance;
   std::array<std::int64_t, 6> counts{};
   double max_abs_coordinate = 0.0;
-  bool committed = false;
 };
 
 Writer::Writer(std::filesystem::path path, Format format, WriterOptions options) : impl_(std::make_unique<Impl>()) {
@@ -572,7 +571,6 @@ void Writer::commit() {
                    std::string(format_name(I.format)) + ": " + r.problems.front() +
                    " (a bug in the stage that wrote it; the file was not written)");
   I.atomic->commit();
-  I.committed = true;
   if (I.options.xdmf && (I.format == Format::state || I.format == Format::bodies)) xdmf::write_sidecar(I.path);
 }
 

@@ -8,29 +8,30 @@
 
 namespace rubble {
 
-/// The user's input is wrong (command line, configuration, input file): the
-/// message says what is wrong and what to change. Exit code 2.
-class InputError : public std::runtime_error {
+/// An error with a one-line message and optional detail for --verbose (for
+/// example the HDF5 error stack).
+class Error : public std::runtime_error {
  public:
-  explicit InputError(const std::string& what, std::string detail = {})
+  explicit Error(const std::string& what, std::string detail = {})
       : std::runtime_error(what), detail_(std::move(detail)) {}
-  /// Extra context shown with --verbose (for example the HDF5 error stack).
   const std::string& detail() const noexcept { return detail_; }
 
  private:
   std::string detail_;
 };
 
+/// The user's input is wrong (command line, configuration, input file): the
+/// message says what is wrong and what to change. Exit code 2.
+class InputError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A run failed after its input was accepted (numerical blow-up, I/O failure
 /// while writing). Exit code 1.
-class RunError : public std::runtime_error {
+class RunError : public Error {
  public:
-  explicit RunError(const std::string& what, std::string detail = {})
-      : std::runtime_error(what), detail_(std::move(detail)) {}
-  const std::string& detail() const noexcept { return detail_; }
-
- private:
-  std::string detail_;
+  using Error::Error;
 };
 
 }  // namespace rubble
