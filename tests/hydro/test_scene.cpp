@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Scene building: bodies get the mass and volume of their shape (within the
+// lattice's surface error), particle counts are met, the impact helper places
+// and aims the impactor as documented, and rotation gives v = w x r.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/hydro/scene.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+
+namespace {
+struct Built {
+  Scene scene;
+  Particles p;
+};
+Built build(const std::string& text) {
+  auto doc = config::Document::from_string(text, "scene.toml");
+  Built b{read_scene(doc, "scene.toml"), {}};
+  b.p = build_particles(b.scene);
+  return b;
+}
+double body_mass(const Particles& p, int body) {
+  double m = 0;
+  for (std::size_t i = 0; i < p.n; ++i)
+    if (p.body[i] == body) m += p.mass[i];
+  return m;
+}
+}  // namespace
+
+TEST(Scene, BodiesHaveTheMassOfTheirShape) {
+  const double pi = constants::pi;
+  for (const char* lattice : {"cubic", "hcp"}) {
+    auto b = build(std::string(R"(
+[run]
+end_time = 1
+[bodies.ball]
+shape = "sphere"
+radius = 10
+material = "basalt"
+spacing = 0.5
+lattice = ")") + lattice + R"("
+[bodies.dome]
+shape = "half_sphere"
+radius = 10
+center = [50, 0, 0]
+material = "basalt"
+spacing = 0.5
+lattice = ")" + lattice + R"("
+[bodies.egg]
+shape = "ellipsoid"
+semi_axes = [6, 4, 3]
+center = [0, 50, 0]
+material = "ice"
+spacing = 0.4
+lattice = ")" + lattice + R"("
+)");
+    const double rho_b = 2860, rho_i = 917;
+    // Bodies are numbered in the (alphabetical) order of their names: ball, dome, egg.
+    // The lattice error is a surface term: about 1 % at R/dx = 20 for the
+    // curved surface; the flat face of the half sphere can cut an hcp layer
+    // anywhere, adding up to half a layer (dz/2 = 0.2 m): pi R^2 dz/2 over
+    // (2/3) pi R^3 = 3.1 %, so 4.5 % in all.
+    EXPECT_NEAR(body_mass(b.p, 0), rho_b * 4.0 / 3.0 * pi * 1000, 0.02 * rho_b * 4.0 / 3.0 * pi * 1000) << lattice;
+    EXPECT_NEAR(body_mass(b.p, 1), rho_b * 2.0 / 3.0 * pi * 1000, 0.045 * rho_b * 2.0 / 3.0 * pi * 1000) << lattice;
+    EXPECT_NEAR(body_mass(b.p, 2), rho_i * 4.0 / 3.0 * pi * 72, 0.03 * rho_i * 4.0 / 3.0 * pi * 72) << lattice;
+    // The half sphere keeps the half below its flat face (normal +z).
+    for (std::size_t i = 0; i < b.p.n; ++i)
+      if (b.p.body[i] == 1) {
+        ASSERT_LE(b.p.var(Z)[i], 0.0);
+      }
+  }
+}
+
+TEST(Scene, ParticleCountUnionAndRotation) {
+  auto b = build(R"(
+[run]
+end_time = 1
+[bodies.binary]
+shape = "union"
+material = "granite"
+particles = 4000
+angular_velocity = [0, 0, 0.01]
+[bodies.binary.parts.a]
+shape = "sphere"
+radius = 5
+center = [-4, 0, 0]
+[bodies.binary.parts.b]
+shape = "sphere"
+radius = 5
+center = [4, 0, 0]
+)");
+  EXPECT_NEAR(static_cast<double>(b.p.n), 4000.0, 0.02 * 4000.0);
+  // Volume of two overlapping spheres (r = 5, centres 8 apart): 2 V - lens, lens = pi (4r + d)(2r - d)^2 / 12.
+  const double pi = constants::pi, r = 5, d = 8;
+  double volume = 2 * 4.0 / 3.0 * pi * r * r * r - pi * (4 * r + d) * (2 * r - d) * (2 * r - d) / 12.0;
+  EXPECT_NEAR(body_mass(b.p, 0), 2680 * volume, 0.04 * 2680 * volume);
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    EXPECT_NEAR(b.p.var(VX)[i], -0.01 * b.p.var(Y)[i], 1e-12);
+    EXPECT_NEAR(b.p.var(VY)[i], 0.01 * b.p.var(X)[i], 1e-12);
+  }
+}
+
+TEST(Scene, ImpactHelperPlacesAndAimsTheImpactor) {
+  auto b = build(R"(
+[run]
+end_time = 1
+[bodies.target]
+shape = "half_sphere"
+radius = 10
+material = "basalt"
+spacing = 1
+[bodies.impactor]
+shape = "sphere"
+radius = 1
+material = "aluminium"
+spacing = 0.5
+[bodies.impactor.impact]
+target = "target"
+angle = "45 deg"
+speed = "5 km/s"
+gap = 0.1
+)");
+  ASSERT_EQ(b.scene.bodies[0].name, "impactor");  // bodies in alphabetical order of their names
+  const auto& imp = b.scene.bodies[0];
+  const double s = std::sqrt(0.5);
+  EXPECT_NEAR(imp.velocity[0], 5000 * s, 1e-9);
+  EXPECT_NEAR(imp.velocity[2], -5000 * s, 1e-9);
+  // Lowest point of the impactor 0.1 m above the target's flat top (z = 0), on the incoming line.
+  EXPECT_NEAR(imp.shape.center[2] - 1.0, 0.1, 1e-12);
+  EXPECT_NEAR(imp.shape.center[0], -imp.shape.center[2], 1e-12);
+  double zmin = 1e9;
+  for (std::size_t i = 0; i < b.p.n; ++i)
+    if (b.p.body[i] == 0) zmin = std::min(zmin, b.p.var(Z)[i]);
+  EXPECT_GT(zmin, 0.1);
+}
