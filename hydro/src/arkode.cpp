@@ -74,6 +74,21 @@ class Arkode : public Integrator {
                                              : fault_text_;
       throw NumericalError(what, fault_particle_);
     }
+    // Periodic boxes: bring particles that left the box back in, and restart
+    // ARKODE's history from the wrapped state (the grid assumes positions in the box).
+    const auto& box = sph_.settings().box;
+    if (box.any()) {
+      bool wrapped = false;
+      for (int d = 0; d < 3; ++d) {
+        if (!box.periodic[d]) continue;
+        double* x = p_.var(X + d);
+        for (std::size_t i = 0; i < p_.n; ++i) {
+          if (x[i] < box.lo[d]) x[i] += box.length(d), wrapped = true;
+          else if (x[i] >= box.hi[d]) x[i] -= box.length(d), wrapped = true;
+        }
+      }
+      if (wrapped) ERKStepReset(mem_, tret, y_);
+    }
     StepReport r;
     r.dt = tret - t_;
     r.limit = limit_;

@@ -246,6 +246,26 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     sc.sph.conductivity = phys->get_or<double>("conductivity", 0.0);
   }
 
+  {
+    // Periodic boundaries: a box, periodic along the chosen axes.
+    config::Table bt = root.section("boundaries");
+    const char* axes[3] = {"periodic_x", "periodic_y", "periodic_z"};
+    bool any = false;
+    for (int d = 0; d < 3; ++d) {
+      sc.sph.box.periodic[d] = bt.get_or<bool>(axes[d], false);
+      any = any || sc.sph.box.periodic[d];
+    }
+    if (any) {
+      Vec3 lo = vec3(bt, "box_min", units::length, {0, 0, 0}, true);
+      Vec3 hi = vec3(bt, "box_max", units::length, {0, 0, 0}, true);
+      for (int d = 0; d < 3; ++d) {
+        if (!(hi[d] > lo[d])) bt.fail("box_max", "must exceed box_min on every axis");
+        sc.sph.box.lo[d] = lo[d];
+        sc.sph.box.hi[d] = hi[d];
+      }
+    }
+  }
+
   if (auto mats = root.optional_table("materials"))
     for (const auto& name : mats->table_names()) read_material(sc, mats->table(name), name);
 
@@ -398,6 +418,13 @@ Particles build_particles(const Scene& sc) {
       body.push_back(static_cast<std::int32_t>(bi));
     }
   }
+  // Particles of periodic scenes must lie in the box (lattices are not wrapped).
+  const auto& box = sc.sph.box;
+  for (const auto& q : all)
+    for (int d = 0; d < 3; ++d)
+      if (box.periodic[d] && (q[static_cast<size_t>(d)] < box.lo[d] || q[static_cast<size_t>(d)] >= box.hi[d]))
+        throw InputError(sc.file.string() + ": a body reaches outside the periodic box along axis " +
+                         std::string(1, "xyz"[d]) + "; shrink it or enlarge [boundaries] box_min/box_max");
   Particles p;
   p.resize(all.size());
   for (std::size_t i = 0; i < all.size(); ++i) {

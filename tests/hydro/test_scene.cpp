@@ -8,6 +8,7 @@
 
 #include "rubble/core/constants.hpp"
 #include "rubble/hydro/scene.hpp"
+#include "rubble/hydro/simulation.hpp"
 
 using namespace rubble;
 using namespace rubble::hydro;
@@ -136,4 +137,70 @@ gap = 0.1
   for (std::size_t i = 0; i < b.p.n; ++i)
     if (b.p.body[i] == 0) zmin = std::min(zmin, b.p.var(Z)[i]);
   EXPECT_GT(zmin, 0.1);
+}
+
+TEST(Scene, PeriodicBoxKeepsParticlesInsideWithBothIntegrators) {
+  for (const char* integrator : {"leapfrog", "arkode"}) {
+    std::string text = std::string(R"(
+[run]
+end_time = 0.3
+[numerics]
+integrator = ")") + integrator + R"("
+[boundaries]
+periodic_x = true
+periodic_y = true
+periodic_z = true
+box_min = [0, 0, 0]
+box_max = [1, 1, 1]
+[materials.gas]
+eos = "ideal_gas"
+gamma = 1.4
+[bodies.gas]
+shape = "box"
+size = [1, 1, 1]
+center = [0.5, 0.5, 0.5]
+material = "gas"
+spacing = 0.1
+jitter = 0.2
+density = 1
+energy = 2.5
+velocity = [3, -2, 1]
+)";
+    auto doc = config::Document::from_string(text, "periodic.toml");
+    Scene sc = read_scene(doc, "periodic.toml");
+    ASSERT_TRUE(sc.sph.box.periodic[0] && sc.sph.box.periodic[2]);
+    Particles p = build_particles(sc);
+    std::vector<EquationOfState> eos{sc.materials[0].eos};
+    Sph sph(sc.sph, eos);
+    auto in = make_integrator(sc, sph, p);
+    in->start(0.0);
+    double t = 0;
+    while (t < sc.end_time) t += in->step(sc.end_time - t, Criterion::end_time).dt;
+    // The gas crossed the box several times; every particle is inside and
+    // the total momentum is the initial one.
+    Totals tot = totals(p, p.state.data());
+    for (int d = 0; d < 3; ++d)
+      for (std::size_t i = 0; i < p.n; ++i) {
+        ASSERT_GE(p.var(X + d)[i], 0.0) << integrator;
+        ASSERT_LT(p.var(X + d)[i], 1.0) << integrator;
+      }
+    EXPECT_NEAR(tot.momentum[0] / tot.mass, 3.0, 1e-9) << integrator;
+    EXPECT_NEAR(tot.momentum[1] / tot.mass, -2.0, 1e-9) << integrator;
+  }
+  // A body outside the box is an error that says what to change.
+  auto doc = config::Document::from_string(R"(
+[run]
+end_time = 1
+[boundaries]
+periodic_x = true
+box_min = [0, 0, 0]
+box_max = [1, 1, 1]
+[bodies.ball]
+shape = "sphere"
+radius = 2
+material = "basalt"
+spacing = 0.5
+)", "outside.toml");
+  Scene sc = read_scene(doc, "outside.toml");
+  EXPECT_THROW(build_particles(sc), InputError);
 }
