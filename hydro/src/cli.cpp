@@ -120,14 +120,8 @@ int run_run(const RunCliOptions& o) {
 void run_init(const RunCliOptions& o) {
   auto doc = load_scene(o.scene, o.sets);
   Scene scene = read_scene(doc, o.scene);
-  Particles p = build_particles(scene);
-  std::vector<EquationOfState> eos;
-  for (const auto& m : scene.materials) eos.push_back(m.eos);
-  Sph sph(scene.sph, eos);
-  if (scene.initial_density_summation) {
-    auto rho = sph.summed_density(p, p.state.data());
-    std::copy(rho.begin(), rho.end(), p.var(RHO));
-  }
+  Sph sph(scene.sph, scene_eos(scene));
+  Particles p = initial_particles(scene, sph);
   write_state(o.out, scene, doc, p, sph, nullptr, 0.0, 0);
   log::info("wrote the initial state of '", scene.name, "' (", p.n, " particles) to ", o.out);
 }

@@ -444,4 +444,19 @@ Particles build_particles(const Scene& sc) {
   return p;
 }
 
+std::vector<EquationOfState> scene_eos(const Scene& sc) {
+  std::vector<EquationOfState> eos;
+  for (const auto& m : sc.materials) eos.push_back(m.eos);
+  return eos;
+}
+
+Particles initial_particles(const Scene& sc, Sph& sph) {
+  Particles p = build_particles(sc);
+  if (sc.initial_density_summation) {
+    auto rho = sph.summed_density(p, p.state.data());
+    std::copy(rho.begin(), rho.end(), p.var(RHO));
+  }
+  return p;
+}
+
 }  // namespace rubble::hydro

@@ -169,9 +169,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   write_text_atomically(opt.out_dir / "scene.resolved.toml", resolved.resolved_toml());
   const double t_end = opt.until > 0 ? opt.until : scene.end_time;
 
-  std::vector<EquationOfState> eos;
-  for (const auto& m : scene.materials) eos.push_back(m.eos);
-  Sph sph(scene.sph, eos);
+  Sph sph(scene.sph, scene_eos(scene));
 
   Particles p;
   double t = 0.0;
@@ -188,11 +186,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     log::info("restart from ", opt.restart.string(), " at t = ", format_sim_time(t), ", step ", step,
               saved_derivatives ? " (with integrator state: continues bit for bit)" : " (without integrator state)");
   } else {
-    p = build_particles(scene);
-    if (scene.initial_density_summation) {
-      auto rho = sph.summed_density(p, p.state.data());
-      std::copy(rho.begin(), rho.end(), p.var(RHO));
-    }
+    p = initial_particles(scene, sph);
   }
   log::info("scene '", scene.name, "': ", p.n, " particles, ", scene.bodies.size(), " bodies, ",
             scene.materials.size(), " materials; integrator ", scene.integrator, ", kernel ",

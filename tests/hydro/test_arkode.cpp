@@ -92,10 +92,8 @@ speed = "3 km/s"
     sc.arkode.atol_velocity = rtol;
     sc.arkode.atol_density = rtol;
     sc.arkode.atol_energy = 1e3 * rtol;
-    Particles p = build_particles(sc);
-    std::vector<EquationOfState> eos;
-    for (const auto& m : sc.materials) eos.push_back(m.eos);
-    Sph sph(sc.sph, eos);
+    Sph sph(sc.sph, scene_eos(sc));
+    Particles p = initial_particles(sc, sph);
     auto in = make_integrator(sc, sph, p);
     in->start(0.0);
     double t = 0.0;

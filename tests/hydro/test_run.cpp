@@ -89,10 +89,8 @@ TEST(Run, RestartContinuesBitForBit) {
 TEST(Run, NumericalFaultNamesTheParticleAndRestoresTheState) {
   auto doc = config::Document::from_string(kSmallImpact, "small_impact.toml");
   Scene scene = read_scene(doc, "small_impact.toml");
-  Particles p = build_particles(scene);
-  std::vector<EquationOfState> eos;
-  for (const auto& m : scene.materials) eos.push_back(m.eos);
-  Sph sph(scene.sph, eos);
+  Sph sph(scene.sph, scene_eos(scene));
+  Particles p = initial_particles(scene, sph);
   Leapfrog lf(sph, p);
   lf.start();
   lf.step(1.0);

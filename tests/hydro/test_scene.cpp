@@ -169,9 +169,8 @@ velocity = [3, -2, 1]
     auto doc = config::Document::from_string(text, "periodic.toml");
     Scene sc = read_scene(doc, "periodic.toml");
     ASSERT_TRUE(sc.sph.box.periodic[0] && sc.sph.box.periodic[2]);
-    Particles p = build_particles(sc);
-    std::vector<EquationOfState> eos{sc.materials[0].eos};
-    Sph sph(sc.sph, eos);
+    Sph sph(sc.sph, scene_eos(sc));
+    Particles p = initial_particles(sc, sph);
     auto in = make_integrator(sc, sph, p);
     in->start(0.0);
     double t = 0;

@@ -85,4 +85,11 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file);
 /// Builds the initial particles of a scene (reproducible from its seed).
 Particles build_particles(const Scene& scene);
 
+/// The equations of state of a scene's materials, indexed by material id.
+std::vector<EquationOfState> scene_eos(const Scene& scene);
+
+/// The initial state of a run: build_particles, then the kernel-summed
+/// density when the scene asks for numerics.initial_density = "summation".
+Particles initial_particles(const Scene& scene, Sph& sph);
+
 }  // namespace rubble::hydro
