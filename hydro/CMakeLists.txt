@@ -13,6 +13,11 @@ add_library(rubble_hydro
   src/problems.cpp
   src/scene.cpp
   src/simulation.cpp
-  src/sph.cpp)
+  src/solid.cpp
+  src/sph.cpp
+  src/sph_kernel_cubic_spline.cpp
+  src/sph_kernel_wendland_c2.cpp
+  src/sph_kernel_wendland_c4.cpp
+  src/sph_kernel_wendland_c6.cpp)
 target_include_directories(rubble_hydro PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11 SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)
+target_link_libraries(rubble_hydro PUBLIC rubble_core PRIVATE CLI11::CLI11 Eigen3::Eigen SUNDIALS::arkode_shared SUNDIALS::nvecserial_shared)

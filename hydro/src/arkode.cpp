@@ -42,11 +42,17 @@ class Arkode : public Integrator {
     y_ = N_VMake_Serial(static_cast<sunindextype>(p_.state.size()), p_.state.data(), ctx_);  // no copy
     abstol_ = N_VNew_Serial(static_cast<sunindextype>(p_.state.size()), ctx_);
     double* a = N_VGetArrayPointer(abstol_);
-    const double per_var[NVAR] = {s_.atol_position, s_.atol_position, s_.atol_position,
-                                  s_.atol_velocity, s_.atol_velocity, s_.atol_velocity,
-                                  s_.atol_density,  s_.atol_energy,   s_.atol_smoothing_length};
-    for (int v = 0; v < NVAR; ++v)
-      for (std::size_t i = 0; i < n; ++i) a[static_cast<std::size_t>(v) * n + i] = per_var[v];
+    const Layout& l = p_.layout;
+    std::vector<double> per_var = {s_.atol_position, s_.atol_position, s_.atol_position,
+                                   s_.atol_velocity, s_.atol_velocity, s_.atol_velocity,
+                                   s_.atol_density,  s_.atol_energy,   s_.atol_smoothing_length};
+    per_var.resize(static_cast<std::size_t>(l.nvar), 0.0);
+    if (l.stress >= 0)
+      for (int c = 0; c < 5; ++c) per_var[static_cast<std::size_t>(l.stress + c)] = s_.atol_stress;
+    if (l.damage >= 0) per_var[static_cast<std::size_t>(l.damage)] = s_.atol_damage;
+    if (l.distention >= 0) per_var[static_cast<std::size_t>(l.distention)] = s_.atol_distention;
+    for (int v = 0; v < l.nvar; ++v)
+      for (std::size_t i = 0; i < n; ++i) a[static_cast<std::size_t>(v) * n + i] = per_var[static_cast<std::size_t>(v)];
     mem_ = ERKStepCreate(&Arkode::rhs, t, y_, ctx_);
     if (!mem_) throw RunError("SUNDIALS: ERKStepCreate failed");
     ERKStepSetUserData(mem_, this);
@@ -74,20 +80,15 @@ class Arkode : public Integrator {
                                              : fault_text_;
       throw NumericalError(what, fault_particle_);
     }
-    // Periodic boxes: bring particles that left the box back in, and restart
-    // ARKODE's history from the wrapped state (the grid assumes positions in the box).
-    const auto& box = sph_.settings().box;
-    if (box.any()) {
-      bool wrapped = false;
-      for (int d = 0; d < 3; ++d) {
-        if (!box.periodic[d]) continue;
-        double* x = p_.var(X + d);
-        for (std::size_t i = 0; i < p_.n; ++i) {
-          if (x[i] < box.lo[d]) x[i] += box.length(d), wrapped = true;
-          else if (x[i] >= box.hi[d]) x[i] -= box.length(d), wrapped = true;
-        }
-      }
-      if (wrapped) ERKStepReset(mem_, tret, y_);
+    // The constraints of an accepted step (periodic wrap, h bounds, yield
+    // limiter, damage and distention bounds). When they change the state,
+    // ARKODE's history no longer matches it: restart from the projected state
+    // with the step size reached so far.
+    if (sph_.project(p_, p_.state.data(), backup_.data())) {
+      double hlast = 0.0;
+      ERKStepGetLastStep(mem_, &hlast);
+      ERKStepReset(mem_, tret, y_);
+      if (hlast > 0.0) ERKStepSetInitStep(mem_, hlast);
     }
     StepReport r;
     r.dt = tret - t_;

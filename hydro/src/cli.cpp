@@ -49,7 +49,7 @@ void run_eos(const EosOptions& o) {
     for (const auto& sm : sc.materials) {
       names += (names.empty() ? "" : ", ") + sm.name;
       if (sm.name == o.material) {
-        m = MaterialEntry{sm.name, "from " + o.scene, sm.source, sm.eos};
+        m = MaterialEntry{sm.name, "from " + o.scene, sm.source, sm.eos, sm.solid};
         found = true;
       }
     }
@@ -120,7 +120,7 @@ int run_run(const RunCliOptions& o) {
 void run_init(const RunCliOptions& o) {
   auto doc = load_scene(o.scene, o.sets);
   Scene scene = read_scene(doc, o.scene);
-  Sph sph(scene.sph, scene_eos(scene));
+  Sph sph = make_sph(scene);
   Particles p = initial_particles(scene, sph);
   write_state(o.out, scene, doc, p, sph, nullptr, 0.0, 0);
   log::info("wrote the initial state of '", scene.name, "' (", p.n, " particles) to ", o.out);

@@ -32,7 +32,7 @@ void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
   p_.reorder(order);
   const std::size_t n = p_.n;
   std::vector<double> tmp(n);
-  for (int v = 0; v < NVAR; ++v) {
+  for (int v = 0; v < p_.layout.nvar; ++v) {
     double* d = d_old_.data() + static_cast<std::size_t>(v) * n;
     for (std::size_t k = 0; k < n; ++k) tmp[k] = d[order[k]];
     std::copy(tmp.begin(), tmp.end(), d);
@@ -50,23 +50,6 @@ void Leapfrog::start() {
   if (sph_.fault().found) throw NumericalError("initial state: " + describe_fault(sph_.fault(), p_), sph_.fault().particle);
 }
 
-void Leapfrog::wrap_and_clamp(double* y) {
-  const std::size_t n = p_.n;
-  const auto& box = sph_.settings().box;
-  for (int d = 0; d < 3; ++d) {
-    if (!box.periodic[d]) continue;
-    double lo = box.lo[d], L = box.length(d);
-    double* x = y + (X + d) * n;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (x[i] < lo) x[i] += L;
-      else if (x[i] >= lo + L) x[i] -= L;
-    }
-  }
-  double hmin = sph_.settings().h_min, hmax = sph_.settings().h_max;
-  double* h = y + H * n;
-  for (std::size_t i = 0; i < n; ++i) h[i] = std::clamp(h[i], hmin, hmax);
-}
-
 StepReport Leapfrog::step(double dt_max, Criterion why_max) {
   StepReport r;
   r.limit = limit_;
@@ -80,14 +63,15 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
   double* y = p_.state.data();
   backup_ = p_.state;
   const double* d = d_old_.data();
+  const int nvar = p_.layout.nvar;
   // Drift positions; predict the other variables.
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k)
       y[(X + k) * n + i] += (y[(VX + k) * n + i] + d[(X + k) * n + i] + 0.5 * dt * d[(VX + k) * n + i]) * dt;
-    for (int v = VX; v < NVAR; ++v) y[v * n + i] += d[v * n + i] * dt;
+    for (int v = VX; v < nvar; ++v) y[v * n + i] += d[v * n + i] * dt;
   }
-  wrap_and_clamp(y);
+  sph_.wrap_and_clamp(p_, y);
   TimestepLimit next;
   evaluate(y, d_new_, next);
   if (sph_.fault().found) {
@@ -98,11 +82,11 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
   const double* dn = d_new_.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    for (int v = VX; v < NVAR; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
-  wrap_and_clamp(y);
+    for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
+  sph_.project(p_, y, backup_.data());
   for (std::size_t k = 0; k < p_.state.size(); ++k)
     if (!std::isfinite(y[k])) {
-      NumericalFault f{true, k % n, var_name(static_cast<int>(k / n)), y[k]};
+      NumericalFault f{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
       p_.state = backup_;
       throw NumericalError(describe_fault(f, p_), f.particle);
     }

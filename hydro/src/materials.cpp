@@ -15,27 +15,55 @@ Tillotson tillotson(double rho0, double A, double B, double E0, double E_iv, dou
   return t;
 }
 
+// Solid parameters of seed 001 Table 1 (target column). The cohesion and the
+// porosity alpha0 vary between that study's runs, so they have no default.
+SolidModel basalt_solid() {
+  SolidModel s;
+  s.shear_modulus = 2.27e10;
+  s.bulk_modulus = 2.67e10;
+  s.friction_intact = std::tan(0.982793);
+  s.friction_damaged = std::tan(0.540419);
+  s.yield_max = 3.5e9;
+  s.weibull_k = 1e61;
+  s.weibull_m = 16.0;
+  s.p_e = 1e6;
+  s.p_s = 2.13e8;
+  s.c_e = 100.0;
+  return s;
+}
+
+// Seed 001 Table 1 (projectile column): mu, K, and the von Mises yield stress
+// 276 MPa (the table's Y_M; the yield strength of 6061-T6 aluminium). The
+// friction angles are 0 there, which makes Collins's curve constant.
+SolidModel aluminium_solid() {
+  SolidModel s;
+  s.shear_modulus = 2.69e10;
+  s.bulk_modulus = 5.23e10;
+  s.cohesion = 2.76e8;
+  return s;
+}
+
 std::vector<MaterialEntry> make_library() {
   return {
       {"basalt", "basalt target (Tillotson)",
        "seed 001 (miluphcuda thesis) Table 1, target column; Benz & Asphaug 1999 give the same set with "
        "rho0 = 2700 kg/m^3",
-       tillotson(2860.0, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0)},
+       tillotson(2860.0, 2.67e10, 2.67e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0), basalt_solid()},
       {"aluminium", "aluminium impactor (Tillotson)", "seed 001 (miluphcuda thesis) Table 1, projectile column",
-       tillotson(2700.0, 7.52e10, 6.50e10, 5.0e6, 3.0e6, 1.39e7, 0.5, 1.63, 5.0, 5.0)},
+       tillotson(2700.0, 7.52e10, 6.50e10, 5.0e6, 3.0e6, 1.39e7, 0.5, 1.63, 5.0, 5.0), aluminium_solid()},
       {"granite_core", "granite-like core of the contact-binary target (Tillotson)",
        "seed 002 Table 1; rho0 = 2630 kg/m^3, the inner-core bulk density of seed 002",
-       tillotson(2630.0, 7.1e10, 7.5e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0)},
+       tillotson(2630.0, 7.1e10, 7.5e10, 4.87e8, 4.72e6, 1.82e7, 0.5, 1.5, 5.0, 5.0), {}},
       {"granite", "granite (Tillotson)", "Melosh 1989, Impact Cratering, Table AII.3",
-       tillotson(2680.0, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 0.5, 1.3, 5.0, 5.0)},
+       tillotson(2680.0, 1.8e10, 1.8e10, 1.6e7, 3.5e6, 1.8e7, 0.5, 1.3, 5.0, 5.0), {}},
       {"iron", "iron, 130 kbar phase (Tillotson)", "Tillotson 1962 as tabulated in Melosh 1989, Table AII.3",
-       tillotson(7860.0, 1.28e11, 1.05e11, 9.5e6, 1.42e6, 8.45e6, 0.5, 1.5, 5.0, 5.0)},
+       tillotson(7860.0, 1.28e11, 1.05e11, 9.5e6, 1.42e6, 8.45e6, 0.5, 1.5, 5.0, 5.0), {}},
       {"ice", "pure water ice (Tillotson)", "Melosh 1989, Impact Cratering, Table AII.3",
-       tillotson(917.0, 9.47e9, 1.33e10, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0)},
+       tillotson(917.0, 9.47e9, 1.33e10, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0), {}},
       {"water", "liquid water (stiffened gas, gamma = 4.4, p_inf = 600 MPa)",
-       "Harlow & Amsden 1971; used by Saurel & Abgrall 1999", StiffenedGas{4.4, 6e8, 0.0}},
+       "Harlow & Amsden 1971; used by Saurel & Abgrall 1999", StiffenedGas{4.4, 6e8, 0.0}, {}},
       {"ideal_gas", "ideal gas, gamma = 1.4 (verification problems)", "gamma of a diatomic gas",
-       IdealGas{1.4, 0.0}},
+       IdealGas{1.4, 0.0}, {}},
   };
 }
 

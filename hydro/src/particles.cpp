@@ -5,18 +5,35 @@
 
 namespace rubble::hydro {
 
-const char* var_name(int v) {
-  static const char* names[] = {"x", "y", "z", "vx", "vy", "vz", "density", "internal energy", "smoothing length"};
-  return v >= 0 && v < NVAR ? names[v] : "?";
+Layout Layout::with(bool stress, bool damage, bool distention) {
+  Layout l;
+  if (stress) l.stress = l.nvar, l.nvar += 5;
+  if (damage) l.damage = l.nvar, l.nvar += 1;
+  if (distention) l.distention = l.nvar, l.nvar += 1;
+  return l;
 }
 
-void Particles::resize(std::size_t count) {
+std::string var_name(const Layout& l, int v) {
+  static const char* base[] = {"x", "y", "z", "vx", "vy", "vz", "density", "internal energy", "smoothing length"};
+  static const char* stress[] = {"xx", "yy", "xy", "xz", "yz"};
+  if (v >= 0 && v < NVAR) return base[v];
+  if (l.stress >= 0 && v >= l.stress && v < l.stress + 5) return std::string("deviatoric stress ") + stress[v - l.stress];
+  if (v == l.damage) return "damage (cube root)";
+  if (v == l.distention) return "distention";
+  return "?";
+}
+
+void Particles::resize(std::size_t count, const Layout& l) {
   n = count;
-  state.assign(static_cast<std::size_t>(NVAR) * n, 0.0);
+  layout = l;
+  state.assign(static_cast<std::size_t>(layout.nvar) * n, 0.0);
   mass.assign(n, 0.0);
   id.assign(n, 0);
   material.assign(n, 0);
   body.assign(n, 0);
+  flaw_start.clear();
+  flaw_strain.clear();
+  active_flaws.clear();
 }
 
 namespace {
@@ -29,11 +46,24 @@ void permute(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::si
 }  // namespace
 
 void Particles::reorder(const std::vector<std::uint32_t>& order) {
-  for (int v = 0; v < NVAR; ++v) permute(state, order, static_cast<std::size_t>(v) * n, n);
+  for (int v = 0; v < layout.nvar; ++v) permute(state, order, static_cast<std::size_t>(v) * n, n);
   permute(mass, order, 0, n);
   permute(id, order, 0, n);
   permute(material, order, 0, n);
   permute(body, order, 0, n);
+  if (has_flaws()) {
+    std::vector<std::uint32_t> start(n + 1, 0);
+    std::vector<double> strain;
+    strain.reserve(flaw_strain.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      std::uint32_t i = order[k];
+      strain.insert(strain.end(), flaw_strain.begin() + flaw_start[i], flaw_strain.begin() + flaw_start[i + 1]);
+      start[k + 1] = static_cast<std::uint32_t>(strain.size());
+    }
+    flaw_start = std::move(start);
+    flaw_strain = std::move(strain);
+    permute(active_flaws, order, 0, n);
+  }
 }
 
 std::vector<std::uint32_t> Particles::curve_order() const {
@@ -44,6 +74,15 @@ std::vector<std::uint32_t> Particles::curve_order() const {
 }
 
 void Particles::sort_along_curve() { reorder(curve_order()); }
+
+double Particles::bytes_per_particle() const {
+  if (n == 0) return 0.0;
+  double b = static_cast<double>(state.size() * sizeof(double) + mass.size() * sizeof(double) +
+                                 id.size() * sizeof(std::int64_t) + (material.size() + body.size()) * sizeof(std::int32_t) +
+                                 flaw_start.size() * sizeof(std::uint32_t) + flaw_strain.size() * sizeof(double) +
+                                 active_flaws.size() * sizeof(std::int32_t));
+  return b / static_cast<double>(n);
+}
 
 Totals totals(const Particles& p, const double* s) {
   Totals t;

@@ -134,6 +134,90 @@ std::size_t material_index(Scene& scene, const std::string& name) {
   return scene.materials.size();
 }
 
+// [materials.<name>.strength|fracture|porosity]: each model is off unless its
+// table is there; parameters default to the library entry's where it has them.
+void read_solid(const config::Table& t, SceneMaterial& m) {
+  const MaterialEntry* lib = m.base.empty() ? nullptr : find_material(m.base);
+  const SolidModel def = lib ? lib->solid : SolidModel{};
+  SolidModel& s = m.solid;
+  s = def;
+  s.yield = YieldModel::none;
+  s.fracture = FractureModel::none;
+  s.porosity = PorosityModel::none;
+  auto need = [](const config::Table& tt, const char* key, const units::Dimension& dim, double fallback) {
+    return fallback > 0.0 ? tt.quantity_or(key, dim, fallback) : tt.quantity(key, dim);
+  };
+  if (auto st = t.optional_table("strength")) {
+    s.yield = st->choice("model", {"von_mises", "collins"}) == "collins" ? YieldModel::collins : YieldModel::von_mises;
+    s.shear_modulus = need(*st, "shear_modulus", units::pressure, def.shear_modulus);
+    if (!(s.shear_modulus > 0)) st->fail("shear_modulus", "must be positive");
+    s.cohesion = need(*st, "cohesion", units::pressure, def.cohesion);
+    if (s.cohesion < 0) st->fail("cohesion", "must not be negative");
+    if (s.yield == YieldModel::collins) {
+      double ai = need(*st, "friction_angle_intact", units::dimensionless, std::atan(def.friction_intact));
+      double ad = need(*st, "friction_angle_damaged", units::dimensionless, std::atan(def.friction_damaged));
+      if (ai < 0 || ai >= 1.5707963) st->fail("friction_angle_intact", "expected an angle in [0, 90 deg)");
+      if (ad < 0 || ad >= 1.5707963) st->fail("friction_angle_damaged", "expected an angle in [0, 90 deg)");
+      s.friction_intact = std::tan(ai);
+      s.friction_damaged = std::tan(ad);
+      s.yield_max = need(*st, "yield_max", units::pressure, def.yield_max);
+      if (!(s.yield_max > s.cohesion)) st->fail("yield_max", "must exceed the cohesion (Y_M > Y0)");
+    }
+    m.source += "; strength " + std::string(yield_model_name(s.yield));
+  }
+  if (auto ft = t.optional_table("fracture")) {
+    ft->choice("model", {"grady_kipp"});
+    s.fracture = FractureModel::grady_kipp;
+    s.weibull_k = need(*ft, "weibull_k", units::Dimension{{0, -3, 0, 0}}, def.weibull_k);
+    s.weibull_m = need(*ft, "weibull_m", units::dimensionless, def.weibull_m);
+    if (!(s.weibull_k > 0)) ft->fail("weibull_k", "must be positive (flaws per m^3)");
+    if (!(s.weibull_m > 0)) ft->fail("weibull_m", "must be positive");
+    s.bulk_modulus = ft->quantity_or("bulk_modulus", units::pressure, def.bulk_modulus);
+    s.shear_modulus = s.strength() ? s.shear_modulus : ft->quantity_or("shear_modulus", units::pressure, def.shear_modulus);
+    s.initial_damage = ft->get_or<double>("initial_damage", 0.0);
+    if (s.initial_damage < 0 || s.initial_damage > 1) ft->fail("initial_damage", "expected 0 <= initial_damage <= 1");
+    s.flaws_per_particle = ft->get_or<double>("flaws_per_particle", 0.0);
+    if (s.flaws_per_particle < 0) ft->fail("flaws_per_particle", "must not be negative (0: ln N per particle)");
+    if (!s.strength()) ft->fail("model", "fracture needs [strength] for the same material (the flaws open under its stress)");
+    m.source += "; fracture grady_kipp";
+  }
+  if (auto pt = t.optional_table("porosity")) {
+    pt->choice("model", {"p_alpha"});
+    s.porosity = PorosityModel::p_alpha;
+    if (pt->has("porosity") && pt->has("alpha0")) pt->fail("porosity", "give 'porosity' or 'alpha0', not both");
+    if (pt->has("porosity")) {
+      double phi = pt->get<double>("porosity");
+      if (phi < 0 || phi >= 1) pt->fail("porosity", "expected 0 <= porosity < 1");
+      s.alpha0 = 1.0 / (1.0 - phi);
+    } else {
+      s.alpha0 = pt->get<double>("alpha0");
+    }
+    if (s.alpha0 < 1) pt->fail("alpha0", "the distention is at least 1");
+    s.alpha_e = pt->get_or<double>("alpha_e", 0.0);
+    if (s.alpha_e != 0.0 && (s.alpha_e < 1 || s.alpha_e > s.alpha0)) pt->fail("alpha_e", "expected 1 <= alpha_e <= alpha0");
+    s.p_e = need(*pt, "p_e", units::pressure, def.p_e);
+    s.p_s = need(*pt, "p_s", units::pressure, def.p_s);
+    if (!(s.p_s > s.p_e) || s.p_e < 0) pt->fail("p_s", "expected 0 <= p_e < p_s");
+    s.c_e = need(*pt, "c_e", units::velocity, def.c_e);
+    if (!(s.c_e > 0)) pt->fail("c_e", "must be positive");
+    s.c_0 = pt->quantity_or("c_0", units::velocity, 0.0);
+    s.bulk_modulus = pt->quantity_or("bulk_modulus", units::pressure, s.bulk_modulus);
+    s.compaction_damage = pt->get_or<bool>("compaction_damage", false);
+    m.source += "; porosity p_alpha";
+  }
+  // The matrix at rest gives what the scene leaves out: c_0 and K.
+  double rho0 = reference_density(m.eos);
+  if ((s.porous() || s.fractures()) && rho0 > 0) {
+    EosState e0 = evaluate(m.eos, rho0, 0.0);
+    if (s.porous() && s.c_0 == 0.0) s.c_0 = std::sqrt(std::max(e0.dp_drho, 0.0));
+    if (s.bulk_modulus == 0.0) s.bulk_modulus = rho0 * e0.dp_drho;
+  }
+  if ((s.porous() || s.fractures()) && !(s.bulk_modulus > 0))
+    t.fail(s.porous() ? "porosity" : "fracture", "needs 'bulk_modulus' (the EOS has no reference density to derive it)");
+  if (s.porous() && !(s.c_0 > s.c_e))
+    t.fail("porosity", "c_0 (the matrix sound speed, " + std::to_string(s.c_0) + " m/s) must exceed c_e");
+}
+
 void read_material(Scene& scene, const config::Table& t, const std::string& name) {
   SceneMaterial m;
   m.name = name;
@@ -164,6 +248,7 @@ void read_material(Scene& scene, const config::Table& t, const std::string& name
       set_eos_parameter(m.eos, p.key, v);
     }
   }
+  read_solid(t, m);
   scene.materials.push_back(std::move(m));
 }
 
@@ -224,6 +309,9 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
       sc.arkode.atol_density = a.quantity_or("atol_density", units::density, 1e-3);
       sc.arkode.atol_energy = a.quantity_or("atol_energy", units::specific_energy, 1.0);
       sc.arkode.atol_smoothing_length = a.quantity_or("atol_smoothing_length", units::length, 1e-6);
+      sc.arkode.atol_stress = a.quantity_or("atol_stress", units::pressure, 1e3);
+      sc.arkode.atol_damage = a.get_or<double>("atol_damage", 1e-4);
+      sc.arkode.atol_distention = a.get_or<double>("atol_distention", 1e-4);
     }
     sc.sph.courant = num->get_or<double>("courant", 0.3);
     if (!(sc.sph.courant > 0 && sc.sph.courant <= 1)) num->fail("courant", "expected 0 < courant <= 1");
@@ -244,6 +332,10 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     sc.sph.balsara = phys->get_or<bool>("balsara", false);
     sc.sph.xsph = phys->get_or<double>("xsph", 0.0);
     sc.sph.conductivity = phys->get_or<double>("conductivity", 0.0);
+    sc.sph.artificial_stress = phys->get_or<double>("artificial_stress", 0.0);
+    if (sc.sph.artificial_stress < 0) phys->fail("artificial_stress", "must not be negative (0: off, 0.3 typical)");
+    sc.sph.artificial_stress_n = phys->get_or<double>("artificial_stress_n", 4.0);
+    sc.sph.eta = sc.eta;
   }
 
   {
@@ -269,6 +361,10 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
   if (auto mats = root.optional_table("materials"))
     for (const auto& name : mats->table_names()) read_material(sc, mats->table(name), name);
 
+  for (const auto& m : sc.materials)
+    if (m.solid.porous() && sc.sph.density_summation)
+      throw InputError(sc.file.string() + ": material '" + m.name +
+                       "' is porous, which needs numerics.density = \"continuity\" (the distention follows drho/dt)");
   auto bodies = root.table("bodies");
   auto names = bodies.table_names();
   if (names.empty()) bodies.fail("", "the scene has no bodies");
@@ -294,7 +390,7 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
         t.fail("material", "no material '" + mat + "' in [materials] or the library" +
                                (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
       }
-      sc.materials.push_back({mat, mat, e->source, e->eos});
+      sc.materials.push_back({mat, mat, e->source, e->eos, {}});
     }
     b.material = mi;
     b.lattice = t.choice_or("lattice", {"cubic", "hcp"}, "cubic") == "hcp" ? LatticeKind::hcp : LatticeKind::cubic;
@@ -308,7 +404,9 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     }
     b.jitter = t.get_or<double>("jitter", 0.0);
     if (b.jitter < 0 || b.jitter >= 0.5) t.fail("jitter", "expected 0 <= jitter < 0.5 (fraction of the spacing)");
+    // A porous body's bulk density defaults to rho0 / alpha0.
     double rho_ref = reference_density(sc.materials[mi].eos);
+    if (sc.materials[mi].solid.porous()) rho_ref /= sc.materials[mi].solid.alpha0;
     b.density = rho_ref > 0 ? t.quantity_or("density", units::density, rho_ref) : t.quantity("density", units::density);
     if (!(b.density > 0)) t.fail("density", "must be positive");
     b.energy = t.quantity_or("energy", units::specific_energy, 0.0);
@@ -425,8 +523,9 @@ Particles build_particles(const Scene& sc) {
       if (box.periodic[d] && (q[static_cast<size_t>(d)] < box.lo[d] || q[static_cast<size_t>(d)] >= box.hi[d]))
         throw InputError(sc.file.string() + ": a body reaches outside the periodic box along axis " +
                          std::string(1, "xyz"[d]) + "; shrink it or enlarge [boundaries] box_min/box_max");
+  const Layout layout = effects_of(sc.sph, scene_solids(sc)).layout();
   Particles p;
-  p.resize(all.size());
+  p.resize(all.size(), layout);
   for (std::size_t i = 0; i < all.size(); ++i) {
     for (int d = 0; d < 3; ++d) {
       p.var(X + d)[i] = all[i][static_cast<size_t>(d)];
@@ -440,9 +539,42 @@ Particles build_particles(const Scene& sc) {
     p.material[i] = mat[i];
     p.body[i] = body[i];
   }
+  // Solid variables: S = 0, the initial damage, alpha0; Weibull flaws per body.
+  const std::size_t n = p.n;
+  std::vector<std::vector<double>> flaws(layout.damage >= 0 ? n : 0);
+  for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
+    const SolidModel& s = sc.materials[sc.bodies[bi].material].solid;
+    std::vector<std::size_t> members;
+    double volume = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (p.body[i] == static_cast<std::int32_t>(bi)) {
+        members.push_back(i);
+        volume += p.mass[i] / p.var(RHO)[i];
+        if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
+        if (s.fractures()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
+      }
+    if (s.fractures()) seed_flaws(s, members, volume, sc.seed, bi, flaws);
+  }
+  if (layout.damage >= 0) {
+    p.flaw_start.assign(n + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::sort(flaws[i].begin(), flaws[i].end());
+      p.flaw_start[i + 1] = p.flaw_start[i] + static_cast<std::uint32_t>(flaws[i].size());
+      p.flaw_strain.insert(p.flaw_strain.end(), flaws[i].begin(), flaws[i].end());
+    }
+    p.active_flaws.assign(n, 0);
+  }
   p.sort_along_curve();
   return p;
 }
+
+std::vector<SolidModel> scene_solids(const Scene& sc) {
+  std::vector<SolidModel> s;
+  for (const auto& m : sc.materials) s.push_back(m.solid);
+  return s;
+}
+
+Sph make_sph(const Scene& sc) { return Sph(sc.sph, scene_eos(sc), scene_solids(sc)); }
 
 std::vector<EquationOfState> scene_eos(const Scene& sc) {
   std::vector<EquationOfState> eos;

@@ -73,11 +73,28 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
   std::vector<double> density(sph.density(), sph.density() + p.n);
   using formats::Column;
   auto d = [](const std::vector<double>& a) { return std::span<const double>(a); };
-  formats::Writer w(path, formats::Format::state, formats::WriterOptions{scene.compression, true});
-  w.set_time(time, step);
-  w.set_parameters(resolved);
-  w.add_group("PartType0", p.n,
-              {
+  // The solid fields, only for the effects a scene has.
+  const Layout& l = p.layout;
+  std::vector<double> stress, damage, alpha;
+  std::vector<std::int32_t> total_flaws;
+  if (l.stress >= 0) {
+    stress.resize(6 * p.n);
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double sxx = p.var(l.stress)[i], syy = p.var(l.stress + 1)[i];
+      double c[6] = {sxx, syy, -(sxx + syy), p.var(l.stress + 2)[i], p.var(l.stress + 3)[i], p.var(l.stress + 4)[i]};
+      std::copy(c, c + 6, stress.begin() + static_cast<std::ptrdiff_t>(6 * i));
+    }
+  }
+  if (sph.effects().fracture || sph.effects().compaction_damage) {
+    damage.resize(p.n);
+    for (std::size_t i = 0; i < p.n; ++i) damage[i] = sph.damage(p, p.state.data(), i);
+  }
+  if (p.has_flaws()) {
+    total_flaws.resize(p.n);
+    for (std::size_t i = 0; i < p.n; ++i) total_flaws[i] = static_cast<std::int32_t>(p.flaw_count(i));
+  }
+  if (l.distention >= 0) alpha.assign(p.var(l.distention), p.var(l.distention) + p.n);
+  std::vector<Column> columns = {
                   Column{"Coordinates", "m", 3, d(x), ""},
                   Column{"Velocities", "m/s", 3, d(v), ""},
                   Column{"Masses", "kg", 1, d(p.mass), ""},
@@ -89,13 +106,28 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
                   Column{"SoundSpeed", "m/s", 1, d(sph.sound_speed()), ""},
                   Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(p.material), ""},
                   Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(p.body), ""},
-              });
+              };
+  if (!stress.empty()) columns.push_back(Column{"DeviatoricStress", "Pa", 6, d(stress), ""});
+  if (!damage.empty()) columns.push_back(Column{"Damage", "1", 1, d(damage), ""});
+  if (p.has_flaws()) {
+    columns.push_back(Column{"ActiveFlaws", "1", 1, std::span<const std::int32_t>(p.active_flaws), ""});
+    columns.push_back(Column{"TotalFlaws", "1", 1, std::span<const std::int32_t>(total_flaws), ""});
+  }
+  if (!alpha.empty()) columns.push_back(Column{"Distention", "1", 1, d(alpha), ""});
+  formats::Writer w(path, formats::Format::state, formats::WriterOptions{scene.compression, true});
+  w.set_time(time, step);
+  w.set_parameters(resolved);
+  w.add_group("PartType0", p.n, columns);
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const auto& m = scene.materials[k];
     formats::MaterialRecord rec{m.name, static_cast<std::int64_t>(k), {}, {{"eos", std::string(eos_name(m.eos))}}};
     if (!m.base.empty()) rec.texts.push_back({"base", m.base});
     rec.texts.push_back({"source", m.source});
     for (const auto& par : eos_parameters(m.eos)) rec.numbers.push_back({par.key, par.value});
+    rec.texts.push_back({"strength", yield_model_name(m.solid.yield)});
+    rec.texts.push_back({"fracture", fracture_model_name(m.solid.fracture)});
+    rec.texts.push_back({"porosity", porosity_model_name(m.solid.porosity)});
+    for (const auto& par : solid_parameters(m.solid)) rec.numbers.push_back({par.key, par.value});
     w.add_material(rec);
   }
   {
@@ -104,6 +136,10 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     auto r = w.file().create_group("Restart");
     r.set_attribute("Integrator", scene.integrator);
     r.write<double>("State", p.state, p.n);
+    if (p.has_flaws()) {  // the Weibull flaws, so that a restart sees the same ones
+      r.write<std::uint32_t>("FlawStart", p.flaw_start, 1);
+      r.write<double>("FlawStrains", p.flaw_strain, 1);
+    }
     if (lf) {
       r.write<double>("Derivatives", lf->derivatives(), p.n);
       r.set_attribute("LimitDt", lf->limit().dt);
@@ -122,7 +158,8 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
   auto x = formats::read_field<double>(f, "PartType0", "Coordinates", 3);
   std::size_t n = x.size() / 3;
   auto& p = s.particles;
-  p.resize(n);
+  const Layout layout = effects_of(scene.sph, scene_solids(scene)).layout();
+  p.resize(n, layout);
   p.mass = formats::read_field<double>(f, "PartType0", "Masses", 1);
   p.id = formats::read_field<std::int64_t>(f, "PartType0", "ParticleIDs", 1);
   p.material = formats::read_field<std::int32_t>(f, "PartType0", "MaterialIDs", 1);
@@ -134,10 +171,21 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
   if (f.has_group("Restart") && f.group("Restart").has_dataset("State")) {
     auto r = f.group("Restart");
     auto st = r.dataset("State");
-    if (st.rows() != static_cast<std::size_t>(NVAR) || st.cols() != n)
+    if (st.rows() != static_cast<std::size_t>(layout.nvar) || st.cols() != n)
       throw InputError(path.string() + ": /Restart/State has shape [" + std::to_string(st.rows()) + ", " +
-                       std::to_string(st.cols()) + "], expected [" + std::to_string(NVAR) + ", " + std::to_string(n) + "]");
+                       std::to_string(st.cols()) + "], but this scene's effects evolve [" + std::to_string(layout.nvar) +
+                       ", " + std::to_string(n) + "]; restart with the scene that wrote the file");
     p.state = st.read<double>();
+    if (layout.damage >= 0) {
+      if (!r.has_dataset("FlawStart") || !r.has_dataset("FlawStrains"))
+        throw InputError(path.string() + ": /Restart has no Weibull flaws (FlawStart, FlawStrains), but the scene "
+                         "has fracture; restart with the scene that wrote the file");
+      p.flaw_start = r.dataset("FlawStart").read<std::uint32_t>();
+      p.flaw_strain = r.dataset("FlawStrains").read<double>();
+      p.active_flaws = formats::read_field<std::int32_t>(f, "PartType0", "ActiveFlaws", 1);
+      if (p.flaw_start.size() != n + 1 || p.flaw_start.back() != p.flaw_strain.size())
+        throw InputError(path.string() + ": /Restart/FlawStart does not match /Restart/FlawStrains");
+    }
     if (r.has_dataset("Derivatives")) {
       s.derivatives = r.dataset("Derivatives").read<double>();
       s.limit.dt = r.attribute_double("LimitDt");
@@ -145,6 +193,9 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
       s.limit.particle = static_cast<std::size_t>(r.attribute_int("LimitParticle"));
     }
   } else {  // a state file without restart data (another tool wrote it): start from its fields
+    if (layout.nvar != NVAR)
+      throw InputError(path.string() + ": no /Restart/State, and the scene's solid effects need one to continue; "
+                       "start from the scene instead");
     auto v = formats::read_field<double>(f, "PartType0", "Velocities", 3);
     auto rho = formats::read_field<double>(f, "PartType0", "Density", 1);
     auto u = formats::read_field<double>(f, "PartType0", "InternalEnergy", 1);
@@ -169,7 +220,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   write_text_atomically(opt.out_dir / "scene.resolved.toml", resolved.resolved_toml());
   const double t_end = opt.until > 0 ? opt.until : scene.end_time;
 
-  Sph sph(scene.sph, scene_eos(scene));
+  Sph sph = make_sph(scene);
 
   Particles p;
   double t = 0.0;
@@ -192,8 +243,14 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
             scene.materials.size(), " materials; integrator ", scene.integrator, ", kernel ",
             kernel_name(scene.sph.kernel));
   log::info("effects: ", sph.effects().describe());
-  log::info("fields: Coordinates Velocities Masses ParticleIDs Density InternalEnergy SmoothingLength Pressure "
-            "SoundSpeed MaterialIDs BodyIDs");
+  log::info("fields: ", sph.effects().fields(), " (", static_cast<int>(p.bytes_per_particle()),
+            " bytes per particle of state)");
+  for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+    const auto& m = scene.materials[k].solid;
+    if (m.strength() || m.fractures() || m.porous())
+      log::info("material '", scene.materials[k].name, "': strength ", yield_model_name(m.yield), ", fracture ",
+                fracture_model_name(m.fracture), ", porosity ", porosity_model_name(m.porosity));
+  }
   log::info("output: ", opt.out_dir.string(), ", ", scene.output_times.size(), " output times up to ",
             format_sim_time(t_end));
 

@@ -3,7 +3,11 @@
 
 #include <omp.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace rubble::hydro {
 
@@ -14,16 +18,40 @@ std::string Effects::describe() const {
   if (xsph) s += ", XSPH";
   if (conductivity) s += ", artificial conductivity";
   s += density_summation ? ", density summation" : ", continuity equation";
+  if (strength) s += ", strength (Hooke/Jaumann, yield limiter)";
+  if (artificial_stress) s += ", artificial stress";
+  if (fracture) s += ", fracture (Grady-Kipp Weibull flaws, scalar damage)";
+  if (porosity) s += ", porosity (P-alpha)";
+  if (compaction_damage) s += ", compaction damage";
   return s;
 }
 
-Effects effects_of(const SphSettings& s) {
+Layout Effects::layout() const { return Layout::with(strength, fracture, porosity); }
+
+std::string Effects::fields() const {
+  std::string s = "Coordinates Velocities Masses ParticleIDs Density InternalEnergy SmoothingLength Pressure SoundSpeed "
+                  "MaterialIDs BodyIDs";
+  if (strength) s += " DeviatoricStress";
+  if (fracture || compaction_damage) s += " Damage";
+  if (fracture) s += " ActiveFlaws TotalFlaws";
+  if (porosity) s += " Distention";
+  return s;
+}
+
+Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) {
   Effects e;
   e.viscosity = s.alpha != 0.0 || s.beta != 0.0;
   e.balsara = e.viscosity && s.balsara;
   e.xsph = s.xsph != 0.0;
   e.conductivity = s.conductivity != 0.0;
   e.density_summation = s.density_summation;
+  for (const auto& m : solids) {
+    e.strength = e.strength || m.strength();
+    e.fracture = e.fracture || m.fractures();
+    e.porosity = e.porosity || m.porous();
+    e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
+  }
+  e.artificial_stress = e.strength && s.artificial_stress != 0.0;
   return e;
 }
 
@@ -40,8 +68,11 @@ const char* criterion_name(Criterion c) {
   return "?";
 }
 
-Sph::Sph(const SphSettings& settings, std::vector<EquationOfState> materials)
-    : settings_(settings), effects_(effects_of(settings)), materials_(std::move(materials)) {}
+Sph::Sph(const SphSettings& settings, std::vector<EquationOfState> materials, std::vector<SolidModel> solids)
+    : settings_(settings), materials_(std::move(materials)), solids_(std::move(solids)) {
+  solids_.resize(materials_.size());  // materials without solid models are fluids
+  effects_ = effects_of(settings_, solids_);
+}
 
 void Sph::resize(std::size_t n) {
   if (support_.size() == n) return;
@@ -50,23 +81,24 @@ void Sph::resize(std::size_t n) {
   pressure_.resize(n);
   sound_speed_.resize(n);
   neighbours_.resize(n);
-  if (effects_.density_summation) summed_density_.resize(n);  // only what an effect needs
+  // Only what an effect needs.
+  if (effects_.density_summation) summed_density_.resize(n);
   if (effects_.balsara) balsara_.resize(n);
-}
-
-namespace {
-
-// Keeps the smallest (dt, index): a total order, so the result does not depend
-// on how particles were shared among threads.
-inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i) {
-  if (dt < best.dt || (dt == best.dt && i < best.particle && c != Criterion::none)) {
-    best.dt = dt;
-    best.criterion = c;
-    best.particle = i;
+  if (effects_.strength) {
+    sigma_.resize(6 * n);
+    gradv_.resize(9 * n);
   }
+  if (effects_.artificial_stress) astress_.resize(6 * n);
 }
 
-}  // namespace
+double Sph::bytes_per_particle() const {
+  std::size_t n = support_.size();
+  if (n == 0) return 0.0;
+  std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
+                   balsara_.size() + sigma_.size() + gradv_.size() + astress_.size()) * sizeof(double) +
+                  neighbours_.size() * sizeof(std::uint32_t);
+  return static_cast<double>(b) / static_cast<double>(n);
+}
 
 template <class K>
 void Sph::density_loop(const Particles& p, const double* y, double* rho) {
@@ -110,115 +142,272 @@ void Sph::balsara_loop(const Particles& p, const double* y) {
   }
 }
 
-template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond>
-TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt) {
-  const std::size_t n = p.n;
-  const double *x = y, *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n, *h = y + H * n;
-  (void)x;
-  const double* m = p.mass.data();
-  const double* rho = density_;
-  const double* P = pressure_.data();
-  const double* c = sound_speed_.data();
-  const double alpha = settings_.alpha, beta = settings_.beta, eps = settings_.xsph, alpha_u = settings_.conductivity;
-  const double* u = y + U * n;
-  const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
-  const double h_min = settings_.h_min, h_max = settings_.h_max;
-  const double* hinv = hinv_.data();
-  TimestepLimit best;
-  std::size_t pairs = 0;
-#pragma omp parallel
-  {
-    TimestepLimit local;
-#pragma omp for schedule(dynamic, 64) reduction(+ : pairs)
-    for (std::size_t i = 0; i < n; ++i) {
-      const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i];
-      const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
-      double ax = 0, ay = 0, az = 0, drho = 0, du = 0, mu_max = 0;
-      double sx = 0, sy = 0, sz = 0;
-      std::uint32_t count = 0;
-      cells_.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-        ++count;
-        if (r2 == 0.0) return;
-        const double r = std::sqrt(r2), rinv = 1.0 / r;
-        const double hj = h[j];
-        // Each particle's pressure term with its own kernel (Springel & Hernquist
-        // 2002, without grad-h terms); viscosity with the mean gradient.
-        const double hii = hinv[i], hij = hinv[j];
-        const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
-        const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
-        const double g = 0.5 * (gi + gj);
-        double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
-        double vdotr = ux * dx + uy * dy + uz * dz;
-        double visc = 0.0;
-        if constexpr (Visc) {
-          if (vdotr < 0.0) {
-            double hbar = 0.5 * (hi + hj);
-            double mu = hbar * vdotr / (r2 + 0.01 * hbar * hbar);
-            visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-            if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
-            mu_max = std::max(mu_max, -mu);
-          }
-        }
-        const double f = Pi_rho2 * gi + P[j] / (rho[j] * rho[j]) * gj + visc * g;
-        ax -= m[j] * f * dx;
-        ay -= m[j] * f * dy;
-        az -= m[j] * f * dz;
-        drho += m[j] * gi * vdotr;
-        du += m[j] * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
-        if constexpr (Cond) {
-          double rhobar = 0.5 * (rhoi + rho[j]);
-          double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
-          du += m[j] * alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
-        }
-        if constexpr (Xsph) {
-          double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) * m[j] /
-                     (0.5 * (rhoi + rho[j]));
-          sx -= w * ux;
-          sy -= w * uy;
-          sz -= w * uz;
-        }
-      });
-      pairs += count;
-      neighbours_[i] = count;
-      dydt[X * n + i] = vxi + (Xsph ? eps * sx : 0.0);
-      dydt[Y * n + i] = vyi + (Xsph ? eps * sy : 0.0);
-      dydt[Z * n + i] = vzi + (Xsph ? eps * sz : 0.0);
-      dydt[VX * n + i] = ax;
-      dydt[VY * n + i] = ay;
-      dydt[VZ * n + i] = az;
-      dydt[RHO * n + i] = effects_.density_summation ? 0.0 : drho;
-      dydt[U * n + i] = du;
-      double dh = -hi / (3.0 * rhoi) * drho;  // (h/3) div v
-      if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0)) dh = 0.0;
-      dydt[H * n + i] = dh;
+namespace {
 
-      double signal = ci + (Visc ? 0.6 * (alpha * ci + beta * mu_max) : 0.0);
-      keep_min(local, C * hi / signal, Criterion::courant, i);
-      double a = std::sqrt(ax * ax + ay * ay + az * az);
-      if (a > 0.0) keep_min(local, fa * std::sqrt(hi / a), Criterion::acceleration, i);
-      if (dh != 0.0) keep_min(local, fh * hi / std::fabs(dh), Criterion::smoothing_length, i);
-    }
-#pragma omp critical
-    keep_min(best, local.dt, local.criterion, local.particle);
-  }
-  pairs_ = pairs;
-  return best;
+// The EOS of a porous material is evaluated at the matrix density alpha rho
+// and its pressure divided by alpha (seed 001 eq. 23).
+EosState material_state(const EquationOfState& eos, double rho, double u, double alpha) {
+  if (alpha == 1.0) return evaluate(eos, rho, u);
+  EosState s = evaluate(eos, alpha * rho, u);
+  s.pressure /= alpha;
+  return s;
 }
 
-// One instantiation of the pair loop per effect combination: the choice is
-// made once per evaluation, never per pair.
-template <class K>
-TimestepLimit Sph::dispatch(const Particles& p, const double* y, double* dydt) {
-  const unsigned key = (effects_.viscosity ? 1u : 0u) | (effects_.balsara ? 2u : 0u) | (effects_.xsph ? 4u : 0u) |
-                       (effects_.conductivity ? 8u : 0u);
-  switch (key) {
-#define RUBBLE_CASE(k) \
-  case k: return force_loop<K, (k & 1) != 0, (k & 2) != 0, (k & 4) != 0, (k & 8) != 0>(p, y, dydt);
-    RUBBLE_CASE(0) RUBBLE_CASE(1) RUBBLE_CASE(3) RUBBLE_CASE(4) RUBBLE_CASE(5) RUBBLE_CASE(7)
-    RUBBLE_CASE(8) RUBBLE_CASE(9) RUBBLE_CASE(11) RUBBLE_CASE(12) RUBBLE_CASE(13) RUBBLE_CASE(15)
-#undef RUBBLE_CASE
-    default: return force_loop<K, false, false, false, false>(p, y, dydt);  // Balsara needs viscosity
+// Symmetric tensors as (xx yy zz xy xz yz).
+using Sym = std::array<double, 6>;
+
+double second_invariant(const Sym& s) {
+  return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
+}
+
+Eigen::Matrix3d to_matrix(const Sym& s) {
+  Eigen::Matrix3d m;
+  m << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+  return m;
+}
+
+double max_principal(const Sym& s) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(to_matrix(s), Eigen::EigenvaluesOnly);
+  return es.eigenvalues()(2);  // increasing order
+}
+
+}  // namespace
+
+double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
+  const std::size_t n = p.n;
+  const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
+  double D = 0.0;
+  if (s.fractures()) {
+    double d = y[static_cast<std::size_t>(p.layout.damage) * n + i];
+    D = d * d * d;
   }
+  if (s.porous() && s.compaction_damage && s.alpha0 > 1.0) {
+    double a = y[static_cast<std::size_t>(p.layout.distention) * n + i];
+    D += 1.0 - (a - 1.0) / (s.alpha0 - 1.0);
+  }
+  return std::clamp(D, 0.0, 1.0);
+}
+
+SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, double rho) const {
+  const std::size_t n = p.n;
+  const std::size_t mi = static_cast<std::size_t>(p.material[i]);
+  const SolidModel& s = solids_[mi];
+  SolidState ls;
+  double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
+  ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
+  const double P = ls.eos.pressure;
+  ls.damage = damage(p, y, i);
+  const double D = ls.damage;
+  if (s.strength()) {
+    const double* S = y + static_cast<std::size_t>(p.layout.stress) * n + i;
+    double sxx = S[0], syy = S[n], sxy = S[2 * n], sxz = S[3 * n], syz = S[4 * n];
+    ls.S = {sxx, syy, -(sxx + syy), sxy, sxz, syz};
+    double j2 = second_invariant(ls.S);
+    double Y = yield_stress(s, P, D);
+    ls.yield = Y;
+    if (3.0 * j2 > Y * Y) {
+      ls.limiter = j2 > 0.0 ? Y / std::sqrt(3.0 * j2) : 0.0;
+      for (double& c : ls.S) c *= ls.limiter;
+    }
+  }
+  const double ph = P >= 0.0 ? P : (1.0 - D) * P;
+  for (int k = 0; k < 6; ++k) ls.sigma[static_cast<std::size_t>(k)] = (1.0 - D) * ls.S[static_cast<std::size_t>(k)];
+  ls.sigma[0] -= ph;
+  ls.sigma[1] -= ph;
+  ls.sigma[2] -= ph;
+  return ls;
+}
+
+void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& bad) {
+  const std::size_t n = p.n;
+  const int dist = p.layout.distention;
+  bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    double rho = density_[i], u = y[U * n + i];
+    if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(u)) {
+      bad = std::min(bad, i);
+      continue;
+    }
+    const std::size_t mi = static_cast<std::size_t>(p.material[i]);
+    double alpha = dist >= 0 && solids_[mi].porous() ? y[static_cast<std::size_t>(dist) * n + i] : 1.0;
+    EosState s = material_state(materials_[mi], rho, u, alpha);
+    pressure_[i] = s.pressure;
+    sound_speed_[i] = s.sound_speed;
+  }
+}
+
+// Strength: the damaged, yield-limited stress sigma/rho^2 of every particle
+// for the pair loop, the longitudinal sound speed for the time step, and the
+// artificial stress R when it is on.
+void Sph::stress_pass(const Particles& p, const double* y) {
+  const std::size_t n = p.n;
+  const double eps = settings_.artificial_stress;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double rho = density_[i];
+    const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
+    SolidState ls = solid_state(p, y, i, rho);
+    const double k = 1.0 / (rho * rho);
+    for (int c = 0; c < 6; ++c) sigma_[6 * i + static_cast<std::size_t>(c)] = ls.sigma[static_cast<std::size_t>(c)] * k;
+    if (s.strength()) {
+      double cs = sound_speed_[i];
+      sound_speed_[i] = std::sqrt(cs * cs + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus / rho);
+    }
+    if (effects_.artificial_stress) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(to_matrix(ls.sigma));
+      Eigen::Vector3d r;
+      for (int a = 0; a < 3; ++a) r(a) = es.eigenvalues()(a) > 0.0 ? -eps * es.eigenvalues()(a) * k : 0.0;
+      Eigen::Matrix3d Rm = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
+      double* R = astress_.data() + 6 * i;
+      R[0] = Rm(0, 0), R[1] = Rm(1, 1), R[2] = Rm(2, 2), R[3] = Rm(0, 1), R[4] = Rm(0, 2), R[5] = Rm(1, 2);
+    }
+  }
+}
+
+// Rates of the solid variables: Hooke's law in Jaumann form for S, crack
+// growth for the damage, P-alpha for the distention.
+void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
+  const std::size_t n = p.n;
+  const Layout& l = p.layout;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
+    const double rho = density_[i];
+    SolidState ls;
+    bool need_state = s.strength() || s.fractures();
+    if (need_state) ls = solid_state(p, y, i, rho);
+    if (l.stress >= 0) {
+      double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
+      if (s.strength()) {
+        const double* L = gradv_.data() + 9 * i;
+        const double mu2 = 2.0 * s.shear_modulus;
+        const double exx = L[0], eyy = L[4], ezz = L[8];
+        const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
+        const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
+        const double tr = (exx + eyy + ezz) / 3.0;
+        const auto& S = ls.S;
+        const double Sxx = S[0], Syy = S[1], Szz = S[2], Sxy = S[3], Sxz = S[4], Syz = S[5];
+        // (W S - S W) with W antisymmetric: W = [[0, wxy, wxz], [-wxy, 0, wyz], [-wxz, -wyz, 0]].
+        const double rxx = 2.0 * (wxy * Sxy + wxz * Sxz);
+        const double ryy = 2.0 * (-wxy * Sxy + wyz * Syz);
+        const double rxy = wxy * (Syy - Sxx) + wxz * Syz + wyz * Sxz;
+        const double rxz = wxz * (Szz - Sxx) + wxy * Syz - wyz * Sxy;
+        const double ryz = wyz * (Szz - Syy) - wxy * Sxz - wxz * Sxy;
+        dS[0] = mu2 * (exx - tr) + rxx;
+        dS[n] = mu2 * (eyy - tr) + ryy;
+        dS[2 * n] = mu2 * exy + rxy;
+        dS[3 * n] = mu2 * exz + rxz;
+        dS[4 * n] = mu2 * eyz + ryz;
+      } else {
+        for (int c = 0; c < 5; ++c) dS[static_cast<std::size_t>(c) * n] = 0.0;
+      }
+    }
+    if (l.damage >= 0) {
+      double& dd = dydt[static_cast<std::size_t>(l.damage) * n + i];
+      dd = 0.0;
+      if (s.fractures() && p.has_flaws()) {
+        const double d = y[static_cast<std::size_t>(l.damage) * n + i];
+        const double E = s.youngs_modulus();
+        const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
+        const double* f = p.flaw_strain.data() + p.flaw_start[i];
+        const std::uint32_t nf = p.flaw_count(i);
+        std::uint32_t active = static_cast<std::uint32_t>(std::upper_bound(f, f + nf, strain) - f);
+        active = std::max(active, static_cast<std::uint32_t>(p.active_flaws[i]));
+        const double cap = nf ? std::cbrt(static_cast<double>(active) / nf) : 1.0;
+        if (active > 0 && d < cap) {
+          double cg = 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus) / rho);
+          dd = cg / y[H * n + i];
+        }
+      }
+    }
+    if (l.distention >= 0) {
+      double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
+      da = 0.0;
+      if (s.porous())
+        da = distention_rate(s, materials_[static_cast<std::size_t>(p.material[i])],
+                             y[static_cast<std::size_t>(l.distention) * n + i], rho, y[U * n + i], dydt[RHO * n + i],
+                             dydt[U * n + i]);
+    }
+  }
+}
+
+bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
+  const std::size_t n = p.n;
+  const auto& box = settings_.box;
+  bool changed = false;
+  for (int d = 0; d < 3; ++d) {
+    if (!box.periodic[d]) continue;
+    double lo = box.lo[d], L = box.length(d);
+    double* x = y + (X + d) * n;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (x[i] < lo) x[i] += L, changed = true;
+      else if (x[i] >= lo + L) x[i] -= L, changed = true;
+    }
+  }
+  double hmin = settings_.h_min, hmax = settings_.h_max;
+  double* h = y + H * n;
+  for (std::size_t i = 0; i < n; ++i) {
+    double c = std::clamp(h[i], hmin, hmax);
+    if (c != h[i]) h[i] = c, changed = true;
+  }
+  return changed;
+}
+
+bool Sph::project(Particles& p, double* y, const double* y_old) {
+  const bool moved = wrap_and_clamp(p, y);
+  if (!effects_.strength && !effects_.fracture && !effects_.porosity) return moved;
+  const std::size_t n = p.n;
+  const Layout& l = p.layout;
+  const double* rho_of = effects_.density_summation && density_ ? density_ : y + RHO * n;
+  int changed = 0;
+#pragma omp parallel for schedule(static) reduction(| : changed)
+  for (std::size_t i = 0; i < n; ++i) {
+    const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
+    if (s.porous()) {
+      // 1 <= alpha <= alpha0, and never above the crush curve.
+      double& a = y[static_cast<std::size_t>(l.distention) * n + i];
+      const double rho = rho_of[i];
+      double top = s.alpha0;
+      if (rho > 0.0 && std::isfinite(rho) && std::isfinite(a)) {
+        EosState e = material_state(materials_[static_cast<std::size_t>(p.material[i])], rho, y[U * n + i], a);
+        if (e.pressure > s.p_e) top = std::min(top, crush_curve(s, e.pressure));
+      }
+      double c = std::clamp(a, 1.0, top);
+      if (c != a) a = c, changed = 1;
+    }
+    if (s.fractures()) {
+      double& d = y[static_cast<std::size_t>(l.damage) * n + i];
+      double old = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
+      if (d < old) d = old, changed = 1;
+    }
+    if (!s.strength() && !s.fractures()) continue;
+    const double rho = rho_of[i];
+    if (!(rho > 0.0) || !std::isfinite(rho)) continue;  // the next evaluation reports it
+    SolidState ls = solid_state(p, y, i, rho);
+    if (s.strength() && ls.limiter < 1.0) {
+      double* S = y + static_cast<std::size_t>(l.stress) * n + i;
+      for (int c = 0; c < 5; ++c) S[static_cast<std::size_t>(c) * n] *= ls.limiter;
+      changed = 1;
+    }
+    if (s.fractures() && p.has_flaws()) {
+      const double E = s.youngs_modulus();
+      const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
+      const double* f = p.flaw_strain.data() + p.flaw_start[i];
+      const std::uint32_t nf = p.flaw_count(i);
+      std::int32_t active = static_cast<std::int32_t>(std::upper_bound(f, f + nf, strain) - f);
+      if (active > p.active_flaws[i]) p.active_flaws[i] = active;
+      double& d = y[static_cast<std::size_t>(l.damage) * n + i];
+      const double cap = nf ? std::cbrt(static_cast<double>(p.active_flaws[i]) / nf) : 1.0;
+      // Never below the damage before the step (an initial damage may exceed the cap).
+      const double floor = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
+      double c = std::clamp(d, 0.0, std::max(cap, floor));
+      if (c != d) d = c, changed = 1;
+    }
+  }
+  return moved || changed != 0;
 }
 
 std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
@@ -233,6 +422,8 @@ std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
 
 TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt) {
   const std::size_t n = p.n;
+  if (p.layout != effects_.layout())
+    throw std::logic_error("particles carry a variable layout that differs from the one the effects need");
   resize(n);
   fault_ = NumericalFault{};
   const double* h = y + H * n;
@@ -241,7 +432,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     for (std::size_t i = 0; i < n; ++i) {
       double q = y[static_cast<std::size_t>(v) * n + i];
       if (!std::isfinite(q) || (v == H && !(q > 0.0))) {
-        fault_ = {true, i, var_name(v), q};
+        fault_ = {true, i, var_name(p.layout, v), q};
         return {};
       }
     }
@@ -263,32 +454,24 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     // Equation of state, and the state's own sanity (the lowest faulty index
     // is reported, whatever the thread count).
     std::size_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-    for (std::size_t i = 0; i < n; ++i) {
-      double rho = density_[i], u = y[U * n + i];
-      if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(u)) {
-        bad = std::min(bad, i);
-        continue;
-      }
-      EosState s = evaluate(materials_[static_cast<std::size_t>(p.material[i])], rho, u);
-      pressure_[i] = s.pressure;
-      sound_speed_[i] = s.sound_speed;
-    }
+    equation_of_state(p, y, bad);
     if (bad < n) {
       double rho = density_[bad], u = y[U * n + bad];
       fault_ = (!(rho > 0.0) || !std::isfinite(rho)) ? NumericalFault{true, bad, "density", rho}
                                                       : NumericalFault{true, bad, "internal energy", u};
       return {};
     }
+    if (effects_.strength) stress_pass(p, y);
     if (effects_.balsara) balsara_loop<K>(p, y);
-    TimestepLimit limit;
-    limit = dispatch<K>(p, y, dydt);
-    std::size_t first = static_cast<std::size_t>(NVAR) * n;
+    TimestepLimit limit = dispatch<K>(p, y, dydt);
+    if (effects_.strength || effects_.fracture || effects_.porosity) solid_rates(p, y, dydt);
+    const std::size_t total = static_cast<std::size_t>(p.layout.nvar) * n;
+    std::size_t first = total;
 #pragma omp parallel for schedule(static) reduction(min : first)
-    for (std::size_t k = 0; k < static_cast<std::size_t>(NVAR) * n; ++k)
+    for (std::size_t k = 0; k < total; ++k)
       if (!std::isfinite(dydt[k])) first = std::min(first, k);
-    if (first < static_cast<std::size_t>(NVAR) * n)
-      fault_ = {true, first % n, std::string("rate of ") + var_name(static_cast<int>(first / n)), dydt[first]};
+    if (first < total)
+      fault_ = {true, first % n, "rate of " + var_name(p.layout, static_cast<int>(first / n)), dydt[first]};
     return limit;
   });
 }

@@ -92,7 +92,7 @@ speed = "3 km/s"
     sc.arkode.atol_velocity = rtol;
     sc.arkode.atol_density = rtol;
     sc.arkode.atol_energy = 1e3 * rtol;
-    Sph sph(sc.sph, scene_eos(sc));
+    Sph sph = make_sph(sc);
     Particles p = initial_particles(sc, sph);
     auto in = make_integrator(sc, sph, p);
     in->start(0.0);

@@ -89,7 +89,7 @@ TEST(Run, RestartContinuesBitForBit) {
 TEST(Run, NumericalFaultNamesTheParticleAndRestoresTheState) {
   auto doc = config::Document::from_string(kSmallImpact, "small_impact.toml");
   Scene scene = read_scene(doc, "small_impact.toml");
-  Sph sph(scene.sph, scene_eos(scene));
+  Sph sph = make_sph(scene);
   Particles p = initial_particles(scene, sph);
   Leapfrog lf(sph, p);
   lf.start();

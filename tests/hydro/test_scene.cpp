@@ -169,7 +169,7 @@ velocity = [3, -2, 1]
     auto doc = config::Document::from_string(text, "periodic.toml");
     Scene sc = read_scene(doc, "periodic.toml");
     ASSERT_TRUE(sc.sph.box.periodic[0] && sc.sph.box.periodic[2]);
-    Sph sph(sc.sph, scene_eos(sc));
+    Sph sph = make_sph(sc);
     Particles p = initial_particles(sc, sph);
     auto in = make_integrator(sc, sph, p);
     in->start(0.0);

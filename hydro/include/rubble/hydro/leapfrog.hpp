@@ -4,6 +4,7 @@
 //   x_{n+1} = x_n + (v_n + dv_xsph_n) dt + a_n dt^2/2
 //   q_pred  = q_n + dq/dt_n dt               (q = v, rho, u, h)
 //   q_{n+1} = q_n + (dq/dt_n + dq/dt(x_{n+1}, q_pred)) dt/2
+// followed by the constraints of the solid models (Sph::project)
 // which is the KDK scheme with the usual prediction of the velocity-dependent
 // quantities (Springel 2005). The next step starts from the derivatives of
 // the last evaluation, so a restart that restores them (set_derivatives)
@@ -60,7 +61,6 @@ class Leapfrog {
 
  private:
   void evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit);
-  void wrap_and_clamp(double* y);
   Sph& sph_;
   Particles& p_;
   std::vector<double> d_old_, d_new_, backup_;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/solid.hpp"
 
 namespace rubble::hydro {
 
@@ -16,6 +17,9 @@ struct MaterialEntry {
   std::string description;
   std::string source;
   EquationOfState eos;
+  /// Default solid parameters (the models themselves are off until a scene
+  /// turns them on): shear modulus, yield, Weibull and P-alpha constants.
+  SolidModel solid;
 };
 
 /// Every shipped material, in the order `rubble hydro materials` lists them.

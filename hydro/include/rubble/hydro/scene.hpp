@@ -24,6 +24,7 @@ struct SceneMaterial {
   std::string base;    ///< library entry it started from ("" if fully specified)
   std::string source;  ///< where its parameters come from
   EquationOfState eos;
+  SolidModel solid;  ///< strength, fracture, porosity (each off unless the scene asks)
 };
 
 enum class ShapeKind { sphere, half_sphere, box, ellipsoid, union_of };
@@ -87,6 +88,10 @@ Particles build_particles(const Scene& scene);
 
 /// The equations of state of a scene's materials, indexed by material id.
 std::vector<EquationOfState> scene_eos(const Scene& scene);
+/// The solid models of a scene's materials, indexed by material id.
+std::vector<SolidModel> scene_solids(const Scene& scene);
+/// The SPH evaluator of a scene (settings, equations of state, solid models).
+Sph make_sph(const Scene& scene);
 
 /// The initial state of a run: build_particles, then the kernel-summed
 /// density when the scene asks for numerics.initial_density = "summation".

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The SPH derivative evaluation: continuity (or density summation), momentum
-// with the stress tensor sigma = -p I (deviatoric stress joins with issue 4),
-// energy with the PdV and viscous terms, Monaghan artificial viscosity with an
-// optional Balsara switch, XSPH, and dh/dt = (h/3) div v.
+// with the stress tensor sigma = -p I (fluids) or -p^ I + (1 - D) S (solids,
+// solid.hpp), energy with the stress work and viscous terms, Monaghan
+// artificial viscosity with an optional Balsara switch, XSPH, Monaghan (2000)
+// artificial stress, and dh/dt = (h/3) div v.
 //
 // Equations (Monaghan 1992, 2005; Springel & Hernquist 2002 without the grad-h
 // terms; seed 001 section 2.2). Each particle's pressure term uses its own
@@ -12,17 +13,27 @@
 //   drho_i/dt = sum_j m_j v_ij . gradW_ij(h_i)
 //   dv_i/dt   = -sum_j m_j (p_i/rho_i^2 gradW_ij(h_i) + p_j/rho_j^2 gradW_ij(h_j) + Pi_ij gradW_ij)
 //   du_i/dt   = sum_j m_j (p_i/rho_i^2 gradW_ij(h_i) + Pi_ij/2 gradW_ij) . v_ij
+// and with strength p/rho^2 I becomes -sigma/rho^2 in both (the work of the
+// deviatoric stress joins the energy equation), and the velocity gradient
+//   (grad v)_i^{ab} = -(1/rho_i) sum_j m_j v_ij^a gradW_ij^b(h_i)
+// (the same sum as the continuity equation) drives Hooke's law;
 //   Pi_ij     = (-alpha c_ij mu_ij + beta mu_ij^2)/rho_ij  if v_ij . x_ij < 0,
 //   mu_ij     = h_ij v_ij . x_ij/(r_ij^2 + 0.01 h_ij^2)
 //   XSPH:     dx_i/dt = v_i + eps sum_j m_j/rho_ij (v_j - v_i) W_ij
 //   artificial conductivity (Price 2008, eq. 28):
 //             du_i/dt += sum_j m_j alpha_u v_sig (u_i - u_j)/rho_ij dW_ij/dr,
 //             v_sig = sqrt(|p_i - p_j|/rho_ij)
-// The effect set (viscosity, Balsara, XSPH, density summation) is derived
-// from the settings; the pair loop is a template instantiated for each
-// combination, and the arrays an effect needs exist only when it is on.
+//   artificial stress (Monaghan 2000; Gray, Monaghan & Swift 2001):
+//             dv_i/dt += sum_j m_j f_ij^n (R_i + R_j) gradW_ij, f_ij = W(r_ij)/W(dp),
+//             R = rotated diag(-eps sigma'_k/rho^2 for tensile principal stresses)
+//             (and the matching work in du/dt, so energy stays conserved)
+// The effect set (viscosity, Balsara, XSPH, conductivity, density summation,
+// strength, fracture, porosity, artificial stress) is derived from the
+// settings and the materials; the pair loop is a template instantiated for
+// each combination, and the arrays an effect needs exist only when it is on.
 #pragma once
 
+#include <array>
 #include <limits>
 #include <string>
 #include <vector>
@@ -31,6 +42,7 @@
 #include "rubble/hydro/kernels.hpp"
 #include "rubble/hydro/neighbours.hpp"
 #include "rubble/hydro/particles.hpp"
+#include "rubble/hydro/solid.hpp"
 
 namespace rubble::hydro {
 
@@ -47,6 +59,9 @@ struct SphSettings {
   double courant = 0.3;             ///< dt <= C h / (c + 0.6 (alpha c + beta mu_max))
   double acceleration_factor = 0.25;  ///< dt <= f sqrt(h / |a|)
   double smoothing_factor = 0.2;    ///< dt <= f h / |dh/dt|
+  double artificial_stress = 0.0;   ///< Monaghan (2000) epsilon (0: off; 0.3 in Gray et al. 2001)
+  double artificial_stress_n = 4.0; ///< exponent n of f_ij
+  double eta = 1.3;                 ///< h / particle spacing (the dp of the artificial stress)
   PeriodicBox box;
 };
 
@@ -57,12 +72,33 @@ struct Effects {
   bool xsph = false;
   bool conductivity = false;
   bool density_summation = false;
+  bool strength = false;           ///< some material has a yield model (deviatoric stress evolved)
+  bool fracture = false;           ///< some material has Weibull flaws (damage evolved)
+  bool porosity = false;           ///< some material is porous (distention evolved)
+  bool compaction_damage = false;  ///< some porous material turns compaction into damage
+  bool artificial_stress = false;  ///< strength with the Monaghan (2000) correction
   std::string describe() const;  ///< "artificial viscosity, XSPH, ..." for the run log
+  /// The evolved variables these effects need.
+  Layout layout() const;
+  /// The per-particle arrays these effects hold, for the run log.
+  std::string fields() const;
 };
-Effects effects_of(const SphSettings& s);
+Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids = {});
 
 enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, none };
 const char* criterion_name(Criterion c);
+
+/// What the solid models make of one particle in a state: its pressure,
+/// total damage, the yield-limited deviatoric stress and the damaged stress.
+/// Tensors as (xx yy zz xy xz yz).
+struct SolidState {
+  EosState eos;          ///< at the matrix density for porous materials, pressure / alpha
+  double damage = 0.0;   ///< total damage D
+  double yield = 0.0;    ///< Y(p, D) of the yield model (0 without strength)
+  double limiter = 1.0;  ///< min(1, Y / sqrt(3 J2)) of the evolved S
+  std::array<double, 6> S{};      ///< limited deviatoric stress
+  std::array<double, 6> sigma{};  ///< -p^ I + (1 - D) S
+};
 
 struct TimestepLimit {
   double dt = std::numeric_limits<double>::infinity();
@@ -80,9 +116,10 @@ struct NumericalFault {
 
 class Sph {
  public:
-  Sph(const SphSettings& settings, std::vector<EquationOfState> materials);
+  /// `solids` gives each material's solid models (empty: every material a fluid).
+  Sph(const SphSettings& settings, std::vector<EquationOfState> materials, std::vector<SolidModel> solids = {});
 
-  /// Evaluates dy/dt for the state y (NVAR * n layout, particle data from p)
+  /// Evaluates dy/dt for the state y (p.layout, particle data from p)
   /// into dydt, and returns the time-step limit of this state. Pressure, sound
   /// speed and the density used are kept for output. A non-finite derivative
   /// or a non-positive density is reported in fault() (dydt is then unusable).
@@ -92,10 +129,27 @@ class Sph {
   /// (self term included), whatever the density method of the run.
   std::vector<double> summed_density(const Particles& p, const double* y);
 
+  /// Applies the constraints of an accepted step to the state y (the state
+  /// before the step is y_old): periodic wrap, h within its bounds, the yield
+  /// limiter on S, damage monotone within [0, min(1, (n_active/n_flaws))],
+  /// activated flaws counted, distention within [1, alpha0]. Returns true if
+  /// it changed a value (an integrator with history then restarts).
+  bool project(Particles& p, double* y, const double* y_old);
+  /// Only the periodic wrap and the h bounds (for predicted states); true if
+  /// it changed a value.
+  bool wrap_and_clamp(const Particles& p, double* y) const;
+
   const NumericalFault& fault() const { return fault_; }
   const SphSettings& settings() const { return settings_; }
   const Effects& effects() const { return effects_; }
   const std::vector<EquationOfState>& materials() const { return materials_; }
+  const std::vector<SolidModel>& solids() const { return solids_; }
+  /// Total damage D (tensile plus compaction, at most 1) of particle i in y.
+  double damage(const Particles& p, const double* y, std::size_t i) const;
+  /// The solid state of particle i in y at density rho.
+  SolidState solid_state(const Particles& p, const double* y, std::size_t i, double rho) const;
+  /// Work arrays this object holds, in bytes per particle.
+  double bytes_per_particle() const;
 
   const std::vector<double>& pressure() const { return pressure_; }
   const std::vector<double>& sound_speed() const { return sound_speed_; }
@@ -114,14 +168,21 @@ class Sph {
   TimestepLimit dispatch(const Particles& p, const double* y, double* dydt);
   template <class K>
   void balsara_loop(const Particles& p, const double* y);
-  template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond>
+  template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond, int Solid>
   TimestepLimit force_loop(const Particles& p, const double* y, double* dydt);
+  void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
+  void stress_pass(const Particles& p, const double* y);
+  void solid_rates(const Particles& p, const double* y, double* dydt);
 
   SphSettings settings_;
   Effects effects_;
   std::vector<EquationOfState> materials_;
+  std::vector<SolidModel> solids_;
   CellList cells_;
   std::vector<double> support_, hinv_, pressure_, sound_speed_, summed_density_, balsara_;
+  // Solid effects only: sigma/rho^2 (xx yy zz xy xz yz), grad v (row-major 3x3),
+  // the artificial stress R (xx yy zz xy xz yz).
+  std::vector<double> sigma_, gradv_, astress_;
   std::vector<std::uint32_t> neighbours_;
   const double* density_ = nullptr;
   NumericalFault fault_;

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Solid-body models of a material: strength (deviatoric stress and yield),
+// fracture (Weibull flaws and damage) and porosity (P-alpha distention).
+// Each is off unless the scene turns it on for that material; docs/solid.md
+// lists every model with its equations, parameters and references.
+//
+//   Hooke/Jaumann   dS/dt = 2 mu (eps' - tr(eps')/3 I) + W S - S W,
+//                   eps' = (L + L^T)/2, W = (L - L^T)/2, L = grad v
+//                   (seed 001 eqs 6-8; the Jaumann rate of Libersky & Petschek 1991)
+//   yield limiter   S -> min(1, Y / sqrt(3 J2)) S, J2 = S:S/2
+//   von Mises       Y = Y0
+//   Collins et al.  Y_I = Y0 + mu_i p / (1 + mu_i p / (Y_M - Y0)),
+//   (2004)          Y_D = min(mu_d p, Y_I),  Y = (1 - D) Y_I + D Y_D   (seed 001 eqs 17-19)
+//   damaged stress  sigma = -p^ I + (1 - D) S, p^ = p (p >= 0), (1 - D) p (p < 0)   (eqs 9-10)
+//   Grady-Kipp /    flaw activation strains eps_j = (j / (k V))^(1/m) (eq. 11), local strain
+//   Benz-Asphaug    eps = sigma_1 / ((1 - D) E), d D^(1/3)/dt = c_g / R_s once a flaw is active,
+//   (1995)          c_g = 0.4 sqrt((K + 4/3 (1 - D) mu) / rho) (eq. 13), D <= n_active / n_flaws
+//   P-alpha         p = p_s(alpha rho, u) / alpha (eq. 23), crush curve (eq. 24) between p_e
+//   (Jutzi 2008)    and p_s, elastic branch (eqs 26-27), d alpha/dt from seed 000's
+//                   chain-rule form; optional compaction damage D_p = 1 - (alpha-1)/(alpha0-1)
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "rubble/hydro/eos.hpp"
+
+namespace rubble::hydro {
+
+enum class YieldModel { none, von_mises, collins };
+enum class FractureModel { none, grady_kipp };
+enum class PorosityModel { none, p_alpha };
+
+const char* yield_model_name(YieldModel m);
+const char* fracture_model_name(FractureModel m);
+const char* porosity_model_name(PorosityModel m);
+
+/// The solid-body models of one material and their parameters (SI).
+struct SolidModel {
+  // Strength.
+  YieldModel yield = YieldModel::none;  ///< none: no deviatoric stress (a fluid)
+  double shear_modulus = 0.0;           ///< mu [Pa]
+  double cohesion = 0.0;                ///< von Mises Y, or Collins Y0 [Pa]
+  double friction_intact = 0.0;         ///< Collins mu_i = tan(alpha_intact)
+  double friction_damaged = 0.0;        ///< Collins mu_d = tan(alpha_damaged)
+  double yield_max = 0.0;               ///< Collins Y_M, the shear strength at infinite pressure [Pa]
+  // Fracture.
+  FractureModel fracture = FractureModel::none;
+  double bulk_modulus = 0.0;    ///< K [Pa], for the crack speed and Young's modulus
+  double weibull_k = 0.0;       ///< [m^-3]
+  double weibull_m = 0.0;       ///< [1]
+  double initial_damage = 0.0;  ///< D at t = 0
+  double flaws_per_particle = 0.0;  ///< 0: ln(N) per particle (Benz & Asphaug 1995)
+  // Porosity.
+  PorosityModel porosity = PorosityModel::none;
+  double alpha0 = 1.0;     ///< initial distention
+  double alpha_e = 0.0;    ///< distention at p_e (0: alpha0)
+  double p_e = 0.0;        ///< elastic limit pressure [Pa]
+  double p_s = 0.0;        ///< pressure of full compaction [Pa]
+  double c_e = 0.0;        ///< sound speed of the porous material at p_e [m/s]
+  double c_0 = 0.0;        ///< sound speed of the matrix at rest [m/s] (0: from the EOS at rho0)
+  bool compaction_damage = false;  ///< D_p = 1 - (alpha - 1)/(alpha0 - 1) joins the damage (seed 000)
+
+  bool strength() const { return yield != YieldModel::none; }
+  bool fractures() const { return fracture != FractureModel::none; }
+  bool porous() const { return porosity != PorosityModel::none; }
+  double alpha_elastic() const { return alpha_e > 0.0 ? alpha_e : alpha0; }
+  /// Young's modulus E = 9 K mu / (3 K + mu).
+  double youngs_modulus() const { return 9.0 * bulk_modulus * shear_modulus / (3.0 * bulk_modulus + shear_modulus); }
+};
+
+/// The parameters of a material's solid models, for printing and /Materials.
+struct SolidParameter {
+  std::string key;
+  double value;
+};
+std::vector<SolidParameter> solid_parameters(const SolidModel& s);
+
+/// Yield stress Y(p, D) of the material's yield model (>= 0).
+double yield_stress(const SolidModel& s, double pressure, double damage);
+
+/// Crush curve alpha(p) of P-alpha: alpha_e for p <= p_e, the quadratic
+/// 1 + (alpha_e - 1)(p_s - p)^2/(p_s - p_e)^2 between, 1 above p_s.
+double crush_curve(const SolidModel& s, double pressure);
+
+/// d alpha/d p along the crush curve (seed 001 eq. 24): nonzero for p_e < p < p_s.
+double crush_slope(const SolidModel& s, double pressure);
+
+/// d alpha/d p of the reversible (elastic) branch at alpha (seed 001 eqs
+/// 26-27): alpha^2/K (1 - 1/h(alpha)^2), h = 1 + (alpha - 1)(c_e - c_0)/(c_0 (alpha_e - 1)).
+double elastic_slope(const SolidModel& s, double alpha);
+
+/// d alpha/dt of P-alpha at a material point of bulk density rho, energy u
+/// and distention alpha whose density and energy change at drho_dt, du_dt
+/// (seed 000's chain-rule form; p = p_s(alpha rho, u)/alpha). A state on the
+/// crush curve that is loaded compacts along it (or faster, where the elastic
+/// branch is steeper); every other state moves on the reversible elastic
+/// branch. The distention never exceeds the crush curve (Sph::project).
+double distention_rate(const SolidModel& s, const EquationOfState& eos, double alpha, double rho, double u,
+                       double drho_dt, double du_dt);
+
+/// Weibull flaws for the particles of one body of one material (Benz &
+/// Asphaug 1995): n_flaws = max(n, n ln n) (or flaws_per_particle * n) flaws,
+/// flaw j with activation strain (j / (k V))^(1/m), V the body's volume, each
+/// given to a particle drawn at random, until every particle has at least one.
+/// `members` are the particle indices, `volume` their summed volume; the
+/// strains are appended per particle into `per_particle` (sorted later).
+void seed_flaws(const SolidModel& s, const std::vector<std::size_t>& members, double volume, std::uint64_t seed,
+                std::uint64_t stream, std::vector<std::vector<double>>& per_particle);
+
+}  // namespace rubble::hydro

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/solid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rubble/core/random.hpp"
+
+namespace rubble::hydro {
+
+const char* yield_model_name(YieldModel m) {
+  switch (m) {
+    case YieldModel::none: return "none";
+    case YieldModel::von_mises: return "von_mises";
+    case YieldModel::collins: return "collins";
+  }
+  return "?";
+}
+
+const char* fracture_model_name(FractureModel m) { return m == FractureModel::grady_kipp ? "grady_kipp" : "none"; }
+
+const char* porosity_model_name(PorosityModel m) { return m == PorosityModel::p_alpha ? "p_alpha" : "none"; }
+
+std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
+  std::vector<SolidParameter> v;
+  if (s.strength()) {
+    v.push_back({"shear_modulus", s.shear_modulus});
+    v.push_back({"cohesion", s.cohesion});
+    if (s.yield == YieldModel::collins) {
+      v.push_back({"friction_intact", s.friction_intact});
+      v.push_back({"friction_damaged", s.friction_damaged});
+      v.push_back({"yield_max", s.yield_max});
+    }
+  }
+  if (s.fractures()) {
+    v.push_back({"bulk_modulus", s.bulk_modulus});
+    v.push_back({"weibull_k", s.weibull_k});
+    v.push_back({"weibull_m", s.weibull_m});
+    v.push_back({"initial_damage", s.initial_damage});
+  }
+  if (s.porous()) {
+    v.push_back({"alpha0", s.alpha0});
+    v.push_back({"alpha_e", s.alpha_elastic()});
+    v.push_back({"p_e", s.p_e});
+    v.push_back({"p_s", s.p_s});
+    v.push_back({"c_e", s.c_e});
+    v.push_back({"c_0", s.c_0});
+    v.push_back({"compaction_damage", s.compaction_damage ? 1.0 : 0.0});
+  }
+  return v;
+}
+
+double yield_stress(const SolidModel& s, double p, double D) {
+  switch (s.yield) {
+    case YieldModel::none: return 0.0;
+    case YieldModel::von_mises: return s.cohesion;
+    case YieldModel::collins: {
+      // Intact: Lundborg's curve through Y0 at p = 0 towards Y_M; below p = 0
+      // it falls linearly with the same slope and stops at zero (no strength
+      // under a tension above Y0 / mu_i). Damaged: Drucker-Prager, never above
+      // the intact curve, zero in tension.
+      double yi = p >= 0.0 ? s.cohesion + s.friction_intact * p / (1.0 + s.friction_intact * p / (s.yield_max - s.cohesion))
+                           : std::max(0.0, s.cohesion + s.friction_intact * p);
+      double yd = std::clamp(s.friction_damaged * p, 0.0, yi);
+      return (1.0 - D) * yi + D * yd;
+    }
+  }
+  return 0.0;
+}
+
+double crush_curve(const SolidModel& s, double p) {
+  const double ae = s.alpha_elastic();
+  if (p <= s.p_e) return ae;
+  if (p >= s.p_s) return 1.0;
+  double r = (s.p_s - p) / (s.p_s - s.p_e);
+  return 1.0 + (ae - 1.0) * r * r;
+}
+
+double crush_slope(const SolidModel& s, double p) {
+  if (p <= s.p_e || p >= s.p_s) return 0.0;
+  return -2.0 * (s.alpha_elastic() - 1.0) * (s.p_s - p) / ((s.p_s - s.p_e) * (s.p_s - s.p_e));
+}
+
+double elastic_slope(const SolidModel& s, double alpha) {
+  const double ae = s.alpha_elastic();
+  if (alpha <= 1.0 || ae <= 1.0) return 0.0;
+  const double hk = 1.0 + (alpha - 1.0) * (s.c_e - s.c_0) / (s.c_0 * (ae - 1.0));
+  return alpha * alpha / s.bulk_modulus * (1.0 - 1.0 / (hk * hk));
+}
+
+double distention_rate(const SolidModel& s, const EquationOfState& eos, double alpha, double rho, double u,
+                       double drho_dt, double du_dt) {
+  if (alpha <= 1.0) return 0.0;
+  EosState es = evaluate(eos, alpha * rho, u);
+  const double P = es.pressure / alpha;
+  if (P >= s.p_s) return 0.0;
+  // d alpha/dt = slope (du/dt dPs/du + alpha drho/dt dPs/drho_s) / (alpha + slope (p - rho dPs/drho_s))
+  auto rate = [&](double slope) {
+    const double denom = alpha + slope * (P - rho * es.dp_drho);
+    return denom > 0.0 ? slope * (du_dt * es.dp_du + alpha * drho_dt * es.dp_drho) / denom : 0.0;
+  };
+  const double elastic = rate(elastic_slope(s, alpha));
+  const bool on_curve = P > s.p_e && alpha >= crush_curve(s, P) * (1.0 - 1e-12);
+  if (on_curve) {
+    const double plastic = rate(std::min(crush_slope(s, P), elastic_slope(s, alpha)));
+    if (plastic < 0.0) return plastic;  // loading along the curve
+  }
+  return elastic;
+}
+
+void seed_flaws(const SolidModel& s, const std::vector<std::size_t>& members, double volume, std::uint64_t seed,
+                std::uint64_t stream, std::vector<std::vector<double>>& per_particle) {
+  const std::size_t n = members.size();
+  if (n == 0) return;
+  const double nd = static_cast<double>(n);
+  const std::size_t wanted = s.flaws_per_particle > 0.0
+                                 ? static_cast<std::size_t>(std::ceil(s.flaws_per_particle * nd))
+                                 : static_cast<std::size_t>(std::ceil(std::max(nd, nd * std::log(nd))));
+  RandomStream rng = RandomStreams(seed).stream("weibull_flaws", stream);
+  std::size_t without = n;  // particles that have no flaw yet
+  const double kv = s.weibull_k * volume, inv_m = 1.0 / s.weibull_m;
+  for (std::size_t j = 1; j <= wanted || without > 0; ++j) {
+    std::size_t i = members[rng.below(n)];
+    if (per_particle[i].empty()) --without;
+    per_particle[i].push_back(std::pow(static_cast<double>(j) / kv, inv_m));
+  }
+}
+
+}  // namespace rubble::hydro

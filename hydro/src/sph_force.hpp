@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The SPH pair loop, a template over the effect set (private to hydro/src:
+// sph_kernel_*.cpp instantiate it once per kernel, so the instantiations
+// compile in parallel). Solid: 0 fluid (sigma = -p I), 1 solid (full stress
+// tensor and the velocity gradient), 2 solid with artificial stress.
+#pragma once
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "rubble/hydro/sph.hpp"
+
+namespace rubble::hydro {
+
+// Keeps the smallest (dt, index): a total order, so the result does not depend
+// on how particles were shared among threads.
+inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i) {
+  if (dt < best.dt || (dt == best.dt && i < best.particle && c != Criterion::none)) {
+    best.dt = dt;
+    best.criterion = c;
+    best.particle = i;
+  }
+}
+
+template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond, int Solid>
+TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt) {
+  const std::size_t n = p.n;
+  const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n, *h = y + H * n;
+  const double* m = p.mass.data();
+  const double* rho = density_;
+  const double* P = pressure_.data();
+  const double* c = sound_speed_.data();
+  const double* sig = Solid ? sigma_.data() : nullptr;
+  const double* R = Solid == 2 ? astress_.data() : nullptr;
+  double* L = Solid ? gradv_.data() : nullptr;
+  const double alpha = settings_.alpha, beta = settings_.beta, eps = settings_.xsph, alpha_u = settings_.conductivity;
+  const double wdp_inv = Solid == 2 ? 1.0 / K::w(1.0 / settings_.eta) : 0.0, as_n = settings_.artificial_stress_n;
+  const double* u = y + U * n;
+  const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
+  const double h_min = settings_.h_min, h_max = settings_.h_max;
+  const double* hinv = hinv_.data();
+  const bool summation = effects_.density_summation;
+  TimestepLimit best;
+  std::size_t pairs = 0;
+#pragma omp parallel
+  {
+    TimestepLimit local;
+#pragma omp for schedule(dynamic, 64) reduction(+ : pairs)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i];
+      const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
+      double ax = 0, ay = 0, az = 0, drho = 0, du = 0, mu_max = 0;
+      double sx = 0, sy = 0, sz = 0;
+      // Solid: sigma_i/rho_i^2 and the velocity-gradient sums.
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0;
+      double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
+      double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
+      if constexpr (Solid > 0) {
+        const double* si = sig + 6 * i;
+        s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
+      }
+      if constexpr (Solid == 2) {
+        const double* ri = R + 6 * i;
+        r0 = ri[0], r1 = ri[1], r2i = ri[2], r3 = ri[3], r4 = ri[4], r5 = ri[5];
+      }
+      std::uint32_t count = 0;
+      cells_.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+        ++count;
+        if (r2 == 0.0) return;
+        const double r = std::sqrt(r2), rinv = 1.0 / r;
+        const double hj = h[j];
+        // Each particle's pressure term with its own kernel (Springel & Hernquist
+        // 2002, without grad-h terms); viscosity with the mean gradient.
+        const double hii = hinv[i], hij = hinv[j];
+        const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
+        const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
+        const double g = 0.5 * (gi + gj);
+        double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
+        double vdotr = ux * dx + uy * dy + uz * dz;
+        double visc = 0.0;
+        if constexpr (Visc) {
+          if (vdotr < 0.0) {
+            double hbar = 0.5 * (hi + hj);
+            double mu = hbar * vdotr / (r2 + 0.01 * hbar * hbar);
+            visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+            if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
+            mu_max = std::max(mu_max, -mu);
+          }
+        }
+        const double mj = m[j];
+        if constexpr (Solid == 0) {
+          const double f = Pi_rho2 * gi + P[j] / (rho[j] * rho[j]) * gj + visc * g;
+          ax -= mj * f * dx;
+          ay -= mj * f * dy;
+          az -= mj * f * dz;
+          du += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
+        } else {
+          // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
+          const double* sj = sig + 6 * j;
+          const double tix = s0 * dx + s3 * dy + s4 * dz, tiy = s3 * dx + s1 * dy + s5 * dz,
+                       tiz = s4 * dx + s5 * dy + s2 * dz;
+          const double tjx = sj[0] * dx + sj[3] * dy + sj[4] * dz, tjy = sj[3] * dx + sj[1] * dy + sj[5] * dz,
+                       tjz = sj[4] * dx + sj[5] * dy + sj[2] * dz;
+          double fx = tix * gi + tjx * gj - visc * g * dx, fy = tiy * gi + tjy * gj - visc * g * dy,
+                 fz = tiz * gi + tjz * gj - visc * g * dz;
+          double work = -gi * (tix * ux + tiy * uy + tiz * uz) + 0.5 * visc * g * vdotr;
+          if constexpr (Solid == 2) {
+            // Artificial stress with the mean gradient; half of its work to each particle.
+            const double hbar_inv = 2.0 / (hi + hj);
+            const double f1 = K::w(r * hbar_inv) * wdp_inv;
+            const double fn = std::pow(f1, as_n);
+            const double* rj = R + 6 * j;
+            const double q0 = r0 + rj[0], q1 = r1 + rj[1], q2 = r2i + rj[2], q3 = r3 + rj[3], q4 = r4 + rj[4],
+                         q5 = r5 + rj[5];
+            const double ex = (q0 * dx + q3 * dy + q4 * dz) * fn * g, ey = (q3 * dx + q1 * dy + q5 * dz) * fn * g,
+                         ez = (q4 * dx + q5 * dy + q2 * dz) * fn * g;
+            fx += ex;
+            fy += ey;
+            fz += ez;
+            work -= 0.5 * (ex * ux + ey * uy + ez * uz);
+          }
+          ax += mj * fx;
+          ay += mj * fy;
+          az += mj * fz;
+          du += mj * work;
+          const double w = -mj * gi;
+          lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
+          lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
+          lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
+        }
+        drho += mj * gi * vdotr;
+        if constexpr (Cond) {
+          double rhobar = 0.5 * (rhoi + rho[j]);
+          double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
+          du += mj * alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
+        }
+        if constexpr (Xsph) {
+          double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) * mj /
+                     (0.5 * (rhoi + rho[j]));
+          sx -= w * ux;
+          sy -= w * uy;
+          sz -= w * uz;
+        }
+      });
+      pairs += count;
+      neighbours_[i] = count;
+      if constexpr (Solid > 0) {
+        double* Li = L + 9 * i;
+        const double k = 1.0 / rhoi;
+        Li[0] = lxx * k, Li[1] = lxy * k, Li[2] = lxz * k;
+        Li[3] = lyx * k, Li[4] = lyy * k, Li[5] = lyz * k;
+        Li[6] = lzx * k, Li[7] = lzy * k, Li[8] = lzz * k;
+      }
+      dydt[X * n + i] = vxi + (Xsph ? eps * sx : 0.0);
+      dydt[Y * n + i] = vyi + (Xsph ? eps * sy : 0.0);
+      dydt[Z * n + i] = vzi + (Xsph ? eps * sz : 0.0);
+      dydt[VX * n + i] = ax;
+      dydt[VY * n + i] = ay;
+      dydt[VZ * n + i] = az;
+      dydt[RHO * n + i] = summation ? 0.0 : drho;
+      dydt[U * n + i] = du;
+      double dh = -hi / (3.0 * rhoi) * drho;  // (h/3) div v
+      if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0)) dh = 0.0;
+      dydt[H * n + i] = dh;
+
+      double signal = ci + (Visc ? 0.6 * (alpha * ci + beta * mu_max) : 0.0);
+      keep_min(local, C * hi / signal, Criterion::courant, i);
+      double a = std::sqrt(ax * ax + ay * ay + az * az);
+      if (a > 0.0) keep_min(local, fa * std::sqrt(hi / a), Criterion::acceleration, i);
+      if (dh != 0.0) keep_min(local, fh * hi / std::fabs(dh), Criterion::smoothing_length, i);
+    }
+#pragma omp critical
+    keep_min(best, local.dt, local.criterion, local.particle);
+  }
+  pairs_ = pairs;
+  return best;
+}
+
+// One instantiation of the pair loop per effect combination: the choice is
+// made once per evaluation, never per pair.
+template <class K>
+TimestepLimit Sph::dispatch(const Particles& p, const double* y, double* dydt) {
+  const unsigned key = (effects_.viscosity ? 1u : 0u) | (effects_.balsara ? 2u : 0u) | (effects_.xsph ? 4u : 0u) |
+                       (effects_.conductivity ? 8u : 0u);
+  const int solid = effects_.strength ? (effects_.artificial_stress ? 2 : 1) : 0;
+  switch (key + 16u * static_cast<unsigned>(solid)) {
+#define RUBBLE_CASE(k, s) \
+  case k + 16 * s: return force_loop<K, (k & 1) != 0, (k & 2) != 0, (k & 4) != 0, (k & 8) != 0, s>(p, y, dydt);
+#define RUBBLE_CASES(s)                                                                                        \
+  RUBBLE_CASE(0, s) RUBBLE_CASE(1, s) RUBBLE_CASE(3, s) RUBBLE_CASE(4, s) RUBBLE_CASE(5, s) RUBBLE_CASE(7, s) \
+  RUBBLE_CASE(8, s) RUBBLE_CASE(9, s) RUBBLE_CASE(11, s) RUBBLE_CASE(12, s) RUBBLE_CASE(13, s) RUBBLE_CASE(15, s)
+    RUBBLE_CASES(0) RUBBLE_CASES(1) RUBBLE_CASES(2)
+#undef RUBBLE_CASES
+#undef RUBBLE_CASE
+    default: throw std::logic_error("no pair loop for this effect set (Balsara needs viscosity)");
+  }
+}
+
+}  // namespace rubble::hydro

@@ -1,0 +1,7 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The pair loops of the WendlandC6 kernel (one translation unit per kernel).
+#include "sph_force.hpp"
+
+namespace rubble::hydro {
+template TimestepLimit Sph::dispatch<WendlandC6>(const Particles&, const double*, double*);
+}  // namespace rubble::hydro

@@ -1,0 +1,144 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The solid models at a material point: Collins et al. (2004) yield curve,
+// the P-alpha crush curve and the distention ODE (Jutzi et al. 2008; seed
+// 001 eqs 24-27, seed 000's chain-rule form), and the Weibull flaw statistics
+// of Benz & Asphaug (1995).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rubble/hydro/materials.hpp"
+#include "rubble/hydro/solid.hpp"
+
+using namespace rubble::hydro;
+
+namespace {
+SolidModel collins_basalt(double cohesion) {
+  SolidModel s = find_material("basalt")->solid;
+  s.yield = YieldModel::collins;
+  s.cohesion = cohesion;
+  return s;
+}
+}  // namespace
+
+// Reference: Collins, Melosh & Ivanov (2004) eqs as in seed 001 eqs 17-19.
+TEST(SolidModels, CollinsYieldCurve) {
+  SolidModel s = collins_basalt(1e6);
+  EXPECT_DOUBLE_EQ(yield_stress(s, 0.0, 0.0), 1e6);                        // Y_I(0) = Y0
+  EXPECT_NEAR(yield_stress(s, 1e15, 0.0), s.yield_max, 1e-3 * s.yield_max);  // -> Y_M
+  const double p = 1e8, mi = std::tan(0.982793), md = std::tan(0.540419);
+  const double yi = 1e6 + mi * p / (1.0 + mi * p / (3.5e9 - 1e6));
+  EXPECT_NEAR(yield_stress(s, p, 0.0), yi, 1e-9 * yi);
+  EXPECT_NEAR(yield_stress(s, p, 1.0), std::min(md * p, yi), 1e-9 * yi);
+  EXPECT_NEAR(yield_stress(s, p, 0.25), 0.75 * yi + 0.25 * md * p, 1e-9 * yi);
+  // In tension the strength falls to zero and never below; damaged material has none.
+  EXPECT_DOUBLE_EQ(yield_stress(s, -1e8, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(yield_stress(s, -1e5, 1.0), 0.0);
+  EXPECT_GT(yield_stress(s, -1e5, 0.0), 0.0);
+  // Monotone in pressure for intact and damaged rock.
+  for (double D : {0.0, 0.5, 1.0})
+    for (double q = -1e6; q < 1e10; q += std::max(1e5, 0.5 * std::fabs(q)))
+      EXPECT_LE(yield_stress(s, q, D), yield_stress(s, q + std::max(1e5, 0.5 * std::fabs(q)), D));
+}
+
+TEST(SolidModels, CrushCurveEndsAndSlope) {
+  SolidModel s = find_material("basalt")->solid;
+  s.porosity = PorosityModel::p_alpha;
+  s.alpha0 = 2.0;
+  s.c_0 = 3000.0;
+  EXPECT_DOUBLE_EQ(crush_curve(s, 0.5 * s.p_e), 2.0);
+  EXPECT_DOUBLE_EQ(crush_curve(s, s.p_e), 2.0);
+  EXPECT_DOUBLE_EQ(crush_curve(s, s.p_s), 1.0);
+  EXPECT_DOUBLE_EQ(crush_curve(s, 2 * s.p_s), 1.0);
+  for (double f : {0.1, 0.4, 0.9}) {
+    double p = s.p_e + f * (s.p_s - s.p_e), dp = 1e-6 * (s.p_s - s.p_e);
+    double fd = (crush_curve(s, p + dp) - crush_curve(s, p - dp)) / (2 * dp);
+    EXPECT_NEAR(crush_slope(s, p), fd, 1e-6 * std::fabs(fd));
+  }
+  // Elastic branch: h(alpha_e) = c_e / c_0, so the slope there is alpha_e^2/K (1 - (c_0/c_e)^2); 0 at alpha = 1.
+  EXPECT_NEAR(elastic_slope(s, 2.0), 4.0 / s.bulk_modulus * (1.0 - 900.0), 1e-9 * 4.0 * 899 / s.bulk_modulus);
+  EXPECT_DOUBLE_EQ(elastic_slope(s, 1.0), 0.0);
+}
+
+// A material point compressed at a constant rate with adiabatic heating
+// (du = p/rho^2 drho): the distention ODE must keep the state on the crush
+// curve once it reaches it (the chain-rule form is exact for p = p(alpha)),
+// never rise above it, decrease monotonically, stay within [1, alpha0], and
+// end fully compacted above p_s.
+TEST(SolidModels, DistentionFollowsTheCrushCurveUnderCompression) {
+  const MaterialEntry* basalt = find_material("basalt");
+  SolidModel s = basalt->solid;
+  s.porosity = PorosityModel::p_alpha;
+  s.alpha0 = 2.0;
+  const double rho0 = 2860.0;
+  EosState e0 = evaluate(basalt->eos, rho0, 0.0);
+  s.c_0 = std::sqrt(e0.dp_drho);
+  for (double c_e : {100.0, 1500.0}) {
+    s.c_e = c_e;
+    double rho = rho0 / s.alpha0, u = 0.0, alpha = s.alpha0;
+    const double rate = 1.0;  // drho/dt = rate * rho
+    auto pressure = [&](double r, double e, double a) { return evaluate(basalt->eos, a * r, e).pressure / a; };
+    bool reached = false;
+    double max_off = 0.0, prev = alpha;
+    const double dt = 2e-5;
+    for (int k = 0; k < 400000 && pressure(rho, u, alpha) < 1.2 * s.p_s; ++k) {
+      // RK4 on (rho, u, alpha).
+      auto f = [&](double r, double e, double a, double out[3]) {
+        double p = pressure(r, e, a), dr = rate * r, de = p / (r * r) * dr;
+        out[0] = dr, out[1] = de, out[2] = distention_rate(s, basalt->eos, a, r, e, dr, de);
+      };
+      double k1[3], k2[3], k3[3], k4[3];
+      f(rho, u, alpha, k1);
+      f(rho + 0.5 * dt * k1[0], u + 0.5 * dt * k1[1], alpha + 0.5 * dt * k1[2], k2);
+      f(rho + 0.5 * dt * k2[0], u + 0.5 * dt * k2[1], alpha + 0.5 * dt * k2[2], k3);
+      f(rho + dt * k3[0], u + dt * k3[1], alpha + dt * k3[2], k4);
+      rho += dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0]);
+      u += dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1]);
+      alpha += dt / 6 * (k1[2] + 2 * k2[2] + 2 * k3[2] + k4[2]);
+      alpha = std::max(alpha, 1.0);
+      double p = pressure(rho, u, alpha);
+      ASSERT_LE(alpha, prev + 1e-12) << "c_e " << c_e;  // compaction only
+      ASSERT_LE(alpha, s.alpha0);
+      ASSERT_GE(alpha, 1.0);
+      prev = alpha;
+      double curve = crush_curve(s, p);
+      ASSERT_LE(alpha, curve + 2e-4) << "above the crush curve at p = " << p << ", c_e " << c_e;
+      if (p > s.p_e && alpha >= curve - 1e-6) reached = true;
+      if (reached && p < s.p_s) max_off = std::max(max_off, std::fabs(alpha - curve));
+    }
+    EXPECT_TRUE(reached) << "c_e " << c_e;
+    EXPECT_LT(max_off, 2e-4) << "c_e " << c_e;
+    EXPECT_NEAR(alpha, 1.0, 1e-3) << "c_e " << c_e;
+  }
+}
+
+// Benz & Asphaug (1995): flaw j of a body of volume V activates at
+// (j / (k V))^(1/m); every particle has at least one flaw, n ln n in all; the
+// same seed gives the same flaws, another seed other ones.
+TEST(SolidModels, WeibullFlaws) {
+  SolidModel s = find_material("basalt")->solid;
+  s.fracture = FractureModel::grady_kipp;
+  const std::size_t n = 2000;
+  std::vector<std::size_t> members(n);
+  for (std::size_t i = 0; i < n; ++i) members[i] = i;
+  const double V = 8.0;
+  std::vector<std::vector<double>> a(n), b(n), c(n);
+  seed_flaws(s, members, V, 42, 0, a);
+  seed_flaws(s, members, V, 42, 0, b);
+  seed_flaws(s, members, V, 43, 0, c);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  std::vector<double> all;
+  for (const auto& f : a) {
+    EXPECT_GE(f.size(), 1u);
+    all.insert(all.end(), f.begin(), f.end());
+  }
+  EXPECT_GE(all.size(), static_cast<std::size_t>(std::ceil(n * std::log(double(n)))));
+  std::sort(all.begin(), all.end());
+  // The j-th weakest flaw of the body is (j / (k V))^(1/m).
+  for (std::size_t j : {1u, 10u, 1000u}) EXPECT_NEAR(all[j - 1], std::pow(j / (s.weibull_k * V), 1.0 / 16.0), 1e-12 * all[j - 1]);
+  // The expected count below a strain eps is k V eps^m (Weibull): check it at the median flaw.
+  double eps = all[all.size() / 2];
+  EXPECT_NEAR(s.weibull_k * V * std::pow(eps, 16.0), static_cast<double>(all.size() / 2 + 1), 1.0);
+}

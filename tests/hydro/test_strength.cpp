@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Solid-body physics in the SPH solver: elastic waves at the P-wave speed,
+// the yield limiter, damage bounds, pre-damaged rock as a fluid, effect
+// selection, and the hard cases (hypervelocity impact into porous,
+// fracturing, nearly cohesionless rock).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "rubble/hydro/scene.hpp"
+#include "rubble/hydro/simulation.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+
+namespace {
+
+Scene scene_of(const std::string& text) {
+  auto doc = config::Document::from_string(text, "solid.toml");
+  return read_scene(doc, "solid.toml");
+}
+
+// A laterally periodic column of rock (uniaxial strain), L long.
+std::string column(int cells, const std::string& strength, const std::string& extra = "") {
+  const double L = 1.0, dx = L / cells, W = 8 * dx;
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, R"(
+[run]
+end_time = 1
+[physics]
+viscosity_alpha = 0
+viscosity_beta = 0
+%s
+[boundaries]
+periodic_x = true
+periodic_y = true
+periodic_z = true
+box_min = [0, 0, 0]
+box_max = [%.17g, %.17g, %.17g]
+[materials.rock]
+eos = "murnaghan"
+rho0 = 2700
+K0 = "50 GPa"
+n = 4
+%s
+[bodies.column]
+shape = "box"
+size = [%.17g, %.17g, %.17g]
+center = [%.17g, %.17g, %.17g]
+material = "rock"
+spacing = %.17g
+)",
+                extra.c_str(), L, W, W, strength.c_str(), L, W, W, L / 2, W / 2, W / 2, dx);
+  return buf;
+}
+
+const char* kElastic = R"(
+[materials.rock.strength]
+model = "von_mises"
+shear_modulus = "25 GPa"
+cohesion = "1000 GPa"
+)";
+
+}  // namespace
+
+// Reference: the longitudinal (P) wave speed of an elastic solid in uniaxial
+// strain, c_p = sqrt((K + 4 mu / 3) / rho) (e.g. Kolsky 1963). A standing
+// wave v_x = A sin(2 pi x / L) in a periodic column has the velocity mode
+// A cos(2 pi c t / L); its zero crossings are L/(4c) and 3L/(4c). The bulk
+// speed sqrt(K / rho) is 22 % lower, so a missing shear term cannot pass.
+// The stress work is in the energy equation: total energy is conserved.
+TEST(Strength, ElasticWaveTravelsAtThePWaveSpeed) {
+  Scene sc = scene_of(column(120, kElastic));
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  ASSERT_GE(p.layout.stress, 0);
+  const double pi = 3.14159265358979323846, k = 2 * pi / 1.0;
+  const double cp = std::sqrt((50e9 + 4.0 / 3.0 * 25e9) / 2700.0), A = 1e-4 * cp;
+  for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = A * std::sin(k * p.var(X)[i]);
+  auto mode = [&]() {
+    double num = 0, den = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double s = std::sin(k * p.var(X)[i]);
+      num += p.mass[i] * p.var(VX)[i] * s;
+      den += p.mass[i] * s * s;
+    }
+    return num / den;
+  };
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  const double E0 = totals(p, p.state.data()).total_energy();
+  double t = 0, a_prev = mode(), t_end = 0.8 / cp;
+  std::vector<double> zeros;
+  double max_drift = 0;
+  while (t < t_end) {
+    double dt = in.step(t_end - t, Criterion::end_time).dt;
+    double a = mode();
+    if ((a_prev > 0) != (a > 0)) zeros.push_back(t + dt * a_prev / (a_prev - a));
+    a_prev = a;
+    t += dt;
+    max_drift = std::max(max_drift, std::fabs(totals(p, p.state.data()).total_energy() - E0));
+  }
+  ASSERT_EQ(zeros.size(), 2u);
+  const double c = 1.0 / (2.0 * (zeros[1] - zeros[0]));
+  std::printf("P wave: measured %.1f m/s, sqrt((K + 4 mu/3)/rho) = %.1f m/s (%+.2f %%); energy drift %.2e of %.2e J\n", c,
+              cp, 100 * (c / cp - 1), max_drift, E0);
+  EXPECT_NEAR(c / cp, 1.0, 0.03) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
+  EXPECT_NEAR(zeros[0] * 4.0 / 1.0, 1.0 / cp, 0.03 / cp);
+  EXPECT_LT(max_drift, 0.01 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
+}
+
+// The yield limiter: after every step sqrt(3 J2) <= Y(p, D) for every
+// particle, von Mises and Collins, leapfrog and ARKODE, in a column driven
+// far beyond yield (strain amplitude 1e-3, Y = 1 MPa).
+TEST(Strength, YieldLimiterHoldsAfterEveryStep) {
+  const char* models[] = {R"(
+[materials.rock.strength]
+model = "von_mises"
+shear_modulus = "25 GPa"
+cohesion = "1 MPa"
+)",
+                          R"(
+[materials.rock.strength]
+model = "collins"
+shear_modulus = "25 GPa"
+cohesion = "1 MPa"
+friction_angle_intact = "40 deg"
+friction_angle_damaged = "30 deg"
+yield_max = "1 GPa"
+)"};
+  for (const char* model : models)
+    for (const char* integrator : {"leapfrog", "arkode"}) {
+      Scene sc = scene_of(column(40, model, std::string("[numerics]\nintegrator = \"") + integrator + "\""));
+      Sph sph = make_sph(sc);
+      Particles p = initial_particles(sc, sph);
+      const double cp = std::sqrt((50e9 + 4.0 / 3.0 * 25e9) / 2700.0);
+      for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = 1e-3 * cp * std::sin(2 * 3.14159265358979 * p.var(X)[i]);
+      auto in = make_integrator(sc, sph, p);
+      in->start(0.0);
+      double t = 0, t_end = 0.5 / cp, worst = 0, max_j2 = 0;
+      int steps = 0;
+      while (t < t_end) {
+        t += in->step(t_end - t, Criterion::end_time).dt;
+        ++steps;
+        for (std::size_t i = 0; i < p.n; ++i) {
+          const double sxx = p.var(p.layout.stress)[i], syy = p.var(p.layout.stress + 1)[i], szz = -(sxx + syy);
+          const double sxy = p.var(p.layout.stress + 2)[i], sxz = p.var(p.layout.stress + 3)[i],
+                       syz = p.var(p.layout.stress + 4)[i];
+          const double j2 = 0.5 * (sxx * sxx + syy * syy + szz * szz) + sxy * sxy + sxz * sxz + syz * syz;
+          const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+          worst = std::max(worst, std::sqrt(3 * j2) - st.yield * (1 + 1e-12));
+          max_j2 = std::max(max_j2, std::sqrt(3 * j2));
+        }
+      }
+      EXPECT_LE(worst, 0.0) << model << integrator;
+      EXPECT_GT(max_j2, 0.5e6) << "the column never reached yield: " << integrator;  // the test drives plasticity
+      EXPECT_GT(steps, 10);
+    }
+}
+
+namespace {
+// A basalt block pulled apart uniformly (v = rate (x - c)).
+std::string expanding_block(double initial_damage, const std::string& extra_material = "") {
+  char buf[2048];
+  std::snprintf(buf, sizeof buf, R"(
+[run]
+end_time = 1
+seed = 7
+[materials.rock]
+base = "basalt"
+[materials.rock.strength]
+model = "collins"
+cohesion = "10 MPa"
+[materials.rock.fracture]
+model = "grady_kipp"
+initial_damage = %.17g
+%s
+[bodies.block]
+shape = "box"
+size = [1, 1, 1]
+material = "rock"
+spacing = 0.1
+)",
+                initial_damage, extra_material.c_str());
+  return buf;
+}
+}  // namespace
+
+// Damage under tension (Grady-Kipp, Benz & Asphaug 1995): in [0, 1],
+// never decreasing, never above (n_active / n_flaws); activated flaws never
+// decrease; a block pulled apart at 100 /s breaks; fully damaged material
+// carries no tension and no shear.
+TEST(Strength, DamageIsBoundedMonotoneAndRemovesTension) {
+  Scene sc = scene_of(expanding_block(0.0));
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  ASSERT_TRUE(p.has_flaws());
+  const double rate = 100.0;
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int d = 0; d < 3; ++d) p.var(VX + d)[i] = rate * p.var(X + d)[i];
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  // Particle order stays fixed (no re-sort here), so index i is one particle throughout.
+  std::vector<double> prev(p.n, 0.0);
+  std::vector<std::int32_t> prev_active(p.n, 0);
+  double t = 0, t_end = 2e-4;
+  while (t < t_end) {
+    t += in.step(t_end - t, Criterion::end_time).dt;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double D = sph.damage(p, p.state.data(), i);
+      ASSERT_GE(D, 0.0);
+      ASSERT_LE(D, 1.0);
+      ASSERT_GE(D, prev[i]) << "damage decreased at particle " << i;
+      ASSERT_GE(p.active_flaws[i], prev_active[i]);
+      ASSERT_LE(p.active_flaws[i], static_cast<std::int32_t>(p.flaw_count(i)));
+      ASSERT_LE(D, static_cast<double>(p.active_flaws[i]) / p.flaw_count(i) * (1 + 1e-12));
+      prev[i] = D;
+      prev_active[i] = p.active_flaws[i];
+      if (D >= 1.0) {
+        SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+        for (int c = 0; c < 3; ++c) ASSERT_LE(st.sigma[static_cast<std::size_t>(c)], 0.0) << "tension in broken rock";
+        for (int c = 3; c < 6; ++c) ASSERT_EQ(st.sigma[static_cast<std::size_t>(c)], 0.0) << "shear in broken rock";
+      }
+    }
+  }
+  std::size_t broken = 0;
+  for (std::size_t i = 0; i < p.n; ++i) broken += prev[i] >= 1.0;
+  EXPECT_GT(broken, p.n / 2) << "a block pulled apart at 100 /s should break";
+}
+
+// Fully damaged rock is a fluid that carries no tension: with D = 1 and a
+// deviatoric stress set to anything, the accelerations, energy and density
+// rates equal those of the same rock without strength wherever p >= 0.
+TEST(Strength, PredamagedRockIsAFluid) {
+  Scene solid = scene_of(expanding_block(1.0));
+  Scene fluid = scene_of(R"(
+[run]
+end_time = 1
+seed = 7
+[materials.rock]
+base = "basalt"
+[bodies.block]
+shape = "box"
+size = [1, 1, 1]
+material = "rock"
+spacing = 0.1
+)");
+  Sph ss = make_sph(solid), sf = make_sph(fluid);
+  Particles ps = initial_particles(solid, ss), pf = initial_particles(fluid, sf);
+  ASSERT_EQ(ps.n, pf.n);
+  for (std::size_t i = 0; i < ps.n; ++i) {
+    double v[3] = {std::sin(7.0 * i), std::cos(3.0 * i), std::sin(1.0 + i)};
+    for (int d = 0; d < 3; ++d) ps.var(VX + d)[i] = pf.var(VX + d)[i] = 50 * v[d];
+    ps.var(U)[i] = pf.var(U)[i] = 1e6;  // p > 0 everywhere
+    for (int c = 0; c < 5; ++c) ps.var(ps.layout.stress + c)[i] = 1e8 * std::sin(3.0 * i + c);
+  }
+  std::vector<double> ds(ps.state.size()), df(pf.state.size());
+  ss.derivatives(ps, ps.state.data(), ds.data());
+  sf.derivatives(pf, pf.state.data(), df.data());
+  for (std::size_t i = 0; i < ps.n; ++i) ASSERT_GT(sf.pressure()[i], 0.0);
+  const std::size_t n = ps.n;
+  for (int v : {VX, VY, VZ, RHO, U}) {
+    double scale = 0;
+    for (std::size_t i = 0; i < n; ++i) scale = std::max(scale, std::fabs(df[v * n + i]));
+    for (std::size_t i = 0; i < n; ++i)
+      ASSERT_NEAR(ds[v * n + i], df[v * n + i], 1e-12 * scale) << var_name(ps.layout, v) << " of particle " << i;
+  }
+}
+
+// Effect selection: a fluid scene carries the nine base variables and no
+// solid work array; strength adds S (5 blocks) and the stress and gradient
+// arrays, fracture the damage and the flaws, porosity the distention; the
+// run log's field list says so.
+TEST(Strength, FluidScenesAllocateNoSolidFields) {
+  Scene fluid = scene_of(column(20, ""));
+  Scene solid = scene_of(column(20, kElastic));
+  Sph sf = make_sph(fluid), ss = make_sph(solid);
+  Particles pf = initial_particles(fluid, sf), ps = initial_particles(solid, ss);
+  EXPECT_EQ(pf.layout.nvar, NVAR);
+  EXPECT_EQ(pf.layout.stress, -1);
+  EXPECT_EQ(pf.layout.damage, -1);
+  EXPECT_EQ(pf.layout.distention, -1);
+  EXPECT_FALSE(pf.has_flaws());
+  EXPECT_EQ(ps.layout.nvar, NVAR + 5);
+  std::vector<double> d(pf.state.size());
+  sf.derivatives(pf, pf.state.data(), d.data());
+  d.assign(ps.state.size(), 0.0);
+  ss.derivatives(ps, ps.state.data(), d.data());
+  EXPECT_DOUBLE_EQ(ss.bytes_per_particle() - sf.bytes_per_particle(), (6 + 9) * 8.0);
+  EXPECT_DOUBLE_EQ(ps.bytes_per_particle() - pf.bytes_per_particle(), 5 * 8.0);
+  EXPECT_EQ(sf.effects().fields().find("DeviatoricStress"), std::string::npos);
+  EXPECT_NE(ss.effects().fields().find("DeviatoricStress"), std::string::npos);
+  EXPECT_EQ(ss.effects().fields().find("Damage"), std::string::npos);
+  Scene all = scene_of(expanding_block(0.0, "[materials.rock.porosity]\nmodel = \"p_alpha\"\nalpha0 = 1.5\n"));
+  Sph sa = make_sph(all);
+  Particles pa = initial_particles(all, sa);
+  EXPECT_EQ(pa.layout.nvar, NVAR + 7);
+  EXPECT_TRUE(pa.has_flaws());
+  EXPECT_NE(sa.effects().fields().find("Distention"), std::string::npos);
+  EXPECT_NE(sa.effects().describe().find("porosity (P-alpha)"), std::string::npos);
+  // Every particle starts at alpha0 and with the bulk density rho0 / alpha0.
+  for (std::size_t i = 0; i < pa.n; ++i) {
+    EXPECT_DOUBLE_EQ(pa.var(pa.layout.distention)[i], 1.5);
+    EXPECT_DOUBLE_EQ(pa.var(RHO)[i], 2860.0 / 1.5);
+  }
+}
