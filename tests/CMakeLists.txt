@@ -107,6 +107,21 @@ rubble_cli_test(hydro_dt_collapse 1 "time step .* fell below numerics.dt_min = 1
                 ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml --out ${CMAKE_CURRENT_BINARY_DIR}/dt_collapse --set "numerics.dt_min=1 ms")
 rubble_cli_test(hydro_last_good_valid 0 "valid rubble-state" ${RUBBLE} inspect --validate ${CMAKE_CURRENT_BINARY_DIR}/dt_collapse/last_good.h5)
 set_tests_properties(cli.hydro_last_good_valid PROPERTIES DEPENDS cli.hydro_dt_collapse)
+# Solid scenes: the run log lists the effects, the materials' models and the fields; the output validates.
+rubble_cli_test(hydro_solid_log 0 "effects: .*strength .*fracture .*porosity \\(P-alpha\\).*fields: .*DeviatoricStress Damage ActiveFlaws TotalFlaws Distention.*material 'target': strength collins, fracture grady_kipp, porosity p_alpha"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/solid_run
+                --set "bodies.target.spacing=2 m" --set "bodies.impactor.spacing=0.7 m" --set "run.end_time=0.2 ms" --set "output.every=0.1 ms")
+rubble_cli_test(hydro_solid_valid 0 "valid rubble-state" ${RUBBLE} inspect --validate ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5)
+set_tests_properties(cli.hydro_solid_valid PROPERTIES DEPENDS cli.hydro_solid_log)
+rubble_cli_test(hydro_solid_restart 0 "restart from .*with integrator state: continues bit for bit.*run finished at t = 3.000e-04 s"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/solid_run
+                --restart ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --until 0.3ms
+                --set "bodies.target.spacing=2 m" --set "bodies.impactor.spacing=0.7 m" --set "run.end_time=0.2 ms" --set "output.every=0.1 ms")
+set_tests_properties(cli.hydro_solid_restart PROPERTIES DEPENDS cli.hydro_solid_valid)
+rubble_cli_test(hydro_porous_summation 2 "material 'target' is porous, which needs numerics.density = \"continuity\""
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --set numerics.density=summation)
+rubble_cli_test(hydro_collins_bad_yield_max 2 "materials.target.strength.yield_max.*must exceed the cohesion"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml "--set=materials.target.strength.yield_max=1 Pa")
 add_test(NAME cli.hydro_interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh ${RUBBLE}
          ${SCENES}/impact_fluid.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(cli.hydro_interrupt PROPERTIES LABELS "cli")

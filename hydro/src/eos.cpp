@@ -13,6 +13,7 @@ std::string_view regime_name(EosRegime r) {
     case EosRegime::cold_expanded: return "cold expanded";
     case EosRegime::hybrid: return "hybrid (interpolated)";
     case EosRegime::hot_expanded: return "hot expanded";
+    case EosRegime::below_rho_limit: return "below rho_limit (no pressure)";
   }
   return "?";
 }
@@ -95,7 +96,9 @@ EosState Tillotson::expanded(double rho, double u) const {
 
 EosState Tillotson::evaluate(double rho, double u) const {
   EosState s;
-  if (rho >= rho0 || u <= E_iv) {
+  if (u < E_cv && rho < rho_limit * rho0) {
+    s.regime = EosRegime::below_rho_limit;
+  } else if (rho >= rho0 || u <= E_iv) {
     s = compressed(rho, u);
     s.regime = rho >= rho0 ? EosRegime::compressed : EosRegime::cold_expanded;
   } else if (u >= E_cv) {

@@ -10,7 +10,7 @@ namespace {
 // sqrt(A/rho0) (rubble's choice, docs/decisions.md); scenes can change it.
 Tillotson tillotson(double rho0, double A, double B, double E0, double E_iv, double E_cv, double a, double b,
                     double alpha, double beta) {
-  Tillotson t{rho0, A, B, E0, E_iv, E_cv, a, b, alpha, beta, 0.0};
+  Tillotson t{rho0, A, B, E0, E_iv, E_cv, a, b, alpha, beta, 0.0, 0.0};
   t.sound_speed_min = 0.01 * std::sqrt(A / rho0);
   return t;
 }
@@ -96,7 +96,8 @@ std::vector<EosParameter> eos_parameters(const EquationOfState& eos) {
       return {{"rho0", e.rho0, "kg/m^3"}, {"A", e.A, "Pa"},         {"B", e.B, "Pa"},
               {"E0", e.E0, "J/kg"},       {"E_iv", e.E_iv, "J/kg"}, {"E_cv", e.E_cv, "J/kg"},
               {"a", e.a, "1"},            {"b", e.b, "1"},          {"alpha", e.alpha, "1"},
-              {"beta", e.beta, "1"},      {"sound_speed_min", e.sound_speed_min, "m/s"}};
+              {"beta", e.beta, "1"},      {"sound_speed_min", e.sound_speed_min, "m/s"},
+              {"rho_limit", e.rho_limit, "1"}};
     }
   };
   return std::visit(Visitor{}, eos);
@@ -131,7 +132,7 @@ bool set_eos_parameter(EquationOfState& eos, const std::string& key, double v) {
       double* f = k == "rho0" ? &e.rho0 : k == "A" ? &e.A : k == "B" ? &e.B : k == "E0" ? &e.E0
                   : k == "E_iv" ? &e.E_iv : k == "E_cv" ? &e.E_cv : k == "a" ? &e.a : k == "b" ? &e.b
                   : k == "alpha" ? &e.alpha : k == "beta" ? &e.beta : k == "sound_speed_min" ? &e.sound_speed_min
-                  : nullptr;
+                  : k == "rho_limit" ? &e.rho_limit : nullptr;
       if (!f) return false;
       *f = v;
       return true;

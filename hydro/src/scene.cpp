@@ -244,6 +244,7 @@ void read_material(Scene& scene, const config::Table& t, const std::string& name
     m.source = "specified in the scene";
     for (const auto& p : eos_parameters(m.eos)) {
       double v = p.key == "sound_speed_min" ? t.quantity_or(p.key, units::velocity, 0.0)
+                 : p.key == "rho_limit"     ? t.quantity_or(p.key, units::dimensionless, 0.0)
                                             : t.quantity(p.key, units::parse_unit(p.units).dimension);
       set_eos_parameter(m.eos, p.key, v);
     }

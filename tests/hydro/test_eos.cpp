@@ -95,6 +95,23 @@ TEST(Eos, ColdExpandedStatesAreInTensionWithAFloorOnTheSoundSpeed) {
   EXPECT_DOUBLE_EQ(t.sound_speed_min, 0.01 * std::sqrt(t.A / t.rho0));
 }
 
+// miluphcuda's rho_limit (seed 001 section 3.2.2: 0.95): material below
+// complete vaporisation expanded below rho_limit rho0 carries no pressure;
+// above the limit, and when vaporised, the Tillotson pressure is unchanged.
+TEST(Eos, TillotsonRhoLimitRemovesTensionOfExpandedRock) {
+  Tillotson t = std::get<Tillotson>(find_material("basalt")->eos);
+  Tillotson cut = t;
+  cut.rho_limit = 0.95;
+  EosState s = cut.evaluate(0.9 * t.rho0, 1e5);
+  EXPECT_EQ(s.pressure, 0.0);
+  EXPECT_EQ(s.regime, EosRegime::below_rho_limit);
+  EXPECT_LT(t.evaluate(0.9 * t.rho0, 1e5).pressure, 0.0);
+  EXPECT_EQ(cut.evaluate(0.9 * t.rho0, 1e7).pressure, 0.0);  // hybrid regime: cut as well
+  EXPECT_EQ(cut.evaluate(0.96 * t.rho0, 1e5).pressure, t.evaluate(0.96 * t.rho0, 1e5).pressure);
+  EXPECT_EQ(cut.evaluate(0.5 * t.rho0, 2 * t.E_cv).pressure, t.evaluate(0.5 * t.rho0, 2 * t.E_cv).pressure);
+  EXPECT_GE(s.sound_speed, t.sound_speed_min);
+}
+
 TEST(Eos, IdealStiffenedAndMurnaghan) {
   IdealGas g{1.4, 0.0};
   EosState s = g.evaluate(1.0, 2.5);  // p = 0.4 * 2.5 = 1, c = sqrt(1.4)

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Runs of scenes: restart continues bit for bit, a numerical fault names the
+// Runs of scenes: restart continues bit for bit (fluid and solid scenes), a numerical fault names the
 // particle and restores the last good state, and the hard case (aluminium
 // sphere into a basalt half-sphere at 5 km/s, fluid only) runs to four
 // crossing times without NaN, time-step collapse or energy drift.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -59,31 +60,68 @@ std::vector<T> field(const fs::path& f, const char* name, std::size_t cols) {
 }
 }  // namespace
 
+// The solid variant of the small impact: strength, fracture and porosity in
+// the target, strength in the impactor.
+std::string small_solid_impact() {
+  std::string s = kSmallImpact;
+  auto replace = [&](const std::string& a, const std::string& b) { s.replace(s.find(a), a.size(), b); };
+  replace("material = \"basalt\"", "material = \"rock\"");
+  replace("material = \"aluminium\"", "material = \"metal\"");
+  return s + R"(
+[materials.rock]
+base = "basalt"
+rho_limit = 0.95
+[materials.rock.strength]
+model = "collins"
+cohesion = "1 MPa"
+[materials.rock.fracture]
+model = "grady_kipp"
+[materials.rock.porosity]
+model = "p_alpha"
+porosity = 0.2
+[materials.metal]
+base = "aluminium"
+[materials.metal.strength]
+model = "von_mises"
+)";
+}
+
 TEST(Run, RestartContinuesBitForBit) {
-  auto dir = temp_dir();
-  auto doc = config::Document::from_string(kSmallImpact, "small_impact.toml");
-  Scene scene = read_scene(doc, "small_impact.toml");
-  RunOptions full;
-  full.out_dir = dir / "full";
-  RunSummary a = run_scene(scene, doc, full);
-  ASSERT_EQ(a.end, RunEnd::finished);
-  ASSERT_TRUE(fs::exists(dir / "full" / "state_0001.h5"));  // t = 0.3 ms
-  // Continue from the middle state in another folder.
-  fs::create_directories(dir / "restart");
-  fs::copy_file(dir / "full" / "state_0001.h5", dir / "restart" / "state_0001.h5");
-  RunOptions half;
-  half.out_dir = dir / "restart";
-  half.restart = dir / "restart" / "state_0001.h5";
-  RunSummary b = run_scene(scene, doc, half);
-  ASSERT_EQ(b.end, RunEnd::finished);
-  EXPECT_EQ(a.steps, b.steps);
-  auto fa = dir / "full" / "state_0002.h5", fb = dir / "restart" / "state_0002.h5";
-  EXPECT_EQ(field<double>(fa, "Coordinates", 3), field<double>(fb, "Coordinates", 3));
-  EXPECT_EQ(field<double>(fa, "Velocities", 3), field<double>(fb, "Velocities", 3));
-  EXPECT_EQ(field<double>(fa, "InternalEnergy", 1), field<double>(fb, "InternalEnergy", 1));
-  EXPECT_EQ(field<double>(fa, "Density", 1), field<double>(fb, "Density", 1));
-  EXPECT_EQ(field<std::int64_t>(fa, "ParticleIDs", 1), field<std::int64_t>(fb, "ParticleIDs", 1));
-  fs::remove_all(dir);
+  for (const std::string& text : {std::string(kSmallImpact), small_solid_impact()}) {
+    const bool solid = text != kSmallImpact;
+    auto dir = temp_dir();
+    auto doc = config::Document::from_string(text, "small_impact.toml");
+    Scene scene = read_scene(doc, "small_impact.toml");
+    RunOptions full;
+    full.out_dir = dir / "full";
+    RunSummary a = run_scene(scene, doc, full);
+    ASSERT_EQ(a.end, RunEnd::finished);
+    ASSERT_TRUE(fs::exists(dir / "full" / "state_0001.h5"));  // t = 0.3 ms
+    // Continue from the middle state in another folder.
+    fs::create_directories(dir / "restart");
+    fs::copy_file(dir / "full" / "state_0001.h5", dir / "restart" / "state_0001.h5");
+    RunOptions half;
+    half.out_dir = dir / "restart";
+    half.restart = dir / "restart" / "state_0001.h5";
+    RunSummary b = run_scene(scene, doc, half);
+    ASSERT_EQ(b.end, RunEnd::finished);
+    EXPECT_EQ(a.steps, b.steps);
+    auto fa = dir / "full" / "state_0002.h5", fb = dir / "restart" / "state_0002.h5";
+    EXPECT_EQ(field<double>(fa, "Coordinates", 3), field<double>(fb, "Coordinates", 3));
+    EXPECT_EQ(field<double>(fa, "Velocities", 3), field<double>(fb, "Velocities", 3));
+    EXPECT_EQ(field<double>(fa, "InternalEnergy", 1), field<double>(fb, "InternalEnergy", 1));
+    EXPECT_EQ(field<double>(fa, "Density", 1), field<double>(fb, "Density", 1));
+    EXPECT_EQ(field<std::int64_t>(fa, "ParticleIDs", 1), field<std::int64_t>(fb, "ParticleIDs", 1));
+    if (solid) {
+      EXPECT_EQ(field<double>(fa, "DeviatoricStress", 6), field<double>(fb, "DeviatoricStress", 6));
+      EXPECT_EQ(field<double>(fa, "Damage", 1), field<double>(fb, "Damage", 1));
+      EXPECT_EQ(field<double>(fa, "Distention", 1), field<double>(fb, "Distention", 1));
+      EXPECT_EQ(field<std::int32_t>(fa, "ActiveFlaws", 1), field<std::int32_t>(fb, "ActiveFlaws", 1));
+      auto D = field<double>(fa, "Damage", 1);
+      EXPECT_GT(*std::max_element(D.begin(), D.end()), 0.0) << "the solid impact should damage the target";
+    }
+    fs::remove_all(dir);
+  }
 }
 
 TEST(Run, NumericalFaultNamesTheParticleAndRestoresTheState) {

@@ -5,9 +5,14 @@
 // fracturing, nearly cohesionless rock).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "rubble/hydro/scene.hpp"
 #include "rubble/hydro/simulation.hpp"
@@ -304,5 +309,89 @@ TEST(Strength, FluidScenesAllocateNoSolidFields) {
   for (std::size_t i = 0; i < pa.n; ++i) {
     EXPECT_DOUBLE_EQ(pa.var(pa.layout.distention)[i], 1.5);
     EXPECT_DOUBLE_EQ(pa.var(RHO)[i], 2860.0 / 1.5);
+  }
+}
+
+namespace {
+namespace fs = std::filesystem;
+
+struct StepLog {
+  int rows = 0;
+  double dt_first = 0, dt_min = 1e30, e0 = 0, e_last = 0;
+};
+StepLog read_steps(const fs::path& file) {
+  std::ifstream log(file);
+  std::string line;
+  std::getline(log, line);
+  StepLog s;
+  while (std::getline(log, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<std::string> c;
+    while (std::getline(ss, cell, ',')) c.push_back(cell);
+    double dt = std::stod(c[2]), e = std::stod(c[7]);
+    if (s.rows == 0) s.dt_first = dt, s.e0 = e;
+    if (c[3] == "courant" || c[3] == "acceleration" || c[3] == "smoothing_length") s.dt_min = std::min(s.dt_min, dt);
+    s.e_last = e;
+    ++s.rows;
+  }
+  return s;
+}
+}  // namespace
+
+// Hard cases (issue 4): the shipped porous kinetic-impactor scene, coarsened,
+// at 6 and 10 km/s, head-on and at 45 degrees, with alpha0 = 2 (50 %
+// porosity) and a cohesion of 1 kPa, and a fully pre-damaged target, run for
+// nine crossing times of the impactor (2 r / v = 0.33 ms at 6 km/s). Each
+// must finish without a non-finite value or a collapse of dt (every step
+// above 1/10 of the first), conserve energy to 1 %, and keep damage in [0, 1]
+// and the distention in [1, alpha0].
+TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
+  struct Case {
+    const char* name;
+    std::vector<std::string> sets;
+  };
+  const std::vector<Case> cases = {
+      {"6 km/s head-on, 50 % porous, 1 kPa", {}},
+      {"10 km/s at 45 deg, 50 % porous, 1 kPa", {"bodies.impactor.impact.speed=10 km/s", "bodies.impactor.impact.angle=45 deg"}},
+      {"6 km/s, pre-damaged, not porous",
+       {"materials.target.fracture.initial_damage=1", "materials.target.porosity.porosity=0"}},
+  };
+  for (const auto& c : cases) {
+    auto file = fs::path(RUBBLE_SOURCE_DIR) / "workflows/scenes/kinetic_impactor_porous.toml";
+    auto doc = config::Document::from_file(file);
+    std::vector<std::string> sets = {"bodies.target.spacing=1 m", "bodies.impactor.spacing=0.5 m", "run.end_time=3 ms",
+                                     "output.every=1.5 ms", "materials.target.porosity.porosity=0.5",
+                                     "materials.target.strength.cohesion=1 kPa"};
+    sets.insert(sets.end(), c.sets.begin(), c.sets.end());
+    for (const auto& s : sets) doc.apply_override(s);
+    Scene scene = read_scene(doc, file);
+    auto dir = fs::temp_directory_path() / ("rubble_hard_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    RunOptions o;
+    o.out_dir = dir;
+    RunSummary s = run_scene(scene, doc, o);
+    EXPECT_EQ(s.end, RunEnd::finished) << c.name;
+    EXPECT_DOUBLE_EQ(s.time, 3e-3) << c.name;
+    StepLog log = read_steps(dir / "steps.csv");
+    std::printf("%s: %d steps, dt %.3e .. min %.3e, energy change %+.2e\n", c.name, log.rows, log.dt_first, log.dt_min,
+                (log.e_last - log.e0) / log.e0);
+    EXPECT_GT(log.dt_min, 0.1 * log.dt_first) << c.name;
+    EXPECT_LT(std::fabs(log.e_last - log.e0) / log.e0, 1e-2) << c.name;
+    StateFile st = read_state(dir / "state_0002.h5", scene);
+    Sph sph = make_sph(scene);
+    const Particles& p = st.particles;
+    const double alpha0 = scene.materials[1].solid.alpha0;
+    for (double v : p.state) ASSERT_TRUE(std::isfinite(v)) << c.name;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      double D = sph.damage(p, p.state.data(), i);
+      ASSERT_GE(D, 0.0);
+      ASSERT_LE(D, 1.0);
+      if (p.layout.distention >= 0 && p.material[i] == 1) {
+        ASSERT_GE(p.var(p.layout.distention)[i], 1.0);
+        ASSERT_LE(p.var(p.layout.distention)[i], alpha0);
+      }
+    }
+    fs::remove_all(dir);
   }
 }

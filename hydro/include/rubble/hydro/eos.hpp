@@ -8,7 +8,9 @@
 //   Tillotson        seed 001 eqs 20-21 (Tillotson 1962; Melosh 1989 App. II):
 //                    compressed/cold branch for rho >= rho0 or u <= E_iv,
 //                    expanded branch for rho < rho0 and u >= E_cv, and linear
-//                    interpolation in u between them for E_iv < u < E_cv.
+//                    interpolation in u between them for E_iv < u < E_cv;
+//                    optionally p = 0 for u < E_cv below rho_limit rho0
+//                    (fragmented rock carries no tension; miluphcuda, seed 001).
 //
 // The sound speed is c^2 = (dp/drho)_u + p/rho^2 (dp/du)_rho, with the
 // derivatives in closed form for every branch, and a floor c >= c_min.
@@ -21,7 +23,7 @@
 namespace rubble::hydro {
 
 /// Which branch of an EOS gave the state (for Tillotson; other EOS have one).
-enum class EosRegime { single, compressed, cold_expanded, hybrid, hot_expanded };
+enum class EosRegime { single, compressed, cold_expanded, hybrid, hot_expanded, below_rho_limit };
 std::string_view regime_name(EosRegime r);
 
 struct EosState {
@@ -62,6 +64,9 @@ struct Tillotson {
   double E_cv = 0.0;  ///< energy of complete vaporisation [J/kg]
   double a = 0.5, b = 1.5, alpha = 5.0, beta = 5.0;
   double sound_speed_min = 0.0;  ///< floor [m/s]
+  /// Material below complete vaporisation (u < E_cv) expanded below rho_limit rho0 carries no
+  /// pressure (miluphcuda's rho_limit, 0.95 in seed 001 section 3.2.2; 0: off).
+  double rho_limit = 0.0;
   EosState evaluate(double rho, double u) const;
   /// The compressed/cold formula (eq. 20), its derivatives included.
   EosState compressed(double rho, double u) const;
