@@ -2,10 +2,13 @@
 // The price of accuracy for hydro: error against wall time over resolution x
 // kernel x integrator x tolerance, for Sod (L1 density error against the
 // exact Riemann solution at t = 0.2) and Sedov (relative error of the shock
-// radius at t = 0.035 against the similarity solution). Writes CSV to stdout:
+// radius at t = 0.035 against the similarity solution) and, for the solid
+// physics, the elastic standing wave (relative L2 error of v_x at
+// t = 0.8 L/c_p against the linear solution; problems::elastic_wave). Writes
+// CSV to stdout:
 //   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error
 //
-//   rubble_hydro_accuracy [--problems sod,sedov] [--sod-res 20,30,40] [--sedov-res 16,20,24]
+//   rubble_hydro_accuracy [--problems sod,sedov,wave] [--sod-res 20,30,40] [--sedov-res 16,20,24] [--wave-res 30,60,120]
 //                         [--kernels cubic_spline,wendland_c2] [--integrators leapfrog,dormand_prince_5_4:1e-3]
 #include <chrono>
 #include <cmath>
@@ -43,6 +46,7 @@ std::unique_ptr<Integrator> make(const Choice& c, Sph& sph, Particles& p) {
   a.atol_density = c.rtol;
   a.atol_energy = c.rtol;
   a.atol_smoothing_length = 1e-3 * c.rtol;
+  a.atol_stress = 1e6 * c.rtol;
   return make_arkode(sph, p, a);
 }
 
@@ -56,7 +60,7 @@ double run(Integrator& in, double t_end) {
 
 int main(int argc, char** argv) {
   std::vector<std::string> problems_list{"sod", "sedov"}, kernels{"cubic_spline", "wendland_c2", "wendland_c4"};
-  std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"};
+  std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"}, wave_res{"30", "60", "120"};
   std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
                                        "dormand_prince_5_4:1e-5"};
   for (int k = 1; k + 1 < argc; k += 2) {
@@ -64,6 +68,7 @@ int main(int argc, char** argv) {
     if (a == "--problems") problems_list = split(v);
     else if (a == "--sod-res") sod_res = split(v);
     else if (a == "--sedov-res") sedov_res = split(v);
+    else if (a == "--wave-res") wave_res = split(v);
     else if (a == "--kernels") kernels = split(v);
     else if (a == "--integrators") integrators = split(v);
     else {
@@ -73,7 +78,7 @@ int main(int argc, char** argv) {
   }
   std::printf("problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error\n");
   for (const auto& prob : problems_list)
-    for (const auto& res : prob == "sod" ? sod_res : sedov_res)
+    for (const auto& res : prob == "sod" ? sod_res : prob == "sedov" ? sedov_res : wave_res)
       for (const auto& kname : kernels)
         for (const auto& ispec : integrators) {
           KernelKind kernel;
@@ -107,7 +112,23 @@ int main(int argc, char** argv) {
             }
             error /= m;
             n = st.particles.n;
-          } else {
+          } else if (prob == "wave") {
+            auto col = problems::elastic_wave(r, 1e-4, kernel);
+            Sph sph(col.settings, col.materials, col.solids);
+            auto in = make(c, sph, col.particles);
+            const double t = run(*in, 0.8 * col.length / col.wave_speed);
+            evals = in->evaluations();
+            const Particles& p = col.particles;
+            const double k = 2.0 * 3.14159265358979323846 / col.length, w = k * col.wave_speed;
+            double num = 0, mass = 0;
+            for (std::size_t i = 0; i < p.n; ++i) {
+              double e = p.var(VX)[i] - col.amplitude * std::sin(k * p.var(X)[i]) * std::cos(w * t);
+              num += p.mass[i] * e * e;
+              mass += p.mass[i];
+            }
+            error = std::sqrt(num / mass) / col.amplitude;
+            n = p.n;
+          } else if (prob == "sedov") {
             auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel);
             Sph sph(b.settings, b.materials);
             auto in = make(c, sph, b.particles);
@@ -120,6 +141,9 @@ int main(int argc, char** argv) {
             double Rx = problems::sedov_xi0(5.0 / 3.0) * std::pow(t * t, 0.2);
             error = std::fabs(R / Rx - 1.0);
             n = b.particles.n;
+          } else {
+            std::fprintf(stderr, "unknown problem %s (sod, sedov, wave)\n", prob.c_str());
+            return 2;
           }
           double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
           std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g\n", prob.c_str(), r, kname.c_str(), c.name.c_str(), c.rtol, n,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "rubble/core/constants.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
 
@@ -223,6 +224,50 @@ double sedov_xi0(double gamma) {
   if (std::fabs(gamma - 5.0 / 3.0) < 1e-9) return std::pow(0.4936, -0.2);
   if (std::fabs(gamma - 1.4) < 1e-9) return std::pow(0.8511, -0.2);
   throw std::invalid_argument("sedov_xi0: tabulated for gamma = 5/3 and 7/5 only");
+}
+
+ElasticColumn elastic_wave(int cells, double strain, KernelKind kernel, double eta) {
+  ElasticColumn c;
+  const double L = 1.0, dx = L / cells, W = 8 * dx, rho0 = 2700.0, K = 50e9, mu = 25e9;
+  c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
+  SolidModel s;
+  s.yield = YieldModel::von_mises;
+  s.shear_modulus = mu;
+  s.cohesion = 1e12;
+  c.solids = {s};
+  c.wave_speed = std::sqrt((K + 4.0 / 3.0 * mu) / rho0);
+  c.amplitude = strain * c.wave_speed;
+  c.length = L;
+  c.settings.kernel = kernel;
+  c.settings.alpha = c.settings.beta = 0.0;
+  for (int d = 0; d < 3; ++d) c.settings.box.periodic[d] = true;
+  c.settings.box.hi[0] = L;
+  c.settings.box.hi[1] = c.settings.box.hi[2] = W;
+  auto pts = cubic_lattice({0.0, 0.0, 0.0}, {L, W, W}, dx);
+  Particles& p = c.particles;
+  p.resize(pts.size(), effects_of(c.settings, c.solids).layout());
+  const double k = 2.0 * constants::pi / L;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)];
+    p.var(VX)[i] = c.amplitude * std::sin(k * p.var(X)[i]);
+    p.var(RHO)[i] = rho0;
+    p.var(H)[i] = eta * dx;
+    p.mass[i] = rho0 * dx * dx * dx;
+    p.id[i] = static_cast<std::int64_t>(i);
+  }
+  p.sort_along_curve();
+  return c;
+}
+
+double standing_wave_mode(const Particles& p, double length) {
+  const double k = 2.0 * constants::pi / length;
+  double num = 0.0, den = 0.0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double s = std::sin(k * p.var(X)[i]);
+    num += p.mass[i] * p.var(VX)[i] * s;
+    den += p.mass[i] * s * s;
+  }
+  return num / den;
 }
 
 }  // namespace rubble::hydro::problems

@@ -542,29 +542,20 @@ Particles build_particles(const Scene& sc) {
   }
   // Solid variables: S = 0, the initial damage, alpha0; Weibull flaws per body.
   const std::size_t n = p.n;
-  std::vector<std::vector<double>> flaws(layout.damage >= 0 ? n : 0);
+  std::vector<FlawBody> flaw_bodies;
   for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
     const SolidModel& s = sc.materials[sc.bodies[bi].material].solid;
-    std::vector<std::size_t> members;
-    double volume = 0.0;
+    FlawBody fb{&s, {}, 0.0, bi};
     for (std::size_t i = 0; i < n; ++i)
       if (p.body[i] == static_cast<std::int32_t>(bi)) {
-        members.push_back(i);
-        volume += p.mass[i] / p.var(RHO)[i];
+        fb.members.push_back(i);
+        fb.volume += p.mass[i] / p.var(RHO)[i];
         if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
         if (s.fractures()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
       }
-    if (s.fractures()) seed_flaws(s, members, volume, sc.seed, bi, flaws);
+    if (s.fractures()) flaw_bodies.push_back(std::move(fb));
   }
-  if (layout.damage >= 0) {
-    p.flaw_start.assign(n + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) {
-      std::sort(flaws[i].begin(), flaws[i].end());
-      p.flaw_start[i + 1] = p.flaw_start[i] + static_cast<std::uint32_t>(flaws[i].size());
-      p.flaw_strain.insert(p.flaw_strain.end(), flaws[i].begin(), flaws[i].end());
-    }
-    p.active_flaws.assign(n, 0);
-  }
+  if (layout.damage >= 0) seed_flaws(flaw_bodies, sc.seed, p);
   p.sort_along_curve();
   return p;
 }

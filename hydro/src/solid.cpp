@@ -108,22 +108,37 @@ double distention_rate(const SolidModel& s, const EquationOfState& eos, double a
   return elastic;
 }
 
-void seed_flaws(const SolidModel& s, const std::vector<std::size_t>& members, double volume, std::uint64_t seed,
-                std::uint64_t stream, std::vector<std::vector<double>>& per_particle) {
-  const std::size_t n = members.size();
-  if (n == 0) return;
-  const double nd = static_cast<double>(n);
-  const std::size_t wanted = s.flaws_per_particle > 0.0
-                                 ? static_cast<std::size_t>(std::ceil(s.flaws_per_particle * nd))
-                                 : static_cast<std::size_t>(std::ceil(std::max(nd, nd * std::log(nd))));
-  RandomStream rng = RandomStreams(seed).stream("weibull_flaws", stream);
-  std::size_t without = n;  // particles that have no flaw yet
-  const double kv = s.weibull_k * volume, inv_m = 1.0 / s.weibull_m;
-  for (std::size_t j = 1; j <= wanted || without > 0; ++j) {
-    std::size_t i = members[rng.below(n)];
-    if (per_particle[i].empty()) --without;
-    per_particle[i].push_back(std::pow(static_cast<double>(j) / kv, inv_m));
+void seed_flaws(const std::vector<FlawBody>& bodies, std::uint64_t seed, Particles& p) {
+  const RandomStreams streams(seed);
+  p.flaw_start.assign(p.n + 1, 0);
+  // Calls f(particle, j) for every flaw of body b, in the order they are drawn.
+  auto draw = [&](const FlawBody& b, auto&& f) {
+    const std::size_t n = b.members.size();
+    if (n == 0) return;
+    const double nd = static_cast<double>(n);
+    const std::size_t wanted = b.model->flaws_per_particle > 0.0
+                                   ? static_cast<std::size_t>(std::ceil(b.model->flaws_per_particle * nd))
+                                   : static_cast<std::size_t>(std::ceil(std::max(nd, nd * std::log(nd))));
+    std::vector<bool> has(n, false);
+    std::size_t without = n;  // particles that have no flaw yet
+    RandomStream rng = streams.stream("weibull_flaws", b.stream);
+    for (std::size_t j = 1; j <= wanted || without > 0; ++j) {
+      std::size_t k = rng.below(n);
+      if (!has[k]) has[k] = true, --without;
+      f(b.members[k], j);
+    }
+  };
+  for (const auto& b : bodies) draw(b, [&](std::size_t i, std::size_t) { ++p.flaw_start[i + 1]; });
+  for (std::size_t i = 0; i < p.n; ++i) p.flaw_start[i + 1] += p.flaw_start[i];
+  p.flaw_strain.assign(p.flaw_start[p.n], 0.0);
+  std::vector<std::uint32_t> next(p.flaw_start.begin(), p.flaw_start.end() - 1);
+  for (const auto& b : bodies) {
+    const double kv = b.model->weibull_k * b.volume, inv_m = 1.0 / b.model->weibull_m;
+    draw(b, [&](std::size_t i, std::size_t j) {
+      p.flaw_strain[next[i]++] = std::pow(static_cast<double>(j) / kv, inv_m);  // j increases: sorted per particle
+    });
   }
+  p.active_flaws.assign(p.n, 0);
 }
 
 }  // namespace rubble::hydro

@@ -189,13 +189,18 @@ double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
   return std::clamp(D, 0.0, 1.0);
 }
 
-SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, double rho) const {
+SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, double rho,
+                            const double* pressure) const {
   const std::size_t n = p.n;
   const std::size_t mi = static_cast<std::size_t>(p.material[i]);
   const SolidModel& s = solids_[mi];
   SolidState ls;
-  double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
-  ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
+  if (pressure) {
+    ls.eos.pressure = pressure[i];  // from this evaluation's EOS pass
+  } else {
+    double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
+    ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
+  }
   const double P = ls.eos.pressure;
   ls.damage = damage(p, y, i);
   const double D = ls.damage;
@@ -248,7 +253,7 @@ void Sph::stress_pass(const Particles& p, const double* y) {
   for (std::size_t i = 0; i < n; ++i) {
     const double rho = density_[i];
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
-    SolidState ls = solid_state(p, y, i, rho);
+    SolidState ls = solid_state(p, y, i, rho, pressure_.data());
     const double k = 1.0 / (rho * rho);
     for (int c = 0; c < 6; ++c) sigma_[6 * i + static_cast<std::size_t>(c)] = ls.sigma[static_cast<std::size_t>(c)] * k;
     if (s.strength()) {
@@ -278,7 +283,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     const double rho = density_[i];
     SolidState ls;
     bool need_state = s.strength() || s.fractures();
-    if (need_state) ls = solid_state(p, y, i, rho);
+    if (need_state) ls = solid_state(p, y, i, rho, pressure_.data());
     if (l.stress >= 0) {
       double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
       if (s.strength()) {

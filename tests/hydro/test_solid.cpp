@@ -120,20 +120,26 @@ TEST(SolidModels, WeibullFlaws) {
   SolidModel s = find_material("basalt")->solid;
   s.fracture = FractureModel::grady_kipp;
   const std::size_t n = 2000;
-  std::vector<std::size_t> members(n);
-  for (std::size_t i = 0; i < n; ++i) members[i] = i;
   const double V = 8.0;
-  std::vector<std::vector<double>> a(n), b(n), c(n);
-  seed_flaws(s, members, V, 42, 0, a);
-  seed_flaws(s, members, V, 42, 0, b);
-  seed_flaws(s, members, V, 43, 0, c);
-  EXPECT_EQ(a, b);
-  EXPECT_NE(a, c);
-  std::vector<double> all;
-  for (const auto& f : a) {
-    EXPECT_GE(f.size(), 1u);
-    all.insert(all.end(), f.begin(), f.end());
+  auto flaws = [&](std::uint64_t seed) {
+    Particles p;
+    p.resize(n + 1);  // the last particle belongs to no fracturing body
+    FlawBody b{&s, std::vector<std::size_t>(n), V, 0};
+    for (std::size_t i = 0; i < n; ++i) b.members[i] = i;
+    seed_flaws({b}, seed, p);
+    return p;
+  };
+  Particles a = flaws(42), b = flaws(42), c = flaws(43);
+  EXPECT_EQ(a.flaw_strain, b.flaw_strain);
+  EXPECT_EQ(a.flaw_start, b.flaw_start);
+  EXPECT_NE(a.flaw_strain, c.flaw_strain);
+  EXPECT_EQ(a.flaw_count(n), 0u);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_GE(a.flaw_count(i), 1u);
+    EXPECT_TRUE(std::is_sorted(a.flaw_strain.begin() + a.flaw_start[i], a.flaw_strain.begin() + a.flaw_start[i + 1]));
+    EXPECT_EQ(a.active_flaws[i], 0);
   }
+  std::vector<double> all = a.flaw_strain;
   EXPECT_GE(all.size(), static_cast<std::size_t>(std::ceil(n * std::log(double(n)))));
   std::sort(all.begin(), all.end());
   // The j-th weakest flaw of the body is (j / (k V))^(1/m).

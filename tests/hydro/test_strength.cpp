@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "rubble/hydro/problems.hpp"
 #include "rubble/hydro/scene.hpp"
 #include "rubble/hydro/simulation.hpp"
 
@@ -77,42 +78,31 @@ cohesion = "1000 GPa"
 // speed sqrt(K / rho) is 22 % lower, so a missing shear term cannot pass.
 // The stress work is in the energy equation: total energy is conserved.
 TEST(Strength, ElasticWaveTravelsAtThePWaveSpeed) {
-  Scene sc = scene_of(column(120, kElastic));
-  Sph sph = make_sph(sc);
-  Particles p = initial_particles(sc, sph);
+  problems::ElasticColumn col = problems::elastic_wave(120);
+  Sph sph(col.settings, col.materials, col.solids);
+  Particles& p = col.particles;
   ASSERT_GE(p.layout.stress, 0);
-  const double pi = 3.14159265358979323846, k = 2 * pi / 1.0;
-  const double cp = std::sqrt((50e9 + 4.0 / 3.0 * 25e9) / 2700.0), A = 1e-4 * cp;
-  for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = A * std::sin(k * p.var(X)[i]);
-  auto mode = [&]() {
-    double num = 0, den = 0;
-    for (std::size_t i = 0; i < p.n; ++i) {
-      double s = std::sin(k * p.var(X)[i]);
-      num += p.mass[i] * p.var(VX)[i] * s;
-      den += p.mass[i] * s * s;
-    }
-    return num / den;
-  };
+  const double cp = col.wave_speed, L = col.length;
   LeapfrogIntegrator in(sph, p);
   in.start(0.0);
   const double E0 = totals(p, p.state.data()).total_energy();
-  double t = 0, a_prev = mode(), t_end = 0.8 / cp;
+  double t = 0, a_prev = problems::standing_wave_mode(p, L), t_end = 0.8 * L / cp;
   std::vector<double> zeros;
   double max_drift = 0;
   while (t < t_end) {
     double dt = in.step(t_end - t, Criterion::end_time).dt;
-    double a = mode();
+    double a = problems::standing_wave_mode(p, L);
     if ((a_prev > 0) != (a > 0)) zeros.push_back(t + dt * a_prev / (a_prev - a));
     a_prev = a;
     t += dt;
     max_drift = std::max(max_drift, std::fabs(totals(p, p.state.data()).total_energy() - E0));
   }
   ASSERT_EQ(zeros.size(), 2u);
-  const double c = 1.0 / (2.0 * (zeros[1] - zeros[0]));
+  const double c = L / (2.0 * (zeros[1] - zeros[0]));
   std::printf("P wave: measured %.1f m/s, sqrt((K + 4 mu/3)/rho) = %.1f m/s (%+.2f %%); energy drift %.2e of %.2e J\n", c,
               cp, 100 * (c / cp - 1), max_drift, E0);
   EXPECT_NEAR(c / cp, 1.0, 0.03) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
-  EXPECT_NEAR(zeros[0] * 4.0 / 1.0, 1.0 / cp, 0.03 / cp);
+  EXPECT_NEAR(zeros[0], L / (4.0 * cp), 0.03 * L / (4.0 * cp));
   EXPECT_LT(max_drift, 0.01 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
 }
 

@@ -73,4 +73,26 @@ double shock_radius(const Particles& p, const double* density, double r_max, int
 Blast noh(int cells_across_radius, double radius, double gamma, KernelKind kernel = KernelKind::wendland_c2,
           double eta = 1.3);
 
+// ------------------------------------------------------------------ elastic wave
+
+/// A standing longitudinal wave in an elastic solid under uniaxial strain: a
+/// column periodic in all three directions (one wavelength L = 1 m long, 8
+/// cells wide), Murnaghan rock (rho0 = 2700 kg/m^3, K = 50 GPa, n = 4) with
+/// shear modulus 25 GPa and a von Mises yield far above the stresses, no
+/// artificial viscosity, v_x = A sin(2 pi x / L) with A = strain * c_p. The
+/// linear solution is v_x = A sin(kx) cos(c_p k t), c_p = sqrt((K + 4 mu/3)/rho).
+struct ElasticColumn {
+  Particles particles;
+  SphSettings settings;
+  std::vector<EquationOfState> materials;
+  std::vector<SolidModel> solids;
+  double wave_speed = 0.0;  ///< c_p [m/s]
+  double amplitude = 0.0;   ///< A [m/s]
+  double length = 1.0;      ///< L [m]
+};
+ElasticColumn elastic_wave(int cells_per_wavelength, double strain = 1e-4, KernelKind kernel = KernelKind::wendland_c2,
+                           double eta = 1.3);
+/// The amplitude of the sin(2 pi x / L) mode of v_x (mass-weighted projection).
+double standing_wave_mode(const Particles& p, double length);
+
 }  // namespace rubble::hydro::problems

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/particles.hpp"
 
 namespace rubble::hydro {
 
@@ -100,13 +101,21 @@ double elastic_slope(const SolidModel& s, double alpha);
 double distention_rate(const SolidModel& s, const EquationOfState& eos, double alpha, double rho, double u,
                        double drho_dt, double du_dt);
 
-/// Weibull flaws for the particles of one body of one material (Benz &
-/// Asphaug 1995): n_flaws = max(n, n ln n) (or flaws_per_particle * n) flaws,
-/// flaw j with activation strain (j / (k V))^(1/m), V the body's volume, each
-/// given to a particle drawn at random, until every particle has at least one.
-/// `members` are the particle indices, `volume` their summed volume; the
-/// strains are appended per particle into `per_particle` (sorted later).
-void seed_flaws(const SolidModel& s, const std::vector<std::size_t>& members, double volume, std::uint64_t seed,
-                std::uint64_t stream, std::vector<std::vector<double>>& per_particle);
+/// The particles of one body of a fracturing material, for seed_flaws.
+struct FlawBody {
+  const SolidModel* model = nullptr;
+  std::vector<std::size_t> members;  ///< particle indices
+  double volume = 0.0;               ///< the body's volume (sum of m/rho)
+  std::uint64_t stream = 0;          ///< random stream index (the body's index)
+};
+
+/// Weibull flaws (Benz & Asphaug 1995) for every particle of p: each body
+/// gets n_flaws = max(n, n ln n) (or flaws_per_particle * n) flaws, flaw j
+/// with activation strain (j / (k V))^(1/m), each given to one of the body's
+/// particles drawn at random, until every particle has at least one. Fills
+/// p.flaw_start, p.flaw_strain (increasing per particle) and p.active_flaws
+/// (zero); particles outside the bodies get no flaw. Two passes over the same
+/// random stream, so nothing but the result is allocated.
+void seed_flaws(const std::vector<FlawBody>& bodies, std::uint64_t seed, Particles& p);
 
 }  // namespace rubble::hydro

@@ -146,8 +146,11 @@ class Sph {
   const std::vector<SolidModel>& solids() const { return solids_; }
   /// Total damage D (tensile plus compaction, at most 1) of particle i in y.
   double damage(const Particles& p, const double* y, std::size_t i) const;
-  /// The solid state of particle i in y at density rho.
-  SolidState solid_state(const Particles& p, const double* y, std::size_t i, double rho) const;
+  /// The solid state of particle i in y at density rho (with `pressure`, the
+  /// pressures of this state, the EOS is not evaluated again and only
+  /// SolidState::eos.pressure is set).
+  SolidState solid_state(const Particles& p, const double* y, std::size_t i, double rho,
+                         const double* pressure = nullptr) const;
   /// Work arrays this object holds, in bytes per particle.
   double bytes_per_particle() const;
 
