@@ -270,4 +270,56 @@ double standing_wave_mode(const Particles& p, double length) {
   return num / den;
 }
 
+std::array<double, 2> SpinningCylinder::stress(double r) const {
+  const double w2 = rho0 * omega * omega, R2 = radius * radius;
+  return {w2 * (3 - 2 * nu) / (8 * (1 - nu)) * (R2 - r * r),
+          w2 / (8 * (1 - nu)) * ((3 - 2 * nu) * R2 - (1 + 2 * nu) * r * r)};
+}
+
+SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
+  SpinningCylinder c;
+  const double R = c.radius, dx = R / cells, T = 8 * dx, K = 50e6, mu = 25e6, n = 4.0;
+  c.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
+  c.materials = {Murnaghan{c.rho0, K, n, 0.0}};
+  SolidModel s;
+  s.yield = YieldModel::von_mises;
+  s.shear_modulus = mu;
+  s.cohesion = 1e12;
+  c.solids = {s};
+  c.settings.kernel = kernel;
+  c.settings.box.periodic[2] = true;
+  c.settings.box.lo[2] = 0.0;
+  c.settings.box.hi[2] = T;
+  auto pts = cubic_lattice({-R, -R, 0.0}, {R, R, T}, dx);
+  std::vector<std::array<double, 3>> in;
+  for (const auto& q : pts)
+    if (q[0] * q[0] + q[1] * q[1] < R * R) in.push_back({q[0], q[1], q[2]});
+  Particles& p = c.particles;
+  p.resize(in.size(), effects_of(c.settings, c.solids).layout());
+  const int st = p.layout.stress;
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    const double x = in[i][0], y = in[i][1], r = std::hypot(x, y);
+    const double cs = r > 0 ? x / r : 1.0, sn = r > 0 ? y / r : 0.0;
+    auto [sr, st_] = c.stress(r);
+    const double sz = c.nu * (sr + st_);
+    const double sxx = sr * cs * cs + st_ * sn * sn, syy = sr * sn * sn + st_ * cs * cs, sxy = (sr - st_) * sn * cs;
+    const double P = -(sxx + syy + sz) / 3.0;
+    const double rho = c.rho0 * std::pow(1.0 + n * P / K, 1.0 / n);  // Murnaghan inverted
+    p.var(X)[i] = x;
+    p.var(Y)[i] = y;
+    p.var(Z)[i] = in[i][2];
+    p.var(VX)[i] = -c.omega * y;
+    p.var(VY)[i] = c.omega * x;
+    p.var(RHO)[i] = rho;
+    p.var(H)[i] = eta * dx;
+    p.mass[i] = rho * dx * dx * dx;
+    p.id[i] = static_cast<std::int64_t>(i);
+    p.var(st)[i] = sxx + P;
+    p.var(st + 1)[i] = syy + P;
+    p.var(st + 2)[i] = sxy;
+  }
+  p.sort_along_curve();
+  return c;
+}
+
 }  // namespace rubble::hydro::problems

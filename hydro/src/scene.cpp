@@ -322,6 +322,7 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     sc.sph.h_max = num->quantity_or("h_max", units::length, std::numeric_limits<double>::infinity());
     sc.dt_min = num->quantity_or("dt_min", units::time, 1e-12 * sc.end_time);
     sc.sort_every = num->get_or<std::int64_t>("sort_every", 50);
+    sc.sph.gradient_correction = num->get_or<bool>("gradient_correction", true);
     if (sc.sort_every < 1) num->fail("sort_every", "must be at least 1");
   }
 

@@ -43,6 +43,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double h_min = settings_.h_min, h_max = settings_.h_max;
   const double* hinv = hinv_.data();
   const bool summation = effects_.density_summation;
+  const bool correct = settings_.gradient_correction;
   TimestepLimit best;
   std::size_t pairs = 0;
 #pragma omp parallel
@@ -58,6 +59,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0;
       double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
       double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
+      double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
       if constexpr (Solid > 0) {
         const double* si = sig + 6 * i;
         s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
@@ -130,6 +132,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
           lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
           lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
+          cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
+          cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
         }
         drho += mj * gi * vdotr;
         if constexpr (Cond) {
@@ -148,11 +152,29 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       pairs += count;
       neighbours_[i] = count;
       if constexpr (Solid > 0) {
+        // grad v = L_raw C^-1 (Randles & Libersky 1996): exact for any linear
+        // velocity field, at free surfaces too (a rigid rotation has no strain
+        // rate). Without the correction, or where C is near singular (a
+        // particle with few, one-sided neighbours), L_raw / rho_i.
         double* Li = L + 9 * i;
-        const double k = 1.0 / rhoi;
-        Li[0] = lxx * k, Li[1] = lxy * k, Li[2] = lxz * k;
-        Li[3] = lyx * k, Li[4] = lyy * k, Li[5] = lyz * k;
-        Li[6] = lzx * k, Li[7] = lzy * k, Li[8] = lzz * k;
+        const double a00 = cyy * czz - cyz * cyz, a01 = cxz * cyz - cxy * czz, a02 = cxy * cyz - cxz * cyy;
+        const double det = cxx * a00 + cxy * a01 + cxz * a02, tr = (cxx + cyy + czz) / 3.0;
+        if (correct && det > 1e-3 * tr * tr * tr) {
+          const double a11 = cxx * czz - cxz * cxz, a12 = cxy * cxz - cxx * cyz, a22 = cxx * cyy - cxy * cxy;
+          const double k = 1.0 / det;
+          const double i00 = a00 * k, i01 = a01 * k, i02 = a02 * k, i11 = a11 * k, i12 = a12 * k, i22 = a22 * k;
+          Li[0] = lxx * i00 + lxy * i01 + lxz * i02, Li[1] = lxx * i01 + lxy * i11 + lxz * i12,
+          Li[2] = lxx * i02 + lxy * i12 + lxz * i22;
+          Li[3] = lyx * i00 + lyy * i01 + lyz * i02, Li[4] = lyx * i01 + lyy * i11 + lyz * i12,
+          Li[5] = lyx * i02 + lyy * i12 + lyz * i22;
+          Li[6] = lzx * i00 + lzy * i01 + lzz * i02, Li[7] = lzx * i01 + lzy * i11 + lzz * i12,
+          Li[8] = lzx * i02 + lzy * i12 + lzz * i22;
+        } else {
+          const double k = 1.0 / rhoi;
+          Li[0] = lxx * k, Li[1] = lxy * k, Li[2] = lxz * k;
+          Li[3] = lyx * k, Li[4] = lyy * k, Li[5] = lyz * k;
+          Li[6] = lzx * k, Li[7] = lzy * k, Li[8] = lzz * k;
+        }
       }
       dydt[X * n + i] = vxi + (Xsph ? eps * sx : 0.0);
       dydt[Y * n + i] = vyi + (Xsph ? eps * sy : 0.0);

@@ -385,3 +385,55 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
     fs::remove_all(dir);
   }
 }
+
+// A spinning elastic cylinder in its stressed equilibrium (plane strain,
+// Timoshenko & Goodier section 32; problems::spinning_cylinder) turned
+// through a quarter revolution: the radial and hoop stresses must stay on
+// the analytic solution in the interior (r < 0.75 R) and the motion must stay
+// a rigid rotation. The Cartesian components of S change completely over a
+// quarter turn (S_xx and S_yy of a particle swap), so wrong rotation terms
+// in the Jaumann rate move sigma_r and sigma_theta by their difference, about
+// 60 % of the centre stress.
+TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
+  problems::SpinningCylinder cyl = problems::spinning_cylinder(10);
+  Sph sph(cyl.settings, cyl.materials, cyl.solids);
+  Particles& p = cyl.particles;
+  const double scale = cyl.stress(0.0)[0];  // sigma_r = sigma_theta at the centre
+  auto errors = [&]() {
+    std::vector<double> d(p.state.size());
+    sph.derivatives(p, p.state.data(), d.data());
+    double er = 0, et = 0, vr = 0;
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      const double x = p.var(X)[i], y = p.var(Y)[i], r = std::hypot(x, y);
+      if (r > 0.75 * cyl.radius) continue;
+      const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+      const auto& s = st.sigma;  // xx yy zz xy xz yz
+      const double c = x / r, sn = y / r;
+      const double sr = s[0] * c * c + s[1] * sn * sn + 2 * s[3] * sn * c;
+      const double sth = s[0] * sn * sn + s[1] * c * c - 2 * s[3] * sn * c;
+      const auto ex = cyl.stress(r);
+      er += (sr - ex[0]) * (sr - ex[0]);
+      et += (sth - ex[1]) * (sth - ex[1]);
+      const double v_r = p.var(VX)[i] * c + p.var(VY)[i] * sn;
+      vr += v_r * v_r;
+      ++m;
+    }
+    return std::array<double, 3>{std::sqrt(er / m) / scale, std::sqrt(et / m) / scale,
+                                 std::sqrt(vr / m) / (cyl.omega * cyl.radius)};
+  };
+  const auto e0 = errors();
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  const double t_end = 0.25 * 2 * 3.14159265358979323846 / cyl.omega;
+  double t = 0;
+  int steps = 0;
+  while (t < t_end) t += in.step(t_end - t, Criterion::end_time).dt, ++steps;
+  const auto e1 = errors();
+  std::printf("spinning cylinder (%zu particles, %d steps to a quarter turn): rms error of sigma_r %.2e -> %.2e, "
+              "sigma_theta %.2e -> %.2e (of the centre stress %.3g Pa); rms radial speed %.2e of omega R\n",
+              p.n, steps, e0[0], e1[0], e0[1], e1[1], scale, e1[2]);
+  EXPECT_LT(e1[0], 0.1);
+  EXPECT_LT(e1[1], 0.1);
+  EXPECT_LT(e1[2], 0.05);
+}

@@ -4,6 +4,8 @@
 // accuracy-versus-time study use the same set-ups).
 #pragma once
 
+#include <array>
+
 #include "rubble/hydro/particles.hpp"
 #include "rubble/hydro/sph.hpp"
 
@@ -94,5 +96,30 @@ ElasticColumn elastic_wave(int cells_per_wavelength, double strain = 1e-4, Kerne
                            double eta = 1.3);
 /// The amplitude of the sin(2 pi x / L) mode of v_x (mass-weighted projection).
 double standing_wave_mode(const Particles& p, double length);
+
+// ------------------------------------------------------------------ spinning cylinder
+
+/// A long elastic cylinder (radius R = 1 m, periodic along z, 8 cells thick)
+/// spinning rigidly at omega about z, started in its stressed equilibrium:
+/// the classical plane-strain solution (Timoshenko & Goodier, Theory of
+/// Elasticity, section 32):
+///   sigma_r     = rho w^2 (3 - 2 nu)/(8 (1 - nu)) (R^2 - r^2)
+///   sigma_theta = rho w^2 / (8 (1 - nu)) ((3 - 2 nu) R^2 - (1 + 2 nu) r^2)
+///   sigma_z     = nu (sigma_r + sigma_theta)
+/// Murnaghan matrix (rho0 = 1000 kg/m^3, K = 50 MPa, n = 4), mu = 25 MPa
+/// (nu = 2/7), omega = 20 rad/s (edge speed 20 m/s, c_p = 289 m/s). The
+/// density follows the pressure through the EOS and S is the analytic
+/// deviator, so an exact method would keep every field steady while the
+/// Cartesian stress components rotate with the body (Jaumann terms).
+struct SpinningCylinder {
+  Particles particles;
+  SphSettings settings;
+  std::vector<EquationOfState> materials;
+  std::vector<SolidModel> solids;
+  double radius = 1.0, omega = 20.0, rho0 = 1000.0, nu = 2.0 / 7.0;
+  /// The analytic (sigma_r, sigma_theta) at radius r.
+  std::array<double, 2> stress(double r) const;
+};
+SpinningCylinder spinning_cylinder(int cells_per_radius, KernelKind kernel = KernelKind::wendland_c2, double eta = 1.3);
 
 }  // namespace rubble::hydro::problems

@@ -16,7 +16,9 @@
 // and with strength p/rho^2 I becomes -sigma/rho^2 in both (the work of the
 // deviatoric stress joins the energy equation), and the velocity gradient
 //   (grad v)_i^{ab} = -(1/rho_i) sum_j m_j v_ij^a gradW_ij^b(h_i)
-// (the same sum as the continuity equation) drives Hooke's law;
+// (the same sum as the continuity equation), normalised by the inverse of
+// C_i = -(1/rho_i) sum_j m_j x_ij (x) gradW_ij(h_i) so that it is exact for
+// linear fields (Randles & Libersky 1996; optional), drives Hooke's law;
 //   Pi_ij     = (-alpha c_ij mu_ij + beta mu_ij^2)/rho_ij  if v_ij . x_ij < 0,
 //   mu_ij     = h_ij v_ij . x_ij/(r_ij^2 + 0.01 h_ij^2)
 //   XSPH:     dx_i/dt = v_i + eps sum_j m_j/rho_ij (v_j - v_i) W_ij
@@ -62,6 +64,7 @@ struct SphSettings {
   double artificial_stress = 0.0;   ///< Monaghan (2000) epsilon (0: off; 0.3 in Gray et al. 2001)
   double artificial_stress_n = 4.0; ///< exponent n of f_ij
   double eta = 1.3;                 ///< h / particle spacing (the dp of the artificial stress)
+  bool gradient_correction = true;  ///< strength: corrected velocity gradient L_raw C^-1 (Randles & Libersky 1996)
   PeriodicBox box;
 };
 
