@@ -51,6 +51,7 @@ class Arkode : public Integrator {
       for (int c = 0; c < 5; ++c) per_var[static_cast<std::size_t>(l.stress + c)] = s_.atol_stress;
     if (l.damage >= 0) per_var[static_cast<std::size_t>(l.damage)] = s_.atol_damage;
     if (l.distention >= 0) per_var[static_cast<std::size_t>(l.distention)] = s_.atol_distention;
+    if (l.volumetric_strain >= 0) per_var[static_cast<std::size_t>(l.volumetric_strain)] = s_.atol_distention;
     for (int v = 0; v < l.nvar; ++v)
       for (std::size_t i = 0; i < n; ++i) a[static_cast<std::size_t>(v) * n + i] = per_var[static_cast<std::size_t>(v)];
     mem_ = ERKStepCreate(&Arkode::rhs, t, y_, ctx_);

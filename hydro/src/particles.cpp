@@ -5,11 +5,12 @@
 
 namespace rubble::hydro {
 
-Layout Layout::with(bool stress, bool damage, bool distention) {
+Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain) {
   Layout l;
   if (stress) l.stress = l.nvar, l.nvar += 5;
   if (damage) l.damage = l.nvar, l.nvar += 1;
   if (distention) l.distention = l.nvar, l.nvar += 1;
+  if (volumetric_strain) l.volumetric_strain = l.nvar, l.nvar += 1;
   return l;
 }
 
@@ -20,6 +21,7 @@ std::string var_name(const Layout& l, int v) {
   if (l.stress >= 0 && v >= l.stress && v < l.stress + 5) return std::string("deviatoric stress ") + stress[v - l.stress];
   if (v == l.damage) return "damage (cube root)";
   if (v == l.distention) return "distention";
+  if (v == l.volumetric_strain) return "volumetric strain";
   return "?";
 }
 

@@ -182,8 +182,8 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
     m.source += "; fracture grady_kipp";
   }
   if (auto pt = t.optional_table("porosity")) {
-    pt->choice("model", {"p_alpha"});
-    s.porosity = PorosityModel::p_alpha;
+    const bool palpha = pt->choice("model", {"p_alpha", "epsilon_alpha"}) == "p_alpha";
+    s.porosity = palpha ? PorosityModel::p_alpha : PorosityModel::epsilon_alpha;
     if (pt->has("porosity") && pt->has("alpha0")) pt->fail("porosity", "give 'porosity' or 'alpha0', not both");
     if (pt->has("porosity")) {
       double phi = pt->get<double>("porosity");
@@ -193,28 +193,39 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
       s.alpha0 = pt->get<double>("alpha0");
     }
     if (s.alpha0 < 1) pt->fail("alpha0", "the distention is at least 1");
-    s.alpha_e = pt->get_or<double>("alpha_e", 0.0);
-    if (s.alpha_e != 0.0 && (s.alpha_e < 1 || s.alpha_e > s.alpha0)) pt->fail("alpha_e", "expected 1 <= alpha_e <= alpha0");
-    s.p_e = need(*pt, "p_e", units::pressure, def.p_e);
-    s.p_s = need(*pt, "p_s", units::pressure, def.p_s);
-    if (!(s.p_s > s.p_e) || s.p_e < 0) pt->fail("p_s", "expected 0 <= p_e < p_s");
-    s.c_e = need(*pt, "c_e", units::velocity, def.c_e);
-    if (!(s.c_e > 0)) pt->fail("c_e", "must be positive");
-    s.c_0 = pt->quantity_or("c_0", units::velocity, 0.0);
-    s.bulk_modulus = pt->quantity_or("bulk_modulus", units::pressure, s.bulk_modulus);
+    if (palpha) {
+      s.alpha_e = pt->get_or<double>("alpha_e", 0.0);
+      if (s.alpha_e != 0.0 && (s.alpha_e < 1 || s.alpha_e > s.alpha0))
+        pt->fail("alpha_e", "expected 1 <= alpha_e <= alpha0");
+      s.p_e = need(*pt, "p_e", units::pressure, def.p_e);
+      s.p_s = need(*pt, "p_s", units::pressure, def.p_s);
+      if (!(s.p_s > s.p_e) || s.p_e < 0) pt->fail("p_s", "expected 0 <= p_e < p_s");
+      s.c_e = need(*pt, "c_e", units::velocity, def.c_e);
+      if (!(s.c_e > 0)) pt->fail("c_e", "must be positive");
+      s.c_0 = pt->quantity_or("c_0", units::velocity, 0.0);
+      s.bulk_modulus = pt->quantity_or("bulk_modulus", units::pressure, s.bulk_modulus);
+    } else {
+      s.eps_e = pt->get<double>("eps_e");
+      if (s.eps_e > 0) pt->fail("eps_e", "the elastic volumetric strain limit is <= 0 (compaction)");
+      s.kappa = pt->get<double>("kappa");
+      if (!(s.kappa > 0 && s.kappa <= 1)) pt->fail("kappa", "expected 0 < kappa <= 1");
+      s.alpha_x = pt->get<double>("alpha_x");
+      if (!(s.alpha_x > 1 && s.alpha_x <= s.alpha0)) pt->fail("alpha_x", "expected 1 < alpha_x <= alpha0");
+    }
     s.compaction_damage = pt->get_or<bool>("compaction_damage", false);
-    m.source += "; porosity p_alpha";
+    m.source += palpha ? "; porosity p_alpha" : "; porosity epsilon_alpha";
   }
   // The matrix at rest gives what the scene leaves out: c_0 and K.
   double rho0 = reference_density(m.eos);
-  if ((s.porous() || s.fractures()) && rho0 > 0) {
+  const bool palpha = s.porosity == PorosityModel::p_alpha;
+  if ((palpha || s.fractures()) && rho0 > 0) {
     EosState e0 = evaluate(m.eos, rho0, 0.0);
-    if (s.porous() && s.c_0 == 0.0) s.c_0 = std::sqrt(std::max(e0.dp_drho, 0.0));
+    if (palpha && s.c_0 == 0.0) s.c_0 = std::sqrt(std::max(e0.dp_drho, 0.0));
     if (s.bulk_modulus == 0.0) s.bulk_modulus = rho0 * e0.dp_drho;
   }
-  if ((s.porous() || s.fractures()) && !(s.bulk_modulus > 0))
-    t.fail(s.porous() ? "porosity" : "fracture", "needs 'bulk_modulus' (the EOS has no reference density to derive it)");
-  if (s.porous() && !(s.c_0 > s.c_e))
+  if ((palpha || s.fractures()) && !(s.bulk_modulus > 0))
+    t.fail(palpha ? "porosity" : "fracture", "needs 'bulk_modulus' (the EOS has no reference density to derive it)");
+  if (palpha && !(s.c_0 > s.c_e))
     t.fail("porosity", "c_0 (the matrix sound speed, " + std::to_string(s.c_0) + " m/s) must exceed c_e");
 }
 

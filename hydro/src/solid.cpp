@@ -19,7 +19,14 @@ const char* yield_model_name(YieldModel m) {
 
 const char* fracture_model_name(FractureModel m) { return m == FractureModel::grady_kipp ? "grady_kipp" : "none"; }
 
-const char* porosity_model_name(PorosityModel m) { return m == PorosityModel::p_alpha ? "p_alpha" : "none"; }
+const char* porosity_model_name(PorosityModel m) {
+  switch (m) {
+    case PorosityModel::none: return "none";
+    case PorosityModel::p_alpha: return "p_alpha";
+    case PorosityModel::epsilon_alpha: return "epsilon_alpha";
+  }
+  return "?";
+}
 
 std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
   std::vector<SolidParameter> v;
@@ -38,7 +45,14 @@ std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
     v.push_back({"weibull_m", s.weibull_m});
     v.push_back({"initial_damage", s.initial_damage});
   }
-  if (s.porous()) {
+  if (s.porosity == PorosityModel::epsilon_alpha) {
+    v.push_back({"alpha0", s.alpha0});
+    v.push_back({"eps_e", s.eps_e});
+    v.push_back({"kappa", s.kappa});
+    v.push_back({"alpha_x", s.alpha_x});
+    v.push_back({"compaction_damage", s.compaction_damage ? 1.0 : 0.0});
+  }
+  if (s.porosity == PorosityModel::p_alpha) {
     v.push_back({"alpha0", s.alpha0});
     v.push_back({"alpha_e", s.alpha_elastic()});
     v.push_back({"p_e", s.p_e});
@@ -86,6 +100,35 @@ double elastic_slope(const SolidModel& s, double alpha) {
   if (alpha <= 1.0 || ae <= 1.0) return 0.0;
   const double hk = 1.0 + (alpha - 1.0) * (s.c_e - s.c_0) / (s.c_0 * (ae - 1.0));
   return alpha * alpha / s.bulk_modulus * (1.0 - 1.0 / (hk * hk));
+}
+
+namespace {
+struct EpsAlpha {
+  double eps_x, eps_c;
+};
+EpsAlpha eps_alpha_points(const SolidModel& s) {
+  const double eps_x = s.eps_e + std::log(s.alpha_x / s.alpha0) / s.kappa;
+  return {eps_x, eps_x + 2.0 * (1.0 - s.alpha_x) / (s.kappa * s.alpha_x)};
+}
+}  // namespace
+
+double epsilon_alpha_curve(const SolidModel& s, double e) {
+  if (e >= s.eps_e) return s.alpha0;
+  const EpsAlpha k = eps_alpha_points(s);
+  if (e >= k.eps_x) return s.alpha0 * std::exp(s.kappa * (e - s.eps_e));
+  if (e > k.eps_c) {
+    double r = (k.eps_c - e) / (k.eps_c - k.eps_x);
+    return 1.0 + (s.alpha_x - 1.0) * r * r;
+  }
+  return 1.0;
+}
+
+double epsilon_alpha_slope(const SolidModel& s, double e) {
+  if (e >= s.eps_e) return 0.0;
+  const EpsAlpha k = eps_alpha_points(s);
+  if (e >= k.eps_x) return s.kappa * s.alpha0 * std::exp(s.kappa * (e - s.eps_e));
+  if (e > k.eps_c) return 2.0 * (s.alpha_x - 1.0) * (e - k.eps_c) / ((k.eps_c - k.eps_x) * (k.eps_c - k.eps_x));
+  return 0.0;
 }
 
 double distention_rate(const SolidModel& s, const EquationOfState& eos, double alpha, double rho, double u,

@@ -21,12 +21,12 @@ std::string Effects::describe() const {
   if (strength) s += ", strength (Hooke/Jaumann, yield limiter)";
   if (artificial_stress) s += ", artificial stress";
   if (fracture) s += ", fracture (Grady-Kipp Weibull flaws, scalar damage)";
-  if (porosity) s += ", porosity (P-alpha)";
+  if (porosity) s += volumetric_strain ? ", porosity (P-alpha or epsilon-alpha)" : ", porosity (P-alpha)";
   if (compaction_damage) s += ", compaction damage";
   return s;
 }
 
-Layout Effects::layout() const { return Layout::with(strength, fracture, porosity); }
+Layout Effects::layout() const { return Layout::with(strength, fracture, porosity, volumetric_strain); }
 
 std::string Effects::fields() const {
   std::string s = "Coordinates Velocities Masses ParticleIDs Density InternalEnergy SmoothingLength Pressure SoundSpeed "
@@ -49,6 +49,7 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
     e.strength = e.strength || m.strength();
     e.fracture = e.fracture || m.fractures();
     e.porosity = e.porosity || m.porous();
+    e.volumetric_strain = e.volumetric_strain || m.porosity == PorosityModel::epsilon_alpha;
     e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
   }
   e.artificial_stress = e.strength && s.artificial_stress != 0.0;
@@ -331,10 +332,21 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     if (l.distention >= 0) {
       double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
       da = 0.0;
-      if (s.porous())
+      if (s.porosity == PorosityModel::p_alpha)
         da = distention_rate(s, materials_[static_cast<std::size_t>(p.material[i])],
                              y[static_cast<std::size_t>(l.distention) * n + i], rho, y[U * n + i], dydt[RHO * n + i],
                              dydt[U * n + i]);
+    }
+    if (l.volumetric_strain >= 0) {
+      // epsilon-alpha: d eps_v/dt = -(drho/dt)/rho; alpha follows alpha(eps_v) under compaction only.
+      double& de = dydt[static_cast<std::size_t>(l.volumetric_strain) * n + i];
+      de = -dydt[RHO * n + i] / rho;
+      if (s.porosity == PorosityModel::epsilon_alpha) {
+        const double e = y[static_cast<std::size_t>(l.volumetric_strain) * n + i];
+        const double a = y[static_cast<std::size_t>(l.distention) * n + i];
+        if (de < 0.0 && a >= epsilon_alpha_curve(s, e) * (1.0 - 1e-12))
+          dydt[static_cast<std::size_t>(l.distention) * n + i] = epsilon_alpha_slope(s, e) * de;
+      }
     }
   }
 }
@@ -376,7 +388,9 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       double& a = y[static_cast<std::size_t>(l.distention) * n + i];
       const double rho = rho_of[i];
       double top = s.alpha0;
-      if (rho > 0.0 && std::isfinite(rho) && std::isfinite(a)) {
+      if (s.porosity == PorosityModel::epsilon_alpha)
+        top = std::min(top, epsilon_alpha_curve(s, y[static_cast<std::size_t>(l.volumetric_strain) * n + i]));
+      else if (rho > 0.0 && std::isfinite(rho) && std::isfinite(a)) {
         EosState e = material_state(materials_[static_cast<std::size_t>(p.material[i])], rho, y[U * n + i], a);
         if (e.pressure > s.p_e) top = std::min(top, crush_curve(s, e.pressure));
       }

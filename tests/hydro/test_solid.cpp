@@ -148,3 +148,29 @@ TEST(SolidModels, WeibullFlaws) {
   double eps = all[all.size() / 2];
   EXPECT_NEAR(s.weibull_k * V * std::pow(eps, 16.0), static_cast<double>(all.size() / 2 + 1), 1.0);
 }
+
+// epsilon-alpha (Wuennemann, Collins & Melosh 2006): alpha0 down to eps_e,
+// exponential to alpha_x, then the quadratic whose slope matches there and
+// reaches 1 with zero slope at eps_c; the slope is the derivative of the curve.
+TEST(SolidModels, EpsilonAlphaCurveIsContinuousWithItsSlope) {
+  SolidModel s;
+  s.porosity = PorosityModel::epsilon_alpha;
+  s.alpha0 = 2.0;
+  s.eps_e = -1e-3;
+  s.kappa = 0.9;
+  s.alpha_x = 1.4;
+  const double eps_x = s.eps_e + std::log(1.4 / 2.0) / 0.9, eps_c = eps_x + 2 * (1 - 1.4) / (0.9 * 1.4);
+  EXPECT_DOUBLE_EQ(epsilon_alpha_curve(s, 0.0), 2.0);
+  EXPECT_DOUBLE_EQ(epsilon_alpha_curve(s, s.eps_e), 2.0);
+  EXPECT_NEAR(epsilon_alpha_curve(s, eps_x), 1.4, 1e-12);
+  EXPECT_NEAR(epsilon_alpha_curve(s, eps_c), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(epsilon_alpha_curve(s, 2 * eps_c), 1.0);
+  const double d = 1e-7;
+  for (double e : {s.eps_e - 0.01, eps_x + 1e-5, eps_x - 1e-5, 0.5 * (eps_x + eps_c), eps_c + 1e-3}) {
+    double fd = (epsilon_alpha_curve(s, e + d) - epsilon_alpha_curve(s, e - d)) / (2 * d);
+    EXPECT_NEAR(epsilon_alpha_slope(s, e), fd, 1e-5 * std::fabs(fd) + 1e-9) << "eps_v " << e;
+  }
+  // Slopes match across eps_x (C1), and the curve decreases monotonically.
+  EXPECT_NEAR(epsilon_alpha_slope(s, eps_x + 1e-12), epsilon_alpha_slope(s, eps_x - 1e-12), 1e-6);
+  for (double e = 0.0; e > 2 * eps_c; e -= 1e-3) EXPECT_GE(epsilon_alpha_curve(s, e), epsilon_alpha_curve(s, e - 1e-3));
+}

@@ -331,21 +331,33 @@ StepLog read_steps(const fs::path& file) {
 
 // Hard cases (issue 4): the shipped porous kinetic-impactor scene, coarsened,
 // at 6 and 10 km/s, head-on and at 45 degrees, with alpha0 = 2 (50 %
-// porosity) and a cohesion of 1 kPa, and a fully pre-damaged target, run for
+// porosity; P-alpha and epsilon-alpha) and a cohesion of 1 kPa, and a fully
+// pre-damaged target, run for
 // nine crossing times of the impactor (2 r / v = 0.33 ms at 6 km/s). Each
 // must finish without a non-finite value or a collapse of dt (every step
 // above 1/10 of the first), conserve energy to 1 %, and keep damage in [0, 1]
 // and the distention in [1, alpha0].
 TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
+  // alpha_below: the smallest distention must fall below this. P-alpha
+  // crushes the pores near the crater (alpha < 1.05). Epsilon-alpha with
+  // kappa ~ 1 keeps the matrix at rho0 along its exponential branch, so the
+  // porous rock compacts without building pressure and flows aside instead
+  // of being crushed (measured: 1.58); the check there asks only that
+  // compaction happened (alpha < 0.9 alpha0).
   struct Case {
     const char* name;
     std::vector<std::string> sets;
+    double alpha_below = 1.05;
   };
   const std::vector<Case> cases = {
       {"6 km/s head-on, 50 % porous, 1 kPa", {}},
       {"10 km/s at 45 deg, 50 % porous, 1 kPa", {"bodies.impactor.impact.speed=10 km/s", "bodies.impactor.impact.angle=45 deg"}},
       {"6 km/s, pre-damaged, not porous",
        {"materials.target.fracture.initial_damage=1", "materials.target.porosity.porosity=0"}},
+      {"6 km/s head-on, 50 % porous epsilon-alpha, 1 kPa",
+       {"materials.target.porosity.model=epsilon_alpha", "materials.target.porosity.eps_e=-1e-4",
+        "materials.target.porosity.kappa=0.98", "materials.target.porosity.alpha_x=1.5"},
+       1.8},
   };
   for (const auto& c : cases) {
     auto file = fs::path(RUBBLE_SOURCE_DIR) / "workflows/scenes/kinetic_impactor_porous.toml";
@@ -373,6 +385,7 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
     const Particles& p = st.particles;
     const double alpha0 = scene.materials[1].solid.alpha0;
     for (double v : p.state) ASSERT_TRUE(std::isfinite(v)) << c.name;
+    double min_alpha = alpha0;
     for (std::size_t i = 0; i < p.n; ++i) {
       double D = sph.damage(p, p.state.data(), i);
       ASSERT_GE(D, 0.0);
@@ -380,7 +393,11 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
       if (p.layout.distention >= 0 && p.material[i] == 1) {
         ASSERT_GE(p.var(p.layout.distention)[i], 1.0);
         ASSERT_LE(p.var(p.layout.distention)[i], alpha0);
+        min_alpha = std::min(min_alpha, p.var(p.layout.distention)[i]);
       }
+    }
+    if (alpha0 > 1.0) {
+      EXPECT_LT(min_alpha, c.alpha_below) << c.name << ": the impact should compact the pores near the crater";
     }
     fs::remove_all(dir);
   }

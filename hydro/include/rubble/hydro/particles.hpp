@@ -25,8 +25,9 @@ struct Layout {
   int stress = -1;      ///< 5 blocks: deviatoric stress Sxx, Syy, Sxy, Sxz, Syz (Szz = -Sxx - Syy)
   int damage = -1;      ///< 1 block: delta = D^(1/3), the cube root of the tensile damage
   int distention = -1;  ///< 1 block: porosity distention alpha
+  int volumetric_strain = -1;  ///< 1 block: eps_v = -ln(rho/rho_init) (epsilon-alpha)
   /// The layout with the blocks the flags ask for, in this order.
-  static Layout with(bool stress, bool damage, bool distention);
+  static Layout with(bool stress, bool damage, bool distention, bool volumetric_strain = false);
   bool operator==(const Layout&) const = default;
 };
 

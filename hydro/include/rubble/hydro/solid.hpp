@@ -18,6 +18,10 @@
 //   P-alpha         p = p_s(alpha rho, u) / alpha (eq. 23), crush curve (eq. 24) between p_e
 //   (Jutzi 2008)    and p_s, elastic branch (eqs 26-27), d alpha/dt from seed 000's
 //                   chain-rule form; optional compaction damage D_p = 1 - (alpha-1)/(alpha0-1)
+//   eps-alpha       alpha(eps_v) of the volumetric strain eps_v = -ln(rho/rho_init): alpha0
+//   (Wuennemann,    for eps_v >= eps_e, alpha0 exp(kappa (eps_v - eps_e)) down to alpha_x,
+//   Collins &       then 1 + (alpha_x - 1) ((eps_c - eps_v)/(eps_c - eps_x))^2 to eps_c,
+//   Melosh 2006)    eps_c = eps_x + 2 (1 - alpha_x)/(kappa alpha_x) (slopes continuous)
 #pragma once
 
 #include <cstdint>
@@ -31,7 +35,7 @@ namespace rubble::hydro {
 
 enum class YieldModel { none, von_mises, collins };
 enum class FractureModel { none, grady_kipp };
-enum class PorosityModel { none, p_alpha };
+enum class PorosityModel { none, p_alpha, epsilon_alpha };
 
 const char* yield_model_name(YieldModel m);
 const char* fracture_model_name(FractureModel m);
@@ -62,6 +66,9 @@ struct SolidModel {
   double c_e = 0.0;        ///< sound speed of the porous material at p_e [m/s]
   double c_0 = 0.0;        ///< sound speed of the matrix at rest [m/s] (0: from the EOS at rho0)
   bool compaction_damage = false;  ///< D_p = 1 - (alpha - 1)/(alpha0 - 1) joins the damage (seed 000)
+  double eps_e = 0.0;      ///< epsilon-alpha: elastic volumetric strain limit (<= 0)
+  double kappa = 0.0;      ///< epsilon-alpha: exponential compaction rate (0 < kappa <= 1)
+  double alpha_x = 0.0;    ///< epsilon-alpha: distention where the power law takes over (1 < alpha_x <= alpha0)
 
   bool strength() const { return yield != YieldModel::none; }
   bool fractures() const { return fracture != FractureModel::none; }
@@ -91,6 +98,10 @@ double crush_slope(const SolidModel& s, double pressure);
 /// d alpha/d p of the reversible (elastic) branch at alpha (seed 001 eqs
 /// 26-27): alpha^2/K (1 - 1/h(alpha)^2), h = 1 + (alpha - 1)(c_e - c_0)/(c_0 (alpha_e - 1)).
 double elastic_slope(const SolidModel& s, double alpha);
+
+/// alpha(eps_v) of epsilon-alpha (Wuennemann et al. 2006), and its slope d alpha/d eps_v.
+double epsilon_alpha_curve(const SolidModel& s, double eps_v);
+double epsilon_alpha_slope(const SolidModel& s, double eps_v);
 
 /// d alpha/dt of P-alpha at a material point of bulk density rho, energy u
 /// and distention alpha whose density and energy change at drho_dt, du_dt

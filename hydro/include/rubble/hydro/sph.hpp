@@ -78,6 +78,7 @@ struct Effects {
   bool strength = false;           ///< some material has a yield model (deviatoric stress evolved)
   bool fracture = false;           ///< some material has Weibull flaws (damage evolved)
   bool porosity = false;           ///< some material is porous (distention evolved)
+  bool volumetric_strain = false;  ///< some porous material is epsilon-alpha (eps_v evolved)
   bool compaction_damage = false;  ///< some porous material turns compaction into damage
   bool artificial_stress = false;  ///< strength with the Monaghan (2000) correction
   std::string describe() const;  ///< "artificial viscosity, XSPH, ..." for the run log
