@@ -95,10 +95,11 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         const double mj = m[j];
         if constexpr (Solid == 0) {
           const double f = Pi_rho2 * gi + P[j] / (rho[j] * rho[j]) * gj + visc * g;
-          ax -= mj * f * dx;
-          ay -= mj * f * dy;
-          az -= mj * f * dz;
-          du += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
+          ax -= m[j] * f * dx;
+          ay -= m[j] * f * dy;
+          az -= m[j] * f * dz;
+          drho += m[j] * gi * vdotr;
+          du += m[j] * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
         } else {
           // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
           const double* sj = sig + 6 * j;
@@ -134,8 +135,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
           cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
           cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
+          drho += mj * gi * vdotr;
         }
-        drho += mj * gi * vdotr;
         if constexpr (Cond) {
           double rhobar = 0.5 * (rhoi + rho[j]);
           double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
