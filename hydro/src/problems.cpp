@@ -290,6 +290,7 @@ SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
   c.settings.box.periodic[2] = true;
   c.settings.box.lo[2] = 0.0;
   c.settings.box.hi[2] = T;
+  c.settings.h_max = T / 6.0;  // the period must hold three support radii
   auto pts = cubic_lattice({-R, -R, 0.0}, {R, R, T}, dx);
   std::vector<std::array<double, 3>> in;
   for (const auto& q : pts)
@@ -317,6 +318,46 @@ SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
     p.var(st)[i] = sxx + P;
     p.var(st + 1)[i] = syy + P;
     p.var(st + 2)[i] = sxy;
+  }
+  p.sort_along_curve();
+  return c;
+}
+
+CollidingRings colliding_rings(double dx, double artificial_stress, KernelKind kernel, double eta) {
+  CollidingRings c;
+  const double rho0 = 1200.0, E = 1e7, nu = 0.4, K = E / (3 * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
+  c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
+  SolidModel s;
+  s.yield = YieldModel::von_mises;
+  s.shear_modulus = mu;
+  s.cohesion = 1e12;
+  c.solids = {s};
+  c.speed = 0.059 * std::sqrt(K / rho0);
+  c.settings.kernel = kernel;
+  c.settings.eta = eta;
+  c.settings.artificial_stress = artificial_stress;
+  const double T = 8 * dx, gap = 2 * dx, x0 = c.r_out + 0.5 * gap;
+  c.settings.box.periodic[2] = true;
+  c.settings.box.hi[2] = T;
+  c.settings.h_max = T / 6.0;  // the period must hold three support radii
+  auto ring = cubic_lattice({-c.r_out, -c.r_out, 0.0}, {c.r_out, c.r_out, T}, dx);
+  std::vector<std::array<double, 4>> pts;  // x, y, z, body
+  for (int b = 0; b < 2; ++b)
+    for (const auto& q : ring) {
+      double r = std::hypot(q[0], q[1]);
+      if (r < c.r_in || r >= c.r_out) continue;
+      pts.push_back({q[0] + (b == 0 ? -x0 : x0), q[1], q[2], static_cast<double>(b)});
+    }
+  Particles& p = c.particles;
+  p.resize(pts.size(), effects_of(c.settings, c.solids).layout());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)];
+    p.body[i] = static_cast<std::int32_t>(pts[i][3]);
+    p.var(VX)[i] = p.body[i] == 0 ? c.speed : -c.speed;
+    p.var(RHO)[i] = rho0;
+    p.var(H)[i] = eta * dx;
+    p.mass[i] = rho0 * dx * dx * dx;
+    p.id[i] = static_cast<std::int64_t>(i);
   }
   p.sort_along_curve();
   return c;

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "../support/step_log.hpp"
 #include "../support/temp_dir.hpp"
 #include "rubble/core/formats.hpp"
 #include "rubble/hydro/simulation.hpp"
@@ -159,25 +160,7 @@ TEST(Run, HardCaseImpactRunsStably) {
   EXPECT_EQ(s.end, RunEnd::finished);
   EXPECT_DOUBLE_EQ(s.time, 3e-3);
   // The step log: no collapse of dt, energy conserved to 1 %.
-  std::ifstream log(dir / "steps.csv");
-  std::string line;
-  std::getline(log, line);
-  double e0 = 0, e_last = 0, dt_first = 0, dt_min = 1e30;
-  int rows = 0;
-  while (std::getline(log, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> c;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
-    double dt = std::stod(c[2]), e = std::stod(c[7]);
-    if (rows == 0) {
-      e0 = e;
-      dt_first = dt;
-    }
-    if (c[3] == "courant" || c[3] == "acceleration" || c[3] == "smoothing_length") dt_min = std::min(dt_min, dt);
-    e_last = e;
-    ++rows;
-  }
+  const auto [rows, dt_first, dt_min, e0, e_last] = samples::read_step_log(dir / "steps.csv");
   std::printf("hard case: %d steps, dt %.3e .. min %.3e, energy change %+.2e\n", rows, dt_first, dt_min,
               (e_last - e0) / e0);
   EXPECT_GT(dt_min, 0.2 * dt_first);

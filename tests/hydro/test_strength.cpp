@@ -5,15 +5,13 @@
 // fracturing, nearly cohesionless rock).
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "../support/step_log.hpp"
+#include "../support/temp_dir.hpp"
 #include "rubble/hydro/problems.hpp"
 #include "rubble/hydro/scene.hpp"
 #include "rubble/hydro/simulation.hpp"
@@ -302,32 +300,7 @@ TEST(Strength, FluidScenesAllocateNoSolidFields) {
   }
 }
 
-namespace {
 namespace fs = std::filesystem;
-
-struct StepLog {
-  int rows = 0;
-  double dt_first = 0, dt_min = 1e30, e0 = 0, e_last = 0;
-};
-StepLog read_steps(const fs::path& file) {
-  std::ifstream log(file);
-  std::string line;
-  std::getline(log, line);
-  StepLog s;
-  while (std::getline(log, line)) {
-    std::stringstream ss(line);
-    std::string cell;
-    std::vector<std::string> c;
-    while (std::getline(ss, cell, ',')) c.push_back(cell);
-    double dt = std::stod(c[2]), e = std::stod(c[7]);
-    if (s.rows == 0) s.dt_first = dt, s.e0 = e;
-    if (c[3] == "courant" || c[3] == "acceleration" || c[3] == "smoothing_length") s.dt_min = std::min(s.dt_min, dt);
-    s.e_last = e;
-    ++s.rows;
-  }
-  return s;
-}
-}  // namespace
 
 // Hard cases (issue 4): the shipped porous kinetic-impactor scene, coarsened,
 // at 6 and 10 km/s, head-on and at 45 degrees, with alpha0 = 2 (50 %
@@ -368,14 +341,13 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
     sets.insert(sets.end(), c.sets.begin(), c.sets.end());
     for (const auto& s : sets) doc.apply_override(s);
     Scene scene = read_scene(doc, file);
-    auto dir = fs::temp_directory_path() / ("rubble_hard_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
+    auto dir = samples::temp_dir("rubble_hard");
     RunOptions o;
     o.out_dir = dir;
     RunSummary s = run_scene(scene, doc, o);
     EXPECT_EQ(s.end, RunEnd::finished) << c.name;
     EXPECT_DOUBLE_EQ(s.time, 3e-3) << c.name;
-    StepLog log = read_steps(dir / "steps.csv");
+    const samples::StepLog log = samples::read_step_log(dir / "steps.csv");
     std::printf("%s: %d steps, dt %.3e .. min %.3e, energy change %+.2e\n", c.name, log.rows, log.dt_first, log.dt_min,
                 (log.e_last - log.e0) / log.e0);
     EXPECT_GT(log.dt_min, 0.1 * log.dt_first) << c.name;
@@ -453,4 +425,44 @@ TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
   EXPECT_LT(e1[0], 0.1);
   EXPECT_LT(e1[1], 0.1);
   EXPECT_LT(e1[2], 0.05);
+}
+
+// Colliding elastic rings (Gray, Monaghan & Swift 2001; problems::
+// colliding_rings) with Monaghan's artificial stress (eps = 0.3, n = 4): the
+// rings meet, rebound and separate intact. Checked at 10 ms: the centroids
+// move apart at more than a quarter of the approach speed, and no particle
+// is farther than 1.25 outer radii from its ring's centroid. Without the
+// artificial stress (measured, not asserted) the same run separates at 0.06
+// of the approach speed and throws particles out to 1.65 outer radii (the
+// tensile instability); with it, 0.34 and 1.22.
+TEST(Strength, CollidingRingsReboundIntactWithArtificialStress) {
+  problems::CollidingRings c = problems::colliding_rings(0.0025, 0.3);
+  Sph sph(c.settings, c.materials, c.solids);
+  ASSERT_TRUE(sph.effects().artificial_stress);
+  Particles& p = c.particles;
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  const double t_end = 1e-2;
+  double t = 0;
+  while (t < t_end) t += in.step(t_end - t, Criterion::end_time).dt;
+  double cx[2] = {0, 0}, cy[2] = {0, 0}, vx[2] = {0, 0}, m[2] = {0, 0};
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const int b = p.body[i];
+    cx[b] += p.mass[i] * p.var(X)[i];
+    cy[b] += p.mass[i] * p.var(Y)[i];
+    vx[b] += p.mass[i] * p.var(VX)[i];
+    m[b] += p.mass[i];
+  }
+  double r_max = 0;
+  for (int b = 0; b < 2; ++b) cx[b] /= m[b], cy[b] /= m[b], vx[b] /= m[b];
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const int b = p.body[i];
+    r_max = std::max(r_max, std::hypot(p.var(X)[i] - cx[b], p.var(Y)[i] - cy[b]));
+  }
+  const double separation = (vx[1] - vx[0]) / (2 * c.speed);
+  std::printf("colliding rings at 10 ms: separation speed %.2f of the approach speed, largest radius %.2f outer radii\n",
+              separation, r_max / c.r_out);
+  EXPECT_GT(cx[1] - cx[0], 0.0);
+  EXPECT_GT(separation, 0.25);
+  EXPECT_LT(r_max, 1.25 * c.r_out);
 }

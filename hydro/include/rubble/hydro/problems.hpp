@@ -122,4 +122,23 @@ struct SpinningCylinder {
 };
 SpinningCylinder spinning_cylinder(int cells_per_radius, KernelKind kernel = KernelKind::wendland_c2, double eta = 1.3);
 
+// ------------------------------------------------------------------ colliding rings
+
+/// Two elastic rings (inner radius 3 cm, outer 4 cm, in the x-y plane,
+/// periodic along z, 8 cells thick) approaching along x at +-v = 0.059 c0
+/// each, after Gray, Monaghan & Swift (2001, CMAME 190, 6641): rubber-like
+/// Murnaghan matrix rho0 = 1200 kg/m^3, E = 10 MPa, nu = 0.4 (K = 16.7 MPa,
+/// mu = 3.57 MPa), von Mises yield far above the stresses, a gap of two cells.
+/// Particle bodies are 0 (left) and 1 (right).
+struct CollidingRings {
+  Particles particles;
+  SphSettings settings;
+  std::vector<EquationOfState> materials;
+  std::vector<SolidModel> solids;
+  double speed = 0.0;  ///< each ring's initial speed [m/s]
+  double r_in = 0.03, r_out = 0.04;
+};
+CollidingRings colliding_rings(double spacing, double artificial_stress, KernelKind kernel = KernelKind::wendland_c2,
+                               double eta = 1.3);
+
 }  // namespace rubble::hydro::problems
