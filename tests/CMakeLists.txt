@@ -73,7 +73,7 @@ set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp hydro/test_scene.cpp hydro/test_solid.cpp)
 add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp hydro/test_strength.cpp)
 target_compile_definitions(rubble_hydro_verification PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main)
+target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(rubble_hydro_verification TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
 # Long validation runs (./workflows/test.sh --validation): suites named *Validation.
 gtest_discover_tests(rubble_hydro_verification TEST_FILTER "*Validation.*" TEST_PREFIX "validation." PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)

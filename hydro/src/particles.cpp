@@ -5,12 +5,13 @@
 
 namespace rubble::hydro {
 
-Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain) {
+Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain, bool damage_tensor) {
   Layout l;
   if (stress) l.stress = l.nvar, l.nvar += 5;
   if (damage) l.damage = l.nvar, l.nvar += 1;
   if (distention) l.distention = l.nvar, l.nvar += 1;
   if (volumetric_strain) l.volumetric_strain = l.nvar, l.nvar += 1;
+  if (damage_tensor) l.damage_tensor = l.nvar, l.nvar += 6;
   return l;
 }
 
@@ -22,6 +23,9 @@ std::string var_name(const Layout& l, int v) {
   if (v == l.damage) return "damage (cube root)";
   if (v == l.distention) return "distention";
   if (v == l.volumetric_strain) return "volumetric strain";
+  static const char* sym[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+  if (l.damage_tensor >= 0 && v >= l.damage_tensor && v < l.damage_tensor + 6)
+    return std::string("damage tensor (cube root) ") + sym[v - l.damage_tensor];
   return "?";
 }
 

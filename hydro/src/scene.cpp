@@ -166,8 +166,8 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
     m.source += "; strength " + std::string(yield_model_name(s.yield));
   }
   if (auto ft = t.optional_table("fracture")) {
-    ft->choice("model", {"grady_kipp"});
-    s.fracture = FractureModel::grady_kipp;
+    s.fracture = ft->choice("model", {"grady_kipp", "tensor"}) == "tensor" ? FractureModel::tensor
+                                                                            : FractureModel::grady_kipp;
     s.weibull_k = need(*ft, "weibull_k", units::Dimension{{0, -3, 0, 0}}, def.weibull_k);
     s.weibull_m = need(*ft, "weibull_m", units::dimensionless, def.weibull_m);
     if (!(s.weibull_k > 0)) ft->fail("weibull_k", "must be positive (flaws per m^3)");
@@ -179,7 +179,7 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
     s.flaws_per_particle = ft->get_or<double>("flaws_per_particle", 0.0);
     if (s.flaws_per_particle < 0) ft->fail("flaws_per_particle", "must not be negative (0: ln N per particle)");
     if (!s.strength()) ft->fail("model", "fracture needs [strength] for the same material (the flaws open under its stress)");
-    m.source += "; fracture grady_kipp";
+    m.source += std::string("; fracture ") + fracture_model_name(s.fracture);
   }
   if (auto pt = t.optional_table("porosity")) {
     const bool palpha = pt->choice("model", {"p_alpha", "epsilon_alpha"}) == "p_alpha";
@@ -563,11 +563,13 @@ Particles build_particles(const Scene& sc) {
         fb.members.push_back(i);
         fb.volume += p.mass[i] / p.var(RHO)[i];
         if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
-        if (s.fractures()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
+        if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
+        if (s.tensor_damage())
+          for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.initial_damage);
       }
     if (s.fractures()) flaw_bodies.push_back(std::move(fb));
   }
-  if (layout.damage >= 0) seed_flaws(flaw_bodies, sc.seed, p);
+  if (!flaw_bodies.empty()) seed_flaws(flaw_bodies, sc.seed, p);
   p.sort_along_curve();
   return p;
 }

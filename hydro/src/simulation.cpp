@@ -94,6 +94,14 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     for (std::size_t i = 0; i < p.n; ++i) total_flaws[i] = static_cast<std::int32_t>(p.flaw_count(i));
   }
   if (l.distention >= 0) alpha.assign(p.var(l.distention), p.var(l.distention) + p.n);
+  std::vector<double> damage_tensor;
+  if (l.damage_tensor >= 0) {
+    damage_tensor.resize(6 * p.n);
+    for (std::size_t i = 0; i < p.n; ++i) {
+      auto D = sph.damage_tensor(p, p.state.data(), i);
+      std::copy(D.begin(), D.end(), damage_tensor.begin() + static_cast<std::ptrdiff_t>(6 * i));
+    }
+  }
   std::vector<Column> columns = {
                   Column{"Coordinates", "m", 3, d(x), ""},
                   Column{"Velocities", "m/s", 3, d(v), ""},
@@ -109,6 +117,7 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
               };
   if (!stress.empty()) columns.push_back(Column{"DeviatoricStress", "Pa", 6, d(stress), ""});
   if (!damage.empty()) columns.push_back(Column{"Damage", "1", 1, d(damage), ""});
+  if (!damage_tensor.empty()) columns.push_back(Column{"DamageTensor", "1", 6, d(damage_tensor), ""});
   if (p.has_flaws()) {
     columns.push_back(Column{"ActiveFlaws", "1", 1, std::span<const std::int32_t>(p.active_flaws), ""});
     columns.push_back(Column{"TotalFlaws", "1", 1, std::span<const std::int32_t>(total_flaws), ""});
@@ -176,7 +185,7 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
                        std::to_string(st.cols()) + "], but this scene's effects evolve [" + std::to_string(layout.nvar) +
                        ", " + std::to_string(n) + "]; restart with the scene that wrote the file");
     p.state = st.read<double>();
-    if (layout.damage >= 0) {
+    if (effects_of(scene.sph, scene_solids(scene)).fracture) {
       if (!r.has_dataset("FlawStart") || !r.has_dataset("FlawStrains"))
         throw InputError(path.string() + ": /Restart has no Weibull flaws (FlawStart, FlawStrains), but the scene "
                          "has fracture; restart with the scene that wrote the file");

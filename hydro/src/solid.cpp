@@ -17,7 +17,14 @@ const char* yield_model_name(YieldModel m) {
   return "?";
 }
 
-const char* fracture_model_name(FractureModel m) { return m == FractureModel::grady_kipp ? "grady_kipp" : "none"; }
+const char* fracture_model_name(FractureModel m) {
+  switch (m) {
+    case FractureModel::none: return "none";
+    case FractureModel::grady_kipp: return "grady_kipp";
+    case FractureModel::tensor: return "tensor";
+  }
+  return "?";
+}
 
 const char* porosity_model_name(PorosityModel m) {
   switch (m) {

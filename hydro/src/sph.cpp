@@ -20,19 +20,23 @@ std::string Effects::describe() const {
   s += density_summation ? ", density summation" : ", continuity equation";
   if (strength) s += ", strength (Hooke/Jaumann, yield limiter)";
   if (artificial_stress) s += ", artificial stress";
-  if (fracture) s += ", fracture (Grady-Kipp Weibull flaws, scalar damage)";
+  if (scalar_damage) s += ", fracture (Grady-Kipp Weibull flaws, scalar damage)";
+  if (tensor_damage) s += ", fracture (Weibull flaws, tensor damage)";
   if (porosity) s += volumetric_strain ? ", porosity (P-alpha or epsilon-alpha)" : ", porosity (P-alpha)";
   if (compaction_damage) s += ", compaction damage";
   return s;
 }
 
-Layout Effects::layout() const { return Layout::with(strength, fracture, porosity, volumetric_strain); }
+Layout Effects::layout() const {
+  return Layout::with(strength, scalar_damage, porosity, volumetric_strain, tensor_damage);
+}
 
 std::string Effects::fields() const {
   std::string s = "Coordinates Velocities Masses ParticleIDs Density InternalEnergy SmoothingLength Pressure SoundSpeed "
                   "MaterialIDs BodyIDs";
   if (strength) s += " DeviatoricStress";
   if (fracture || compaction_damage) s += " Damage";
+  if (tensor_damage) s += " DamageTensor";
   if (fracture) s += " ActiveFlaws TotalFlaws";
   if (porosity) s += " Distention";
   return s;
@@ -48,6 +52,8 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
   for (const auto& m : solids) {
     e.strength = e.strength || m.strength();
     e.fracture = e.fracture || m.fractures();
+    e.scalar_damage = e.scalar_damage || m.scalar_damage();
+    e.tensor_damage = e.tensor_damage || m.tensor_damage();
     e.porosity = e.porosity || m.porous();
     e.volumetric_strain = e.volumetric_strain || m.porosity == PorosityModel::epsilon_alpha;
     e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
@@ -173,14 +179,46 @@ double max_principal(const Sym& s) {
   return es.eigenvalues()(2);  // increasing order
 }
 
+// Tensor damage: T (the cube-root damage tensor) of particle i, and D = T^3.
+Eigen::Matrix3d cube_root_damage(const Particles& p, const double* y, std::size_t i) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
+  Sym t;
+  for (std::size_t c = 0; c < 6; ++c) t[c] = y[(b + c) * n + i];
+  return to_matrix(t);
+}
+
+Eigen::Matrix3d cube(const Eigen::Matrix3d& T) {
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(T);
+  Eigen::Vector3d d = es.eigenvalues().cwiseMax(0.0).cwiseMin(1.0);
+  return es.eigenvectors() * d.cwiseProduct(d).cwiseProduct(d).asDiagonal() * es.eigenvectors().transpose();
+}
+
+void store(const Eigen::Matrix3d& T, const Particles& p, double* y, std::size_t i) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
+  const double v[6] = {T(0, 0), T(1, 1), T(2, 2), T(0, 1), T(0, 2), T(1, 2)};
+  for (std::size_t c = 0; c < 6; ++c) y[(b + c) * n + i] = v[c];
+}
+
 }  // namespace
+
+std::array<double, 6> Sph::damage_tensor(const Particles& p, const double* y, std::size_t i) const {
+  if (p.layout.damage_tensor < 0 || !solids_[static_cast<std::size_t>(p.material[i])].tensor_damage()) return {};
+  Eigen::Matrix3d D = cube(cube_root_damage(p, y, i));
+  return {D(0, 0), D(1, 1), D(2, 2), D(0, 1), D(0, 2), D(1, 2)};
+}
 
 double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
   const std::size_t n = p.n;
   const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
   double D = 0.0;
-  if (s.fractures()) {
+  if (s.scalar_damage()) {
     double d = y[static_cast<std::size_t>(p.layout.damage) * n + i];
+    D = d * d * d;
+  } else if (s.tensor_damage()) {  // the largest directional damage
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(cube_root_damage(p, y, i), Eigen::EigenvaluesOnly);
+    double d = std::clamp(es.eigenvalues()(2), 0.0, 1.0);
     D = d * d * d;
   }
   if (s.porous() && s.compaction_damage && s.alpha0 > 1.0) {
@@ -216,6 +254,20 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
       ls.limiter = j2 > 0.0 ? Y / std::sqrt(3.0 * j2) : 0.0;
       for (double& c : ls.S) c *= ls.limiter;
     }
+  }
+  if (s.tensor_damage()) {
+    // Cracks open only under tension: sigma = sigma- + sigma+ - sym(D sigma+),
+    // sigma+ the tensile principal part of -p I + S.
+    Sym su = ls.S;
+    for (int k = 0; k < 3; ++k) su[static_cast<std::size_t>(k)] -= P;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(to_matrix(su));
+    Eigen::Vector3d plus = es.eigenvalues().cwiseMax(0.0);
+    Eigen::Matrix3d sp = es.eigenvectors() * plus.asDiagonal() * es.eigenvectors().transpose();
+    Eigen::Matrix3d Dm = cube(cube_root_damage(p, y, i));
+    Eigen::Matrix3d sd = to_matrix(su) - 0.5 * (Dm * sp + sp * Dm);
+    ls.sigma = {sd(0, 0), sd(1, 1), sd(2, 2), sd(0, 1), sd(0, 2), sd(1, 2)};
+    return ls;
   }
   const double ph = P >= 0.0 ? P : (1.0 - D) * P;
   for (int k = 0; k < 6; ++k) ls.sigma[static_cast<std::size_t>(k)] = (1.0 - D) * ls.S[static_cast<std::size_t>(k)];
@@ -314,7 +366,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     if (l.damage >= 0) {
       double& dd = dydt[static_cast<std::size_t>(l.damage) * n + i];
       dd = 0.0;
-      if (s.fractures() && p.has_flaws()) {
+      if (s.scalar_damage() && p.has_flaws()) {
         const double d = y[static_cast<std::size_t>(l.damage) * n + i];
         const double E = s.youngs_modulus();
         const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
@@ -327,6 +379,38 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
           double cg = 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus) / rho);
           dd = cg / y[H * n + i];
         }
+      }
+    }
+    if (l.damage_tensor >= 0) {
+      // Tensor damage: the Grady-Kipp growth along each tensile principal
+      // direction e of the undamaged stress, dT/dt = sum (c_g/R_s) e e, while
+      // that direction has an active flaw and e.T.e < (n_active/n_flaws)^(1/3).
+      double* dT = dydt + static_cast<std::size_t>(l.damage_tensor) * n + i;
+      for (std::size_t c = 0; c < 6; ++c) dT[c * n] = 0.0;
+      if (s.tensor_damage() && p.has_flaws()) {
+        Sym su = ls.S;
+        for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+        es.computeDirect(to_matrix(su));
+        const Eigen::Matrix3d T = cube_root_damage(p, y, i), Dm = cube(T);
+        const double E = s.youngs_modulus();
+        const double* f = p.flaw_strain.data() + p.flaw_start[i];
+        const std::uint32_t nf = p.flaw_count(i);
+        const double cg = 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus) / rho);
+        Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+        for (int k = 0; k < 3; ++k) {
+          const double sig = es.eigenvalues()(k);
+          if (sig <= 0.0) continue;
+          const Eigen::Vector3d e = es.eigenvectors().col(k);
+          const double dk = e.dot(Dm * e);
+          if (dk >= 1.0) continue;
+          const double strain = sig / ((1.0 - dk) * E);
+          const auto active = static_cast<std::uint32_t>(std::upper_bound(f, f + nf, strain) - f);
+          if (active > 0 && e.dot(T * e) < std::cbrt(static_cast<double>(active) / nf))
+            r += (cg / y[H * n + i]) * e * e.transpose();
+        }
+        const double v[6] = {r(0, 0), r(1, 1), r(2, 2), r(0, 1), r(0, 2), r(1, 2)};
+        for (std::size_t c = 0; c < 6; ++c) dT[c * n] = v[c];
       }
     }
     if (l.distention >= 0) {
@@ -397,10 +481,51 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       double c = std::clamp(a, 1.0, top);
       if (c != a) a = c, changed = 1;
     }
-    if (s.fractures()) {
+    if (s.scalar_damage()) {
       double& d = y[static_cast<std::size_t>(l.damage) * n + i];
       double old = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
       if (d < old) d = old, changed = 1;
+    }
+    if (s.tensor_damage()) {
+      // Never decreasing (T - T_old positive semi-definite) and at most I:
+      // T = T_old + s inc+, inc+ the positive part of the step's increment and
+      // s in [0, 1] the largest factor that keeps the eigenvalues <= 1. T is
+      // rebuilt only where a constraint is violated.
+      Eigen::Matrix3d T = cube_root_damage(p, y, i);
+      bool fix = false;
+      auto top = [](const Eigen::Matrix3d& M) {
+        return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()(2);
+      };
+      if (y_old) {
+        const Eigen::Matrix3d T_old = cube_root_damage(p, y_old, i);
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T - T_old);  // iterative: accurate near zero
+        Eigen::Matrix3d inc = T - T_old;
+        if (es.eigenvalues()(0) < 0.0) {
+          inc = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
+          fix = true;
+        }
+        if (top(T_old + inc) > 1.0) {
+          double lo = 0.0, hi = 1.0;
+          for (int it = 0; it < 40; ++it) {
+            double mid = 0.5 * (lo + hi);
+            (top(T_old + mid * inc) > 1.0 ? hi : lo) = mid;
+          }
+          inc *= lo;
+          fix = true;
+        }
+        if (fix) T = T_old + inc;
+      } else {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T);
+        if (es.eigenvalues()(0) < 0.0 || es.eigenvalues()(2) > 1.0) {
+          T = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseMin(1.0).asDiagonal() *
+              es.eigenvectors().transpose();
+          fix = true;
+        }
+      }
+      if (fix) {
+        changed = 1;
+        store(T, p, y, i);
+      }
     }
     if (!s.strength() && !s.fractures()) continue;
     const double rho = rho_of[i];
@@ -411,7 +536,23 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       for (int c = 0; c < 5; ++c) S[static_cast<std::size_t>(c) * n] *= ls.limiter;
       changed = 1;
     }
-    if (s.fractures() && p.has_flaws()) {
+    if (s.tensor_damage() && p.has_flaws()) {  // activated flaws: the most along any direction
+      Sym su = ls.S;
+      for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
+      const Eigen::Matrix3d Dm = cube(cube_root_damage(p, y, i));
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+      es.computeDirect(to_matrix(su));
+      const double* f = p.flaw_strain.data() + p.flaw_start[i];
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3d e = es.eigenvectors().col(k);
+        const double dk = e.dot(Dm * e);
+        if (es.eigenvalues()(k) <= 0.0 || dk >= 1.0) continue;
+        const double strain = es.eigenvalues()(k) / ((1.0 - dk) * s.youngs_modulus());
+        auto active = static_cast<std::int32_t>(std::upper_bound(f, f + p.flaw_count(i), strain) - f);
+        p.active_flaws[i] = std::max(p.active_flaws[i], active);
+      }
+    }
+    if (s.scalar_damage() && p.has_flaws()) {
       const double E = s.youngs_modulus();
       const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
       const double* f = p.flaw_strain.data() + p.flaw_start[i];

@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <Eigen/Eigenvalues>
+
 #include "../support/step_log.hpp"
 #include "../support/temp_dir.hpp"
 #include "rubble/hydro/problems.hpp"
@@ -465,4 +467,83 @@ TEST(Strength, CollidingRingsReboundIntactWithArtificialStress) {
   EXPECT_GT(cx[1] - cx[0], 0.0);
   EXPECT_GT(separation, 0.25);
   EXPECT_LT(r_max, 1.25 * c.r_out);
+}
+
+// Tensor damage (Spheral style, seed 002 eqs 4-5): a basalt block stretched
+// along x only (v = (rate x, 0, 0)) cracks across x and not across y or z.
+// Design of the load: under uniaxial strain eps the principal strains are
+// sigma/E = (lambda + 2 mu)/E eps = 1.07 eps along x and lambda/E eps = 0.22 eps
+// laterally (Table 1 basalt: lambda = 11.6 GPa, E = 53.1 GPa). The block's
+// weakest flaw opens at (1/(k V))^(1/m) = 1.5e-4 and its n ln n-th (the
+// weakest of the strongest particle) at 2.6e-4, so at rate 5/s for 120 us
+// (eps = 6e-4) every flaw has opened along x and none laterally (1.3e-4),
+// while cracks grow through a particle in h/c_g = 73 us. A scalar damage
+// model breaks every direction alike. Checked along the way: the evolved
+// T = D^(1/3) never decreases (each step adds a positive semi-definite
+// increment), so neither does the largest directional damage, and the
+// eigenvalues of D stay in [0, 1]; at the end a particle broken across x
+// carries no tension along x.
+TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
+  std::string text = expanding_block(0.0);
+  text.replace(text.find("model = \"grady_kipp\""), 20, "model = \"tensor\"");
+  // Elastic deviatoric stress (von Mises, 1 GPa): Collins's strength vanishes
+  // in tension, which would make the stress isotropic and the test moot.
+  text.replace(text.find("model = \"collins\""), 17, "model = \"von_mises\"");
+  text.replace(text.find("cohesion = \"10 MPa\""), 19, "cohesion = \"1 GPa\"");
+  Scene sc = scene_of(text);
+  Sph sph = make_sph(sc);
+  ASSERT_TRUE(sph.effects().tensor_damage);
+  Particles p = initial_particles(sc, sph);
+  ASSERT_GE(p.layout.damage_tensor, 0);
+  ASSERT_EQ(p.layout.damage, -1);
+  for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = 5.0 * p.var(X)[i];
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  // T = D^(1/3) (the evolved tensor) must grow in the Loewner order (every
+  // increment positive semi-definite) and the largest damage never fall.
+  auto T_of = [&](std::size_t i) {
+    Eigen::Matrix3d T;
+    const double* y = p.state.data();
+    auto c = [&](int k) { return y[static_cast<std::size_t>(p.layout.damage_tensor + k) * p.n + i]; };
+    T << c(0), c(3), c(4), c(3), c(1), c(5), c(4), c(5), c(2);
+    return T;
+  };
+  std::vector<std::array<double, 6>> prev(p.n, std::array<double, 6>{});
+  std::vector<Eigen::Matrix3d> prev_T(p.n, Eigen::Matrix3d::Zero());
+  std::vector<double> prev_D(p.n, 0.0);
+  double t = 0, t_end = 1.2e-4;
+  while (t < t_end) {
+    t += in.step(t_end - t, Criterion::end_time).dt;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      auto D = sph.damage_tensor(p, p.state.data(), i);
+      Eigen::Matrix3d M;
+      M << D[0], D[3], D[4], D[3], D[1], D[5], D[4], D[5], D[2];
+      const Eigen::Matrix3d T = T_of(i);
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M), inc(T - prev_T[i]);
+      ASSERT_GE(es.eigenvalues()(0), -1e-12);
+      ASSERT_LE(es.eigenvalues()(2), 1.0 + 1e-12);
+      ASSERT_GE(inc.eigenvalues()(0), -1e-12) << "T decreased at particle " << i;
+      const double Dmax = sph.damage(p, p.state.data(), i);
+      ASSERT_GE(Dmax, prev_D[i] - 1e-12) << "the largest damage decreased at particle " << i;
+      prev[i] = D;
+      prev_T[i] = T;
+      prev_D[i] = Dmax;
+    }
+  }
+  double dxx = 0, dlat = 0;
+  std::size_t broken = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    dxx += prev[i][0];
+    dlat += 0.5 * (prev[i][1] + prev[i][2]);
+    if (prev[i][0] > 0.999) {
+      ++broken;
+      SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+      EXPECT_LE(st.sigma[0], 1e-3 * std::fabs(st.eos.pressure) + 1.0) << "tension across a crack";
+    }
+  }
+  dxx /= p.n, dlat /= p.n;
+  std::printf("tensor damage after uniaxial stretch: mean D_xx %.3f, mean lateral %.3f, %zu of %zu broken across x\n", dxx,
+              dlat, broken, p.n);
+  EXPECT_GT(dxx, 0.5);
+  EXPECT_LT(dlat, 0.2 * dxx);
 }

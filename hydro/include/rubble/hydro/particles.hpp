@@ -26,8 +26,10 @@ struct Layout {
   int damage = -1;      ///< 1 block: delta = D^(1/3), the cube root of the tensile damage
   int distention = -1;  ///< 1 block: porosity distention alpha
   int volumetric_strain = -1;  ///< 1 block: eps_v = -ln(rho/rho_init) (epsilon-alpha)
+  int damage_tensor = -1;      ///< 6 blocks: T (xx yy zz xy xz yz), the tensor damage D = T^3
   /// The layout with the blocks the flags ask for, in this order.
-  static Layout with(bool stress, bool damage, bool distention, bool volumetric_strain = false);
+  static Layout with(bool stress, bool damage, bool distention, bool volumetric_strain = false,
+                     bool damage_tensor = false);
   bool operator==(const Layout&) const = default;
 };
 

@@ -15,6 +15,9 @@
 //   Grady-Kipp /    flaw activation strains eps_j = (j / (k V))^(1/m) (eq. 11), local strain
 //   Benz-Asphaug    eps = sigma_1 / ((1 - D) E), d D^(1/3)/dt = c_g / R_s once a flaw is active,
 //   (1995)          c_g = 0.4 sqrt((K + 4/3 (1 - D) mu) / rho) (eq. 13), D <= n_active / n_flaws
+//   tensor damage   (Spheral style, seed 002 eqs 4-5): the same growth law along each principal
+//                   direction of the tensile stress, D = T^3 with T = sum_k d_k^(1/3) e_k e_k,
+//                   and the tensile principal part of sigma reduced by sym(D sigma+)
 //   P-alpha         p = p_s(alpha rho, u) / alpha (eq. 23), crush curve (eq. 24) between p_e
 //   (Jutzi 2008)    and p_s, elastic branch (eqs 26-27), d alpha/dt from seed 000's
 //                   chain-rule form; optional compaction damage D_p = 1 - (alpha-1)/(alpha0-1)
@@ -34,7 +37,7 @@
 namespace rubble::hydro {
 
 enum class YieldModel { none, von_mises, collins };
-enum class FractureModel { none, grady_kipp };
+enum class FractureModel { none, grady_kipp, tensor };
 enum class PorosityModel { none, p_alpha, epsilon_alpha };
 
 const char* yield_model_name(YieldModel m);
@@ -72,6 +75,8 @@ struct SolidModel {
 
   bool strength() const { return yield != YieldModel::none; }
   bool fractures() const { return fracture != FractureModel::none; }
+  bool scalar_damage() const { return fracture == FractureModel::grady_kipp; }
+  bool tensor_damage() const { return fracture == FractureModel::tensor; }
   bool porous() const { return porosity != PorosityModel::none; }
   double alpha_elastic() const { return alpha_e > 0.0 ? alpha_e : alpha0; }
   /// Young's modulus E = 9 K mu / (3 K + mu).

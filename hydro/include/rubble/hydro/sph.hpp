@@ -76,7 +76,9 @@ struct Effects {
   bool conductivity = false;
   bool density_summation = false;
   bool strength = false;           ///< some material has a yield model (deviatoric stress evolved)
-  bool fracture = false;           ///< some material has Weibull flaws (damage evolved)
+  bool fracture = false;           ///< some material has Weibull flaws
+  bool scalar_damage = false;      ///< some material has Grady-Kipp scalar damage (D^(1/3) evolved)
+  bool tensor_damage = false;      ///< some material has tensor damage (T evolved)
   bool porosity = false;           ///< some material is porous (distention evolved)
   bool volumetric_strain = false;  ///< some porous material is epsilon-alpha (eps_v evolved)
   bool compaction_damage = false;  ///< some porous material turns compaction into damage
@@ -148,8 +150,12 @@ class Sph {
   const Effects& effects() const { return effects_; }
   const std::vector<EquationOfState>& materials() const { return materials_; }
   const std::vector<SolidModel>& solids() const { return solids_; }
-  /// Total damage D (tensile plus compaction, at most 1) of particle i in y.
+  /// Total damage D (tensile plus compaction, at most 1) of particle i in y;
+  /// for tensor damage the largest directional damage.
   double damage(const Particles& p, const double* y, std::size_t i) const;
+  /// The damage tensor D (xx yy zz xy xz yz) of particle i (zero unless its
+  /// material has tensor damage).
+  std::array<double, 6> damage_tensor(const Particles& p, const double* y, std::size_t i) const;
   /// The solid state of particle i in y at density rho (with `pressure`, the
   /// pressures of this state, the EOS is not evaluated again and only
   /// SolidState::eos.pressure is set).
