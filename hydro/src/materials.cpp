@@ -60,6 +60,11 @@ std::vector<MaterialEntry> make_library() {
        tillotson(7860.0, 1.28e11, 1.05e11, 9.5e6, 1.42e6, 8.45e6, 0.5, 1.5, 5.0, 5.0), {}},
       {"ice", "pure water ice (Tillotson)", "Melosh 1989, Impact Cratering, Table AII.3",
        tillotson(917.0, 9.47e9, 1.33e10, 1.0e7, 7.73e5, 3.04e6, 0.3, 0.1, 10.0, 5.0), {}},
+      {"silica_dust", "monodisperse SiO2 dust aggregate matrix (for the filling-factor model)",
+       "seed 004 (Geretshauser et al.) with the calibration of Guettler et al. 2009: rho_s = 2000 kg/m^3; the "
+       "Murnaghan entry only carries rho_s and K(phi = 1) = K0 (1/phi_RBD)^4 -- the filling-factor model supplies "
+       "the pressure",
+       Murnaghan{2000.0, 4.5e3 / (0.15 * 0.15 * 0.15 * 0.15), 4.0, 0.0}, {}},
       {"water", "liquid water (stiffened gas, gamma = 4.4, p_inf = 600 MPa)",
        "Harlow & Amsden 1971; used by Saurel & Abgrall 1999", StiffenedGas{4.4, 6e8, 0.0}, {}},
       {"ideal_gas", "ideal gas, gamma = 1.4 (verification problems)", "gamma of a diatomic gas",

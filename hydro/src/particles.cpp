@@ -5,13 +5,15 @@
 
 namespace rubble::hydro {
 
-Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain, bool damage_tensor) {
+Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain, bool damage_tensor,
+                    bool reference_density) {
   Layout l;
   if (stress) l.stress = l.nvar, l.nvar += 5;
   if (damage) l.damage = l.nvar, l.nvar += 1;
   if (distention) l.distention = l.nvar, l.nvar += 1;
   if (volumetric_strain) l.volumetric_strain = l.nvar, l.nvar += 1;
   if (damage_tensor) l.damage_tensor = l.nvar, l.nvar += 6;
+  if (reference_density) l.reference_density = l.nvar, l.nvar += 1;
   return l;
 }
 
@@ -23,6 +25,7 @@ std::string var_name(const Layout& l, int v) {
   if (v == l.damage) return "damage (cube root)";
   if (v == l.distention) return "distention";
   if (v == l.volumetric_strain) return "volumetric strain";
+  if (v == l.reference_density) return "reference density";
   static const char* sym[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
   if (l.damage_tensor >= 0 && v >= l.damage_tensor && v < l.damage_tensor + 6)
     return std::string("damage tensor (cube root) ") + sym[v - l.damage_tensor];

@@ -148,11 +148,20 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
     return fallback > 0.0 ? tt.quantity_or(key, dim, fallback) : tt.quantity(key, dim);
   };
   if (auto st = t.optional_table("strength")) {
-    s.yield = st->choice("model", {"von_mises", "collins"}) == "collins" ? YieldModel::collins : YieldModel::von_mises;
-    s.shear_modulus = need(*st, "shear_modulus", units::pressure, def.shear_modulus);
-    if (!(s.shear_modulus > 0)) st->fail("shear_modulus", "must be positive");
-    s.cohesion = need(*st, "cohesion", units::pressure, def.cohesion);
-    if (s.cohesion < 0) st->fail("cohesion", "must not be negative");
+    const std::string model = st->choice("model", {"von_mises", "collins", "filling_factor"});
+    s.yield = model == "collins" ? YieldModel::collins
+              : model == "filling_factor" ? YieldModel::filling_factor : YieldModel::von_mises;
+    if (s.yield == YieldModel::filling_factor) {
+      // Y(phi) and mu(phi) come from [porosity] model = "filling_factor".
+      const auto pt = t.optional_table("porosity");
+      if (!pt || !pt->has("model") || pt->get<std::string>("model") != "filling_factor")
+        st->fail("model", "the filling_factor strength needs [porosity] model = \"filling_factor\" for the same material");
+    } else {
+      s.shear_modulus = need(*st, "shear_modulus", units::pressure, def.shear_modulus);
+      if (!(s.shear_modulus > 0)) st->fail("shear_modulus", "must be positive");
+      s.cohesion = need(*st, "cohesion", units::pressure, def.cohesion);
+      if (s.cohesion < 0) st->fail("cohesion", "must not be negative");
+    }
     if (s.yield == YieldModel::collins) {
       double ai = need(*st, "friction_angle_intact", units::dimensionless, std::atan(def.friction_intact));
       double ad = need(*st, "friction_angle_damaged", units::dimensionless, std::atan(def.friction_damaged));
@@ -182,7 +191,30 @@ void read_solid(const config::Table& t, SceneMaterial& m) {
     m.source += std::string("; fracture ") + fracture_model_name(s.fracture);
   }
   if (auto pt = t.optional_table("porosity")) {
-    const bool palpha = pt->choice("model", {"p_alpha", "epsilon_alpha"}) == "p_alpha";
+    const std::string pmodel = pt->choice("model", {"p_alpha", "epsilon_alpha", "filling_factor"});
+    const bool palpha = pmodel == "p_alpha";
+    if (pmodel == "filling_factor") {
+      s.porosity = PorosityModel::filling_factor;
+      s.phi0 = pt->get<double>("filling_factor");
+      double rs = reference_density(m.eos);
+      s.matrix_density = pt->quantity_or("matrix_density", units::density, rs > 0 ? rs : def.matrix_density);
+      if (!(s.phi0 > 0 && s.phi0 < 1)) pt->fail("filling_factor", "expected 0 < filling_factor < 1");
+      s.ff_K0 = pt->quantity_or("K0", units::pressure, def.ff_K0);
+      s.ff_phi_rbd = pt->get_or<double>("phi_rbd", def.ff_phi_rbd);
+      s.ff_gamma = pt->get_or<double>("gamma", def.ff_gamma);
+      s.ff_pm = pt->quantity_or("p_m", units::pressure, def.ff_pm);
+      s.ff_phi_max = pt->get_or<double>("phi_max", def.ff_phi_max);
+      s.ff_phi_min = pt->get_or<double>("phi_min", def.ff_phi_min);
+      s.ff_delta = pt->get_or<double>("delta", def.ff_delta);
+      s.ff_tensile_a = pt->get_or<double>("tensile_a", def.ff_tensile_a);
+      s.ff_tensile_b = pt->get_or<double>("tensile_b", def.ff_tensile_b);
+      s.shear_to_bulk = pt->get_or<double>("shear_to_bulk", def.shear_to_bulk);
+      if (!(s.ff_phi_min < s.ff_phi_max)) pt->fail("phi_max", "expected phi_min < phi_max");
+      if (!(s.ff_K0 > 0) || !(s.shear_to_bulk > 0)) pt->fail("K0", "K0 and shear_to_bulk must be positive");
+      if (s.fractures()) pt->fail("model", "the filling-factor model is not combined with [fracture] (its T(phi) is the tensile failure)");
+      m.source += "; porosity filling_factor";
+      return;
+    }
     s.porosity = palpha ? PorosityModel::p_alpha : PorosityModel::epsilon_alpha;
     if (pt->has("porosity") && pt->has("alpha0")) pt->fail("porosity", "give 'porosity' or 'alpha0', not both");
     if (pt->has("porosity")) {
@@ -420,6 +452,7 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     // A porous body's bulk density defaults to rho0 / alpha0.
     double rho_ref = reference_density(sc.materials[mi].eos);
     if (sc.materials[mi].solid.porous()) rho_ref /= sc.materials[mi].solid.alpha0;
+    if (sc.materials[mi].solid.filling()) rho_ref = sc.materials[mi].solid.phi0 * sc.materials[mi].solid.matrix_density;
     b.density = rho_ref > 0 ? t.quantity_or("density", units::density, rho_ref) : t.quantity("density", units::density);
     if (!(b.density > 0)) t.fail("density", "must be positive");
     b.energy = t.quantity_or("energy", units::specific_energy, 0.0);
@@ -563,6 +596,7 @@ Particles build_particles(const Scene& sc) {
         fb.members.push_back(i);
         fb.volume += p.mass[i] / p.var(RHO)[i];
         if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
+        if (s.filling()) p.var(layout.reference_density)[i] = p.var(RHO)[i];  // unstressed at t = 0
         if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
         if (s.tensor_damage())
           for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.initial_damage);

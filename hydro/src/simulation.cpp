@@ -93,7 +93,14 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     total_flaws.resize(p.n);
     for (std::size_t i = 0; i < p.n; ++i) total_flaws[i] = static_cast<std::int32_t>(p.flaw_count(i));
   }
-  if (l.distention >= 0) alpha.assign(p.var(l.distention), p.var(l.distention) + p.n);
+  if (l.distention >= 0 || l.reference_density >= 0) {  // alpha, or rho_s/rho for the filling-factor model
+    alpha.assign(p.n, 1.0);
+    for (std::size_t i = 0; i < p.n; ++i) {
+      const SolidModel& s = scene.materials[static_cast<std::size_t>(p.material[i])].solid;
+      if (s.porous()) alpha[i] = p.var(l.distention)[i];
+      else if (s.filling()) alpha[i] = s.matrix_density / sph.density()[i];
+    }
+  }
   std::vector<double> damage_tensor;
   if (l.damage_tensor >= 0) {
     damage_tensor.resize(6 * p.n);

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "rubble/core/random.hpp"
 
@@ -13,6 +15,7 @@ const char* yield_model_name(YieldModel m) {
     case YieldModel::none: return "none";
     case YieldModel::von_mises: return "von_mises";
     case YieldModel::collins: return "collins";
+    case YieldModel::filling_factor: return "filling_factor";
   }
   return "?";
 }
@@ -31,6 +34,7 @@ const char* porosity_model_name(PorosityModel m) {
     case PorosityModel::none: return "none";
     case PorosityModel::p_alpha: return "p_alpha";
     case PorosityModel::epsilon_alpha: return "epsilon_alpha";
+    case PorosityModel::filling_factor: return "filling_factor";
   }
   return "?";
 }
@@ -51,6 +55,14 @@ std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
     v.push_back({"weibull_k", s.weibull_k});
     v.push_back({"weibull_m", s.weibull_m});
     v.push_back({"initial_damage", s.initial_damage});
+  }
+  if (s.filling()) {
+    auto& out = v;
+    for (auto [k, value] : {std::pair{"matrix_density", s.matrix_density}, {"filling_factor", s.phi0}, {"K0", s.ff_K0},
+                        {"phi_rbd", s.ff_phi_rbd}, {"gamma", s.ff_gamma}, {"p_m", s.ff_pm}, {"phi_max", s.ff_phi_max},
+                        {"phi_min", s.ff_phi_min}, {"delta", s.ff_delta}, {"tensile_a", s.ff_tensile_a},
+                        {"tensile_b", s.ff_tensile_b}, {"shear_to_bulk", s.shear_to_bulk}})
+      out.push_back({k, value});
   }
   if (s.porosity == PorosityModel::epsilon_alpha) {
     v.push_back({"alpha0", s.alpha0});
@@ -75,6 +87,7 @@ double yield_stress(const SolidModel& s, double p, double D) {
   switch (s.yield) {
     case YieldModel::none: return 0.0;
     case YieldModel::von_mises: return s.cohesion;
+    case YieldModel::filling_factor: return 0.0;  // depends on the density: Sph::solid_state
     case YieldModel::collins: {
       // Intact: Lundborg's curve through Y0 at p = 0 towards Y_M; below p = 0
       // it falls linearly with the same slope and stops at zero (no strength
@@ -87,6 +100,42 @@ double yield_stress(const SolidModel& s, double p, double D) {
     }
   }
   return 0.0;
+}
+
+double ff_bulk_modulus(const SolidModel& s, double phi) { return s.ff_K0 * std::pow(phi / s.ff_phi_rbd, s.ff_gamma); }
+
+double ff_compressive_strength(const SolidModel& s, double phi) {
+  if (phi >= s.ff_phi_max) return std::numeric_limits<double>::infinity();
+  if (phi <= s.ff_phi_min) return 0.0;
+  return s.ff_pm * std::pow((s.ff_phi_max - s.ff_phi_min) / (s.ff_phi_max - phi) - 1.0, s.ff_delta * std::log(10.0));
+}
+
+double ff_tensile_strength(const SolidModel& s, double phi) {
+  return -std::pow(10.0, s.ff_tensile_a + s.ff_tensile_b * phi);
+}
+
+double ff_shear_strength(const SolidModel& s, double phi) {
+  double sigma = ff_compressive_strength(s, phi);
+  return std::isfinite(sigma) ? std::sqrt(sigma * std::fabs(ff_tensile_strength(s, phi))) : std::numeric_limits<double>::max();
+}
+
+double ff_pressure(const SolidModel& s, double rho, double rho_ref) {
+  const double phi = rho / s.matrix_density;
+  const double p = ff_bulk_modulus(s, phi) * (rho / rho_ref - 1.0);
+  return std::clamp(p, ff_tensile_strength(s, phi), ff_compressive_strength(s, phi));
+}
+
+double ff_return(const SolidModel& s, double rho, double rho_ref) {
+  const double phi = rho / s.matrix_density, K = ff_bulk_modulus(s, phi);
+  const double p = K * (rho / rho_ref - 1.0);
+  const double top = ff_compressive_strength(s, phi), bottom = ff_tensile_strength(s, phi);
+  if (p > top) return rho / (1.0 + top / K);
+  if (p < bottom) return rho / (1.0 + bottom / K);
+  return rho_ref;
+}
+
+double shear_modulus_at(const SolidModel& s, double rho) {
+  return s.filling() ? s.shear_to_bulk * ff_bulk_modulus(s, rho / s.matrix_density) : s.shear_modulus;
 }
 
 double crush_curve(const SolidModel& s, double p) {

@@ -24,11 +24,12 @@ std::string Effects::describe() const {
   if (tensor_damage) s += ", fracture (Weibull flaws, tensor damage)";
   if (porosity) s += volumetric_strain ? ", porosity (P-alpha or epsilon-alpha)" : ", porosity (P-alpha)";
   if (compaction_damage) s += ", compaction damage";
+  if (filling_factor) s += ", filling-factor porosity (Sirono / Guettler)";
   return s;
 }
 
 Layout Effects::layout() const {
-  return Layout::with(strength, scalar_damage, porosity, volumetric_strain, tensor_damage);
+  return Layout::with(strength, scalar_damage, porosity, volumetric_strain, tensor_damage, filling_factor);
 }
 
 std::string Effects::fields() const {
@@ -38,7 +39,7 @@ std::string Effects::fields() const {
   if (fracture || compaction_damage) s += " Damage";
   if (tensor_damage) s += " DamageTensor";
   if (fracture) s += " ActiveFlaws TotalFlaws";
-  if (porosity) s += " Distention";
+  if (porosity || filling_factor) s += " Distention";
   return s;
 }
 
@@ -56,6 +57,7 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
     e.tensor_damage = e.tensor_damage || m.tensor_damage();
     e.porosity = e.porosity || m.porous();
     e.volumetric_strain = e.volumetric_strain || m.porosity == PorosityModel::epsilon_alpha;
+    e.filling_factor = e.filling_factor || m.filling();
     e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
   }
   e.artificial_stress = e.strength && s.artificial_stress != 0.0;
@@ -236,6 +238,8 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   SolidState ls;
   if (pressure) {
     ls.eos.pressure = pressure[i];  // from this evaluation's EOS pass
+  } else if (s.filling()) {
+    ls.eos.pressure = ff_pressure(s, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
   } else {
     double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
     ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
@@ -248,7 +252,8 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
     double sxx = S[0], syy = S[n], sxy = S[2 * n], sxz = S[3 * n], syz = S[4 * n];
     ls.S = {sxx, syy, -(sxx + syy), sxy, sxz, syz};
     double j2 = second_invariant(ls.S);
-    double Y = yield_stress(s, P, D);
+    double Y = s.yield == YieldModel::filling_factor ? ff_shear_strength(s, rho / s.matrix_density)
+                                                     : yield_stress(s, P, D);
     ls.yield = Y;
     if (3.0 * j2 > Y * Y) {
       ls.limiter = j2 > 0.0 ? Y / std::sqrt(3.0 * j2) : 0.0;
@@ -289,6 +294,12 @@ void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& ba
       continue;
     }
     const std::size_t mi = static_cast<std::size_t>(p.material[i]);
+    if (solids_[mi].filling()) {  // the filling-factor model replaces the EOS
+      const SolidModel& sm = solids_[mi];
+      pressure_[i] = ff_pressure(sm, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
+      sound_speed_[i] = std::sqrt(ff_bulk_modulus(sm, rho / sm.matrix_density) / rho);
+      continue;
+    }
     double alpha = dist >= 0 && solids_[mi].porous() ? y[static_cast<std::size_t>(dist) * n + i] : 1.0;
     EosState s = material_state(materials_[mi], rho, u, alpha);
     pressure_[i] = s.pressure;
@@ -311,7 +322,7 @@ void Sph::stress_pass(const Particles& p, const double* y) {
     for (int c = 0; c < 6; ++c) sigma_[6 * i + static_cast<std::size_t>(c)] = ls.sigma[static_cast<std::size_t>(c)] * k;
     if (s.strength()) {
       double cs = sound_speed_[i];
-      sound_speed_[i] = std::sqrt(cs * cs + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus / rho);
+      sound_speed_[i] = std::sqrt(cs * cs + 4.0 / 3.0 * (1.0 - ls.damage) * shear_modulus_at(s, rho) / rho);
     }
     if (effects_.artificial_stress) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
@@ -341,7 +352,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
       if (s.strength()) {
         const double* L = gradv_.data() + 9 * i;
-        const double mu2 = 2.0 * s.shear_modulus;
+        const double mu2 = 2.0 * shear_modulus_at(s, rho);
         const double exx = L[0], eyy = L[4], ezz = L[8];
         const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
         const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
@@ -413,6 +424,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
         for (std::size_t c = 0; c < 6; ++c) dT[c * n] = v[c];
       }
     }
+    if (l.reference_density >= 0) dydt[static_cast<std::size_t>(l.reference_density) * n + i] = 0.0;
     if (l.distention >= 0) {
       double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
       da = 0.0;
@@ -459,7 +471,7 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
 
 bool Sph::project(Particles& p, double* y, const double* y_old) {
   const bool moved = wrap_and_clamp(p, y);
-  if (!effects_.strength && !effects_.fracture && !effects_.porosity) return moved;
+  if (!effects_.strength && !effects_.fracture && !effects_.porosity && !effects_.filling_factor) return moved;
   const std::size_t n = p.n;
   const Layout& l = p.layout;
   const double* rho_of = effects_.density_summation && density_ ? density_ : y + RHO * n;
@@ -480,6 +492,14 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       }
       double c = std::clamp(a, 1.0, top);
       if (c != a) a = c, changed = 1;
+    }
+    if (s.filling()) {  // plastic flow moves the zero-pressure density
+      double& r = y[static_cast<std::size_t>(l.reference_density) * n + i];
+      const double rho = rho_of[i];
+      if (rho > 0.0 && std::isfinite(rho)) {
+        double nr = ff_return(s, rho, r);
+        if (nr != r) r = nr, changed = 1;
+      }
     }
     if (s.scalar_damage()) {
       double& d = y[static_cast<std::size_t>(l.damage) * n + i];
@@ -624,7 +644,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     if (effects_.strength) stress_pass(p, y);
     if (effects_.balsara) balsara_loop<K>(p, y);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
-    if (effects_.strength || effects_.fracture || effects_.porosity) solid_rates(p, y, dydt);
+    if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
     const std::size_t total = static_cast<std::size_t>(p.layout.nvar) * n;
     std::size_t first = total;
 #pragma omp parallel for schedule(static) reduction(min : first)

@@ -174,3 +174,51 @@ TEST(SolidModels, EpsilonAlphaCurveIsContinuousWithItsSlope) {
   EXPECT_NEAR(epsilon_alpha_slope(s, eps_x + 1e-12), epsilon_alpha_slope(s, eps_x - 1e-12), 1e-6);
   for (double e = 0.0; e > 2 * eps_c; e -= 1e-3) EXPECT_GE(epsilon_alpha_curve(s, e), epsilon_alpha_curve(s, e - 1e-3));
 }
+
+// The filling-factor model (seed 004 eqs 3-7; Guettler et al. 2009): the
+// calibrated curves at phi = 0.35, and a material point loaded, unloaded and
+// pulled: elastic with K(phi) until p reaches Sigma(phi), then on the
+// compressive curve while the filling factor grows; unloading is elastic
+// from the new zero-pressure density; tension stops at T(phi).
+TEST(SolidModels, FillingFactorCurvesAndReturnMap) {
+  SolidModel s;
+  s.porosity = PorosityModel::filling_factor;
+  const double phi = 0.35;
+  EXPECT_NEAR(ff_bulk_modulus(s, phi), 4.5e3 * std::pow(0.35 / 0.15, 4), 1e-9);
+  EXPECT_NEAR(ff_tensile_strength(s, phi), -std::pow(10.0, 2.8 + 1.48 * 0.35), 1e-9);
+  const double sigma = 260.0 * std::pow(0.46 / 0.23 - 1.0, 0.58 * std::log(10.0));
+  EXPECT_NEAR(ff_compressive_strength(s, phi), sigma, 1e-9 * sigma);
+  EXPECT_NEAR(ff_shear_strength(s, phi), std::sqrt(sigma * std::pow(10.0, 2.8 + 1.48 * 0.35)), 1e-6);
+  EXPECT_EQ(ff_compressive_strength(s, 0.12), 0.0);
+  EXPECT_TRUE(std::isinf(ff_compressive_strength(s, 0.58)));
+  // Compression from phi = 0.35 at rest.
+  const double rs = s.matrix_density;
+  double rho = phi * rs, ref = rho;
+  bool plastic = false;
+  for (int k = 0; k < 2000; ++k) {
+    rho *= 1.0001;
+    const double p = ff_pressure(s, rho, ref);
+    ref = ff_return(s, rho, ref);
+    const double f = rho / rs;
+    ASSERT_LE(p, ff_compressive_strength(s, f) * (1 + 1e-12));
+    if (!plastic && p >= ff_compressive_strength(s, f) * (1 - 1e-12)) plastic = true;
+    if (plastic) {
+      ASSERT_NEAR(p, ff_compressive_strength(s, f), 1e-9 * p) << "off the compressive curve at phi " << f;
+      ASSERT_NEAR(ff_bulk_modulus(s, f) * (rho / ref - 1.0), p, 1e-9 * p);  // ref follows
+    }
+  }
+  EXPECT_TRUE(plastic);
+  // Unloading is elastic from the moved zero-pressure density.
+  const double rho_top = rho, ref_top = ref;
+  rho = rho_top * 0.9999;
+  EXPECT_NEAR(ff_pressure(s, rho, ref), ff_bulk_modulus(s, rho / rs) * (rho / ref_top - 1.0), 1e-9);
+  EXPECT_EQ(ff_return(s, rho, ref), ref_top);
+  // Pulled apart: the pressure stops at T(phi) and ref moves with it.
+  for (int k = 0; k < 3000; ++k) {
+    rho /= 1.0001;
+    const double p = ff_pressure(s, rho, ref);
+    ref = ff_return(s, rho, ref);
+    ASSERT_GE(p, ff_tensile_strength(s, rho / rs) * (1 + 1e-12));
+  }
+  EXPECT_NEAR(ff_pressure(s, rho, ref), ff_tensile_strength(s, rho / rs), 1e-9 * 2e3);
+}

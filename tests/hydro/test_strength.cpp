@@ -547,3 +547,43 @@ TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
   EXPECT_GT(dxx, 0.5);
   EXPECT_LT(dlat, 0.2 * dxx);
 }
+
+// The shipped dust-aggregate collision (seed 004 set-up, filling-factor
+// model), coarsened: it runs to its end without a non-finite value or a
+// collapse of dt, conserves energy to 1 %, compacts the contact region
+// (plastically, phi rises) and keeps every particle's pressure within
+// [T(phi), Sigma(phi)] and its filling factor below phi_max.
+TEST(StrengthHardCase, DustAggregateCollisionFollowsTheFillingFactorModel) {
+  auto file = fs::path(RUBBLE_SOURCE_DIR) / "workflows/scenes/dust_aggregates.toml";
+  auto doc = config::Document::from_file(file);
+  for (const char* s : {"bodies.target.spacing=1.5 cm", "bodies.projectile.spacing=1.5 cm", "run.end_time=30 ms",
+                        "output.every=15 ms"})
+    doc.apply_override(s);
+  Scene scene = read_scene(doc, file);
+  auto dir = samples::temp_dir("rubble_dust");
+  RunOptions o;
+  o.out_dir = dir;
+  RunSummary sum = run_scene(scene, doc, o);
+  EXPECT_EQ(sum.end, RunEnd::finished);
+  const samples::StepLog log = samples::read_step_log(dir / "steps.csv");
+  std::printf("dust aggregates: %d steps, dt %.3e .. min %.3e, energy change %+.2e\n", log.rows, log.dt_first, log.dt_min,
+              (log.e_last - log.e0) / log.e0);
+  EXPECT_GT(log.dt_min, 0.1 * log.dt_first);
+  EXPECT_LT(std::fabs(log.e_last - log.e0) / log.e0, 1e-2);
+  StateFile st = read_state(dir / "state_0002.h5", scene);
+  Sph sph = make_sph(scene);
+  Particles& p = st.particles;
+  std::vector<double> d(p.state.size());
+  sph.derivatives(p, p.state.data(), d.data());
+  const SolidModel& s = scene.materials[0].solid;
+  double phi_max = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double phi = sph.density()[i] / s.matrix_density, P = sph.pressure()[i];
+    ASSERT_LE(P, ff_compressive_strength(s, phi) * (1 + 1e-9));
+    ASSERT_GE(P, ff_tensile_strength(s, phi) * (1 + 1e-9));
+    phi_max = std::max(phi_max, phi);
+  }
+  EXPECT_GT(phi_max, 0.4) << "the contact region should compact";
+  EXPECT_LT(phi_max, s.ff_phi_max);
+  fs::remove_all(dir);
+}

@@ -21,6 +21,10 @@
 //   P-alpha         p = p_s(alpha rho, u) / alpha (eq. 23), crush curve (eq. 24) between p_e
 //   (Jutzi 2008)    and p_s, elastic branch (eqs 26-27), d alpha/dt from seed 000's
 //                   chain-rule form; optional compaction damage D_p = 1 - (alpha-1)/(alpha0-1)
+//   filling factor  (Sirono 2004; Guettler et al. 2009; seed 004 eqs 3-7) phi = rho/rho_s:
+//                   p = K(phi)(rho/rho_ref - 1) limited to [T(phi), Sigma(phi)], K = K0 (phi/phi_RBD)^g,
+//                   T = -10^(a + b phi), Sigma = p_m ((phi_max - phi_min)/(phi_max - phi) - 1)^(Delta ln 10),
+//                   Y = sqrt(Sigma |T|); rho_ref (the density of zero pressure) moves on plastic flow
 //   eps-alpha       alpha(eps_v) of the volumetric strain eps_v = -ln(rho/rho_init): alpha0
 //   (Wuennemann,    for eps_v >= eps_e, alpha0 exp(kappa (eps_v - eps_e)) down to alpha_x,
 //   Collins &       then 1 + (alpha_x - 1) ((eps_c - eps_v)/(eps_c - eps_x))^2 to eps_c,
@@ -36,9 +40,9 @@
 
 namespace rubble::hydro {
 
-enum class YieldModel { none, von_mises, collins };
+enum class YieldModel { none, von_mises, collins, filling_factor };
 enum class FractureModel { none, grady_kipp, tensor };
-enum class PorosityModel { none, p_alpha, epsilon_alpha };
+enum class PorosityModel { none, p_alpha, epsilon_alpha, filling_factor };
 
 const char* yield_model_name(YieldModel m);
 const char* fracture_model_name(FractureModel m);
@@ -72,12 +76,23 @@ struct SolidModel {
   double eps_e = 0.0;      ///< epsilon-alpha: elastic volumetric strain limit (<= 0)
   double kappa = 0.0;      ///< epsilon-alpha: exponential compaction rate (0 < kappa <= 1)
   double alpha_x = 0.0;    ///< epsilon-alpha: distention where the power law takes over (1 < alpha_x <= alpha0)
+  // Filling-factor model (seed 004; defaults: the calibration of Guettler et al. 2009 for SiO2 dust).
+  double matrix_density = 2000.0;  ///< rho_s [kg/m^3]
+  double phi0 = 0.0;               ///< initial filling factor
+  double ff_K0 = 4.5e3;            ///< K(phi_RBD) [Pa]
+  double ff_phi_rbd = 0.15;
+  double ff_gamma = 4.0;
+  double ff_pm = 260.0;            ///< [Pa]
+  double ff_phi_max = 0.58, ff_phi_min = 0.12, ff_delta = 0.58;
+  double ff_tensile_a = 2.8, ff_tensile_b = 1.48;  ///< T = -10^(a + b phi) Pa
+  double shear_to_bulk = 0.5;      ///< mu(phi) = shear_to_bulk K(phi) (rubble's choice; seed 004 gives no mu)
 
   bool strength() const { return yield != YieldModel::none; }
   bool fractures() const { return fracture != FractureModel::none; }
   bool scalar_damage() const { return fracture == FractureModel::grady_kipp; }
   bool tensor_damage() const { return fracture == FractureModel::tensor; }
-  bool porous() const { return porosity != PorosityModel::none; }
+  bool porous() const { return porosity == PorosityModel::p_alpha || porosity == PorosityModel::epsilon_alpha; }
+  bool filling() const { return porosity == PorosityModel::filling_factor; }
   double alpha_elastic() const { return alpha_e > 0.0 ? alpha_e : alpha0; }
   /// Young's modulus E = 9 K mu / (3 K + mu).
   double youngs_modulus() const { return 9.0 * bulk_modulus * shear_modulus / (3.0 * bulk_modulus + shear_modulus); }
@@ -103,6 +118,20 @@ double crush_slope(const SolidModel& s, double pressure);
 /// d alpha/d p of the reversible (elastic) branch at alpha (seed 001 eqs
 /// 26-27): alpha^2/K (1 - 1/h(alpha)^2), h = 1 + (alpha - 1)(c_e - c_0)/(c_0 (alpha_e - 1)).
 double elastic_slope(const SolidModel& s, double alpha);
+
+/// The filling-factor model's K(phi), compressive strength Sigma(phi) (infinite
+/// at phi >= phi_max), tensile strength T(phi) (negative) and shear strength Y(phi).
+double ff_bulk_modulus(const SolidModel& s, double phi);
+double ff_compressive_strength(const SolidModel& s, double phi);
+double ff_tensile_strength(const SolidModel& s, double phi);
+double ff_shear_strength(const SolidModel& s, double phi);
+/// The pressure of the filling-factor model at density rho with the zero-pressure
+/// density rho_ref, limited to [T(phi), Sigma(phi)].
+double ff_pressure(const SolidModel& s, double rho, double rho_ref);
+/// The zero-pressure density after plastic flow at rho (rho_ref unchanged while elastic).
+double ff_return(const SolidModel& s, double rho, double rho_ref);
+/// The shear modulus of a material at density rho (mu(phi) for the filling-factor model).
+double shear_modulus_at(const SolidModel& s, double rho);
 
 /// alpha(eps_v) of epsilon-alpha (Wuennemann et al. 2006), and its slope d alpha/d eps_v.
 double epsilon_alpha_curve(const SolidModel& s, double eps_v);

@@ -81,6 +81,7 @@ struct Effects {
   bool tensor_damage = false;      ///< some material has tensor damage (T evolved)
   bool porosity = false;           ///< some material is porous (distention evolved)
   bool volumetric_strain = false;  ///< some porous material is epsilon-alpha (eps_v evolved)
+  bool filling_factor = false;     ///< some material follows the filling-factor model (rho_ref kept)
   bool compaction_damage = false;  ///< some porous material turns compaction into damage
   bool artificial_stress = false;  ///< strength with the Monaghan (2000) correction
   std::string describe() const;  ///< "artificial viscosity, XSPH, ..." for the run log
