@@ -326,7 +326,9 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
   };
   const std::vector<Case> cases = {
       {"6 km/s head-on, 50 % porous, 1 kPa", {}},
-      {"10 km/s at 45 deg, 50 % porous, 1 kPa", {"bodies.impactor.impact.speed=10 km/s", "bodies.impactor.impact.angle=45 deg"}},
+      {"10 km/s at 45 deg, 50 % porous, 1 kPa, compaction damage",
+       {"bodies.impactor.impact.speed=10 km/s", "bodies.impactor.impact.angle=45 deg",
+        "materials.target.porosity.compaction_damage=true"}},
       {"6 km/s, pre-damaged, not porous",
        {"materials.target.fracture.initial_damage=1", "materials.target.porosity.porosity=0"}},
       {"6 km/s head-on, 50 % porous epsilon-alpha, 1 kPa",
@@ -586,4 +588,27 @@ TEST(StrengthHardCase, DustAggregateCollisionFollowsTheFillingFactorModel) {
   EXPECT_GT(phi_max, 0.4) << "the contact region should compact";
   EXPECT_LT(phi_max, s.ff_phi_max);
   fs::remove_all(dir);
+}
+
+// Compaction damage (seed 000): with compaction_damage on, crushing the pores
+// damages the rock, D_p = 1 - (alpha - 1)/(alpha0 - 1), added to the tensile
+// damage and capped at 1; off, the distention does not enter the damage.
+TEST(Strength, CompactionTurnsIntoDamage) {
+  for (bool on : {true, false}) {
+    Scene sc = scene_of(expanding_block(0.0, std::string("[materials.rock.porosity]\nmodel = \"p_alpha\"\nalpha0 = 2\n") +
+                                                 "compaction_damage = " + (on ? "true" : "false") + "\n"));
+    Sph sph = make_sph(sc);
+    Particles p = initial_particles(sc, sph);
+    ASSERT_EQ(sph.effects().compaction_damage, on);
+    const std::size_t n = p.n;
+    double* alpha = p.var(p.layout.distention);
+    double* delta = p.var(p.layout.damage);
+    alpha[0] = 2.0, delta[0] = 0.0;                  // intact, uncrushed
+    alpha[1] = 1.5, delta[1] = 0.0;                  // half crushed: D_p = 0.5
+    alpha[2] = 1.5, delta[2] = std::cbrt(0.25);      // 0.25 + 0.5
+    alpha[3] = 1.2, delta[3] = std::cbrt(0.5);       // 0.5 + 0.8 -> 1
+    const double expect_on[4] = {0.0, 0.5, 0.75, 1.0}, expect_off[4] = {0.0, 0.0, 0.25, 0.5};
+    for (std::size_t i = 0; i < 4 && i < n; ++i)
+      EXPECT_NEAR(sph.damage(p, p.state.data(), i), on ? expect_on[i] : expect_off[i], 1e-12) << i << " on " << on;
+  }
 }
