@@ -80,7 +80,7 @@ gtest_discover_tests(rubble_hydro_verification TEST_FILTER "*Validation.*" TEST_
 target_link_libraries(rubble_hydro_tests PRIVATE rubble_hydro GTest::gtest_main)
 gtest_discover_tests(rubble_hydro_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
-rubble_cli_test(hydro_materials 0 "basalt +tillotson.*seed 001.*aluminium" ${RUBBLE} hydro materials)
+rubble_cli_test(hydro_materials 0 "basalt +tillotson.*seed 001.*solid defaults: shear_modulus = 2.27e\\+10 Pa.*weibull_k = 1e\\+61.*aluminium.*silica_dust" ${RUBBLE} hydro materials)
 rubble_cli_test(hydro_eos 0 "pressure +9.94361e\\+09 Pa.*regime +compressed"
                 ${RUBBLE} hydro eos basalt --density 3200 --energy "1 MJ/kg")
 rubble_cli_test(hydro_eos_units 0 "density +2500 kg/m\\^3.*regime +hybrid" ${RUBBLE} hydro eos basalt --density "2.5 g/cm^3" --energy 1e7)

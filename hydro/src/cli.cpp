@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `rubble hydro materials` and `rubble hydro eos MATERIAL --density --energy`.
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -138,6 +139,27 @@ void run_materials() {
       params += (params.empty() ? "" : ", ") + std::string(buf);
     }
     std::printf("%-14s %-14s %s\n", "", "", params.c_str());
+    // Default solid parameters, used when a scene turns a model on.
+    const SolidModel& d = m.solid;
+    std::string solid;
+    auto add = [&](const char* key, double v, const char* unit) {
+      if (v == 0.0) return;
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "%s = %.4g%s%s", key, v, *unit ? " " : "", unit);
+      solid += (solid.empty() ? "" : ", ") + std::string(buf);
+    };
+    add("shear_modulus", d.shear_modulus, "Pa");
+    add("bulk_modulus", d.bulk_modulus, "Pa");
+    add("cohesion", d.cohesion, "Pa");
+    if (d.friction_intact > 0) add("friction_angle_intact", std::atan(d.friction_intact), "rad");
+    if (d.friction_damaged > 0) add("friction_angle_damaged", std::atan(d.friction_damaged), "rad");
+    add("yield_max", d.yield_max, "Pa");
+    add("weibull_k", d.weibull_k, "m^-3");
+    add("weibull_m", d.weibull_m, "");
+    add("p_e", d.p_e, "Pa");
+    add("p_s", d.p_s, "Pa");
+    add("c_e", d.c_e, "m/s");
+    if (!solid.empty()) std::printf("%-14s %-14s solid defaults: %s\n", "", "", solid.c_str());
   }
 }
 
