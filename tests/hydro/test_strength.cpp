@@ -612,3 +612,81 @@ TEST(Strength, CompactionTurnsIntoDamage) {
       EXPECT_NEAR(sph.damage(p, p.state.data(), i), on ? expect_on[i] : expect_off[i], 1e-12) << i << " on " << on;
   }
 }
+
+// P-alpha under uniaxial compression in SPH (Jutzi et al. 2008): two porous
+// basalt slabs (alpha0 = 1.5, seed 001 Table 1 crush curve), laterally
+// periodic so the compaction wave is uniaxial strain, collide at +-150 m/s.
+// A particle on its virgin loading path (its pressure at the highest it has
+// been, taken every step as the constraint step sees it) must sit on the
+// crush curve alpha(p) once p is above 0.3 p_s: below that the reversible
+// elastic branch (c_e = 100 m/s) compacts faster than the curve and the
+// state lies under it (the curve falls below the elastic path near 35 MPa).
+// No particle is ever above the curve, and alpha stays in [1, alpha0].
+// Validation label: this does not pass yet. Measured: 1272 virgin-loading
+// states above 0.3 p_s, the largest |alpha - alpha(p)| 0.094 (tolerance
+// 0.02): particles that jump from below p_e to far above it within a step or
+// two at the compaction front (and at the contact, where the viscosity heats)
+// come out below the curve, because the explicit rate of the chain-rule form
+// undershoots there and nothing pulls a state up onto the curve.
+TEST(StrengthValidation, PAlphaCompactionWaveFollowsTheCrushCurve) {
+  const double dx = 0.02, W = 8 * dx, L = 0.5;
+  char text[2048];
+  std::snprintf(text, sizeof text, R"(
+[run]
+end_time = "0.2 ms"
+[boundaries]
+periodic_y = true
+periodic_z = true
+box_min = [-1, 0, 0]
+box_max = [1, %.17g, %.17g]
+[materials.rock]
+base = "basalt"
+[materials.rock.porosity]
+model = "p_alpha"
+alpha0 = 1.5
+[bodies.left]
+shape = "box"
+size = [%.17g, %.17g, %.17g]
+center = [%.17g, %.17g, %.17g]
+material = "rock"
+spacing = %.17g
+velocity = ["150 m/s", 0, 0]
+[bodies.right]
+shape = "box"
+size = [%.17g, %.17g, %.17g]
+center = [%.17g, %.17g, %.17g]
+material = "rock"
+spacing = %.17g
+velocity = ["-150 m/s", 0, 0]
+)",
+                W, W, L, W, W, -L / 2 - 0.5 * dx, W / 2, W / 2, dx, L, W, W, L / 2 + 0.5 * dx, W / 2, W / 2, dx);
+  Scene sc = scene_of(text);
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  const SolidModel& s = sc.materials[0].solid;
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  std::vector<double> p_max(p.n, 0.0);
+  double t = 0;
+  std::size_t loaded = 0;
+  double worst = 0;
+  while (t < sc.end_time) {
+    t += in.step(sc.end_time - t, Criterion::end_time).dt;
+    for (std::size_t i = 0; i < p.n; ++i) {
+      const double a = p.var(p.layout.distention)[i];
+      const double P = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]).eos.pressure;
+      ASSERT_GE(a, 1.0);
+      ASSERT_LE(a, s.alpha0);
+      ASSERT_LE(a, crush_curve(s, P) + 1e-9) << "above the crush curve";
+      if (P > 0.3 * s.p_s && P < 0.9 * s.p_s && P > p_max[i]) {
+        ++loaded;
+        worst = std::max(worst, std::fabs(a - crush_curve(s, P)));
+      }
+      p_max[i] = std::max(p_max[i], P);
+    }
+  }
+  std::printf("P-alpha compaction wave: %zu virgin-loading states above 0.3 p_s, largest |alpha - alpha(p)| %.3g\n",
+              loaded, worst);
+  EXPECT_GT(loaded, 100u);
+  EXPECT_LT(worst, 0.02);
+}
