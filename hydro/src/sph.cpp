@@ -469,6 +469,36 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   return changed;
 }
 
+namespace {
+
+// P-alpha return map for a loaded step: from the state before the step
+// (alpha_old at p_old), loading to p follows the reversible branch
+// d alpha/dp = elastic_slope(alpha) until it meets the crush curve, then the
+// curve: alpha(p) = min(alpha_elastic(p), alpha_c(p), alpha_old). The explicit
+// rate undershoots this where p jumps within a step (a compaction front); the
+// step's alpha is raised to it (never lowered), p = p(alpha) iterated.
+double palpha_return(const SolidModel& s, const EquationOfState& eos, double a_old, double p_old, double rho, double u,
+                     double a) {
+  double x = a;
+  for (int it = 0; it < 4; ++it) {
+    const double P = material_state(eos, rho, u, x).pressure;
+    if (!(P > p_old) || P <= s.p_e) return x;  // not loaded beyond p_e in this step
+    double ae = a_old;
+    const int k = 16;
+    const double dq = (P - p_old) / k;
+    for (int j = 0; j < k && ae > 1.0; ++j) {  // midpoint steps along the elastic branch
+      const double mid = ae + 0.5 * dq * elastic_slope(s, ae);
+      ae = std::max(1.0, ae + dq * elastic_slope(s, mid));
+    }
+    const double target = std::min({ae, crush_curve(s, P), a_old});
+    if (!(target > x)) return x;
+    x = target;
+  }
+  return x;
+}
+
+}  // namespace
+
 bool Sph::project(Particles& p, double* y, const double* y_old) {
   const bool moved = wrap_and_clamp(p, y);
   if (!effects_.strength && !effects_.fracture && !effects_.porosity && !effects_.filling_factor) return moved;
@@ -487,8 +517,15 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       if (s.porosity == PorosityModel::epsilon_alpha)
         top = std::min(top, epsilon_alpha_curve(s, y[static_cast<std::size_t>(l.volumetric_strain) * n + i]));
       else if (rho > 0.0 && std::isfinite(rho) && std::isfinite(a)) {
-        EosState e = material_state(materials_[static_cast<std::size_t>(p.material[i])], rho, y[U * n + i], a);
-        if (e.pressure > s.p_e) top = std::min(top, crush_curve(s, e.pressure));
+        const EquationOfState& eos = materials_[static_cast<std::size_t>(p.material[i])];
+        if (y_old && y_old[RHO * n + i] > 0.0) {
+          const double a_old = y_old[static_cast<std::size_t>(l.distention) * n + i];
+          const double p_old = material_state(eos, y_old[RHO * n + i], y_old[U * n + i], a_old).pressure;
+          const double r = palpha_return(s, eos, a_old, p_old, rho, y[U * n + i], a);
+          if (r != a) a = r, changed = 1;
+        }
+        const double P = material_state(eos, rho, y[U * n + i], a).pressure;
+        if (P > s.p_e) top = std::min(top, crush_curve(s, P));
       }
       double c = std::clamp(a, 1.0, top);
       if (c != a) a = c, changed = 1;

@@ -622,12 +622,12 @@ TEST(Strength, CompactionTurnsIntoDamage) {
 // elastic branch (c_e = 100 m/s) compacts faster than the curve and the
 // state lies under it (the curve falls below the elastic path near 35 MPa).
 // No particle is ever above the curve, and alpha stays in [1, alpha0].
-// Validation label: this does not pass yet. Measured: 1272 virgin-loading
-// states above 0.3 p_s, the largest |alpha - alpha(p)| 0.094 (tolerance
-// 0.02): particles that jump from below p_e to far above it within a step or
-// two at the compaction front (and at the contact, where the viscosity heats)
-// come out below the curve, because the explicit rate of the chain-rule form
-// undershoots there and nothing pulls a state up onto the curve.
+// Validation label: this does not pass yet. Measured: 1250 virgin-loading
+// states above 0.3 p_s, the largest |alpha - alpha(p)| 0.058 (tolerance
+// 0.02; 0.094 before the return map of Sph::project). Particles that jump
+// from below p_e to far above it within a step or two at the compaction
+// front, and at the contact where the viscosity heats, still come out below
+// the curve.
 TEST(StrengthValidation, PAlphaCompactionWaveFollowsTheCrushCurve) {
   const double dx = 0.02, W = 8 * dx, L = 0.5;
   char text[2048];
