@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <utility>
 
 #include "rubble/core/random.hpp"
 
@@ -41,7 +40,7 @@ const char* porosity_model_name(PorosityModel m) {
 
 std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
   std::vector<SolidParameter> v;
-  if (s.strength()) {
+  if (s.yield == YieldModel::von_mises || s.yield == YieldModel::collins) {  // filling_factor: Y(phi), mu(phi)
     v.push_back({"shear_modulus", s.shear_modulus});
     v.push_back({"cohesion", s.cohesion});
     if (s.yield == YieldModel::collins) {
@@ -56,14 +55,13 @@ std::vector<SolidParameter> solid_parameters(const SolidModel& s) {
     v.push_back({"weibull_m", s.weibull_m});
     v.push_back({"initial_damage", s.initial_damage});
   }
-  if (s.filling()) {
-    auto& out = v;
-    for (auto [k, value] : {std::pair{"matrix_density", s.matrix_density}, {"filling_factor", s.phi0}, {"K0", s.ff_K0},
-                        {"phi_rbd", s.ff_phi_rbd}, {"gamma", s.ff_gamma}, {"p_m", s.ff_pm}, {"phi_max", s.ff_phi_max},
-                        {"phi_min", s.ff_phi_min}, {"delta", s.ff_delta}, {"tensile_a", s.ff_tensile_a},
-                        {"tensile_b", s.ff_tensile_b}, {"shear_to_bulk", s.shear_to_bulk}})
-      out.push_back({k, value});
-  }
+  if (s.filling())
+    // Prefixed in /Materials, where the EOS's own parameters (K0, gamma, ...) sit beside them.
+    v.insert(v.end(), {{"matrix_density", s.matrix_density}, {"filling_factor", s.phi0}, {"ff_K0", s.ff_K0},
+                       {"ff_phi_rbd", s.ff_phi_rbd}, {"ff_gamma", s.ff_gamma}, {"ff_p_m", s.ff_pm},
+                       {"ff_phi_max", s.ff_phi_max}, {"ff_phi_min", s.ff_phi_min}, {"ff_delta", s.ff_delta},
+                       {"ff_tensile_a", s.ff_tensile_a}, {"ff_tensile_b", s.ff_tensile_b},
+                       {"ff_shear_to_bulk", s.shear_to_bulk}});
   if (s.porosity == PorosityModel::epsilon_alpha) {
     v.push_back({"alpha0", s.alpha0});
     v.push_back({"eps_e", s.eps_e});
