@@ -88,21 +88,23 @@ const MaterialEntry* find_material(std::string_view name) {
 std::vector<EosParameter> eos_parameters(const EquationOfState& eos) {
   struct Visitor {
     std::vector<EosParameter> operator()(const IdealGas& e) const {
-      return {{"gamma", e.gamma, "1"}, {"sound_speed_min", e.sound_speed_min, "m/s"}};
+      return {{"gamma", e.gamma, "1", false}, {"sound_speed_min", e.sound_speed_min, "m/s", true}};
     }
     std::vector<EosParameter> operator()(const StiffenedGas& e) const {
-      return {{"gamma", e.gamma, "1"}, {"p_inf", e.p_inf, "Pa"}, {"sound_speed_min", e.sound_speed_min, "m/s"}};
+      return {{"gamma", e.gamma, "1", false},
+              {"p_inf", e.p_inf, "Pa", false},
+              {"sound_speed_min", e.sound_speed_min, "m/s", true}};
     }
     std::vector<EosParameter> operator()(const Murnaghan& e) const {
-      return {{"rho0", e.rho0, "kg/m^3"}, {"K0", e.K0, "Pa"}, {"n", e.n, "1"},
-              {"sound_speed_min", e.sound_speed_min, "m/s"}};
+      return {{"rho0", e.rho0, "kg/m^3", false}, {"K0", e.K0, "Pa", false}, {"n", e.n, "1", false},
+              {"sound_speed_min", e.sound_speed_min, "m/s", true}};
     }
     std::vector<EosParameter> operator()(const Tillotson& e) const {
-      return {{"rho0", e.rho0, "kg/m^3"}, {"A", e.A, "Pa"},         {"B", e.B, "Pa"},
-              {"E0", e.E0, "J/kg"},       {"E_iv", e.E_iv, "J/kg"}, {"E_cv", e.E_cv, "J/kg"},
-              {"a", e.a, "1"},            {"b", e.b, "1"},          {"alpha", e.alpha, "1"},
-              {"beta", e.beta, "1"},      {"sound_speed_min", e.sound_speed_min, "m/s"},
-              {"rho_limit", e.rho_limit, "1"}};
+      return {{"rho0", e.rho0, "kg/m^3", false}, {"A", e.A, "Pa", false},         {"B", e.B, "Pa", false},
+              {"E0", e.E0, "J/kg", false},       {"E_iv", e.E_iv, "J/kg", false}, {"E_cv", e.E_cv, "J/kg", false},
+              {"a", e.a, "1", false},            {"b", e.b, "1", false},          {"alpha", e.alpha, "1", false},
+              {"beta", e.beta, "1", false},      {"sound_speed_min", e.sound_speed_min, "m/s", true},
+              {"rho_limit", e.rho_limit, "1", true}};
     }
   };
   return std::visit(Visitor{}, eos);

@@ -226,35 +226,54 @@ double sedov_xi0(double gamma) {
   throw std::invalid_argument("sedov_xi0: tabulated for gamma = 5/3 and 7/5 only");
 }
 
-ElasticColumn elastic_wave(int cells, double strain, KernelKind kernel, double eta) {
-  ElasticColumn c;
-  const double L = 1.0, dx = L / cells, W = 8 * dx, rho0 = 2700.0, K = 50e9, mu = 25e9;
-  c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
+namespace {
+
+// The solid of the elastic verification problems: shear modulus mu and a von
+// Mises yield stress far above any stress they reach.
+SolidModel elastic_solid(double mu) {
   SolidModel s;
   s.yield = YieldModel::von_mises;
   s.shear_modulus = mu;
   s.cohesion = 1e12;
-  c.solids = {s};
+  return s;
+}
+
+// Particles at the points pts, at rest, each of volume dx^3 at density rho,
+// h = eta dx, with the evolved variables the settings and solids need.
+Particles lattice_particles(const std::vector<Point>& pts, double dx, double rho, double eta, const SphSettings& settings,
+                            const std::vector<SolidModel>& solids) {
+  Particles p;
+  p.resize(pts.size(), effects_of(settings, solids).layout());
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)];
+    p.var(RHO)[i] = rho;
+    p.var(H)[i] = eta * dx;
+    p.mass[i] = rho * dx * dx * dx;
+    p.id[i] = static_cast<std::int64_t>(i);
+  }
+  return p;
+}
+
+}  // namespace
+
+ElasticColumn elastic_wave(int cells, double strain, KernelKind kernel, double eta) {
+  ElasticColumn c;
+  const double L = 1.0, dx = L / cells, W = 8 * dx, rho0 = 2700.0, K = 50e9, mu = 25e9;
+  c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
+  c.solids = {elastic_solid(mu)};
   c.wave_speed = std::sqrt((K + 4.0 / 3.0 * mu) / rho0);
   c.amplitude = strain * c.wave_speed;
   c.length = L;
   c.settings.kernel = kernel;
+  c.settings.eta = eta;
   c.settings.alpha = c.settings.beta = 0.0;
   for (int d = 0; d < 3; ++d) c.settings.box.periodic[d] = true;
   c.settings.box.hi[0] = L;
   c.settings.box.hi[1] = c.settings.box.hi[2] = W;
-  auto pts = cubic_lattice({0.0, 0.0, 0.0}, {L, W, W}, dx);
   Particles& p = c.particles;
-  p.resize(pts.size(), effects_of(c.settings, c.solids).layout());
+  p = lattice_particles(cubic_lattice({0.0, 0.0, 0.0}, {L, W, W}, dx), dx, rho0, eta, c.settings, c.solids);
   const double k = 2.0 * constants::pi / L;
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    for (int d = 0; d < 3; ++d) p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)];
-    p.var(VX)[i] = c.amplitude * std::sin(k * p.var(X)[i]);
-    p.var(RHO)[i] = rho0;
-    p.var(H)[i] = eta * dx;
-    p.mass[i] = rho0 * dx * dx * dx;
-    p.id[i] = static_cast<std::int64_t>(i);
-  }
+  for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = c.amplitude * std::sin(k * p.var(X)[i]);
   p.sort_along_curve();
   return c;
 }
@@ -281,40 +300,31 @@ SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
   const double R = c.radius, dx = R / cells, T = 8 * dx, K = 50e6, mu = 25e6, n = 4.0;
   c.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
   c.materials = {Murnaghan{c.rho0, K, n, 0.0}};
-  SolidModel s;
-  s.yield = YieldModel::von_mises;
-  s.shear_modulus = mu;
-  s.cohesion = 1e12;
-  c.solids = {s};
+  c.solids = {elastic_solid(mu)};
   c.settings.kernel = kernel;
+  c.settings.eta = eta;
   c.settings.box.periodic[2] = true;
   c.settings.box.lo[2] = 0.0;
   c.settings.box.hi[2] = T;
   c.settings.h_max = T / 6.0;  // the period must hold three support radii
-  auto pts = cubic_lattice({-R, -R, 0.0}, {R, R, T}, dx);
-  std::vector<std::array<double, 3>> in;
-  for (const auto& q : pts)
-    if (q[0] * q[0] + q[1] * q[1] < R * R) in.push_back({q[0], q[1], q[2]});
+  std::vector<Point> in;
+  for (const auto& q : cubic_lattice({-R, -R, 0.0}, {R, R, T}, dx))
+    if (q[0] * q[0] + q[1] * q[1] < R * R) in.push_back(q);
   Particles& p = c.particles;
-  p.resize(in.size(), effects_of(c.settings, c.solids).layout());
+  p = lattice_particles(in, dx, c.rho0, eta, c.settings, c.solids);
   const int st = p.layout.stress;
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const double x = in[i][0], y = in[i][1], r = std::hypot(x, y);
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double x = p.var(X)[i], y = p.var(Y)[i], r = std::hypot(x, y);
     const double cs = r > 0 ? x / r : 1.0, sn = r > 0 ? y / r : 0.0;
     auto [sr, st_] = c.stress(r);
     const double sz = c.nu * (sr + st_);
     const double sxx = sr * cs * cs + st_ * sn * sn, syy = sr * sn * sn + st_ * cs * cs, sxy = (sr - st_) * sn * cs;
     const double P = -(sxx + syy + sz) / 3.0;
     const double rho = c.rho0 * std::pow(1.0 + n * P / K, 1.0 / n);  // Murnaghan inverted
-    p.var(X)[i] = x;
-    p.var(Y)[i] = y;
-    p.var(Z)[i] = in[i][2];
     p.var(VX)[i] = -c.omega * y;
     p.var(VY)[i] = c.omega * x;
     p.var(RHO)[i] = rho;
-    p.var(H)[i] = eta * dx;
     p.mass[i] = rho * dx * dx * dx;
-    p.id[i] = static_cast<std::int64_t>(i);
     p.var(st)[i] = sxx + P;
     p.var(st + 1)[i] = syy + P;
     p.var(st + 2)[i] = sxy;
@@ -327,11 +337,7 @@ CollidingRings colliding_rings(double dx, double artificial_stress, KernelKind k
   CollidingRings c;
   const double rho0 = 1200.0, E = 1e7, nu = 0.4, K = E / (3 * (1 - 2 * nu)), mu = E / (2 * (1 + nu));
   c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
-  SolidModel s;
-  s.yield = YieldModel::von_mises;
-  s.shear_modulus = mu;
-  s.cohesion = 1e12;
-  c.solids = {s};
+  c.solids = {elastic_solid(mu)};
   c.speed = 0.059 * std::sqrt(K / rho0);
   c.settings.kernel = kernel;
   c.settings.eta = eta;
@@ -340,25 +346,19 @@ CollidingRings colliding_rings(double dx, double artificial_stress, KernelKind k
   c.settings.box.periodic[2] = true;
   c.settings.box.hi[2] = T;
   c.settings.h_max = T / 6.0;  // the period must hold three support radii
-  auto ring = cubic_lattice({-c.r_out, -c.r_out, 0.0}, {c.r_out, c.r_out, T}, dx);
-  std::vector<std::array<double, 4>> pts;  // x, y, z, body
+  std::vector<Point> pts;
+  std::vector<std::int32_t> body;
   for (int b = 0; b < 2; ++b)
-    for (const auto& q : ring) {
+    for (const auto& q : cubic_lattice({-c.r_out, -c.r_out, 0.0}, {c.r_out, c.r_out, T}, dx)) {
       double r = std::hypot(q[0], q[1]);
       if (r < c.r_in || r >= c.r_out) continue;
-      pts.push_back({q[0] + (b == 0 ? -x0 : x0), q[1], q[2], static_cast<double>(b)});
+      pts.push_back({q[0] + (b == 0 ? -x0 : x0), q[1], q[2]});
+      body.push_back(b);
     }
   Particles& p = c.particles;
-  p.resize(pts.size(), effects_of(c.settings, c.solids).layout());
-  for (std::size_t i = 0; i < pts.size(); ++i) {
-    for (int d = 0; d < 3; ++d) p.var(X + d)[i] = pts[i][static_cast<std::size_t>(d)];
-    p.body[i] = static_cast<std::int32_t>(pts[i][3]);
-    p.var(VX)[i] = p.body[i] == 0 ? c.speed : -c.speed;
-    p.var(RHO)[i] = rho0;
-    p.var(H)[i] = eta * dx;
-    p.mass[i] = rho0 * dx * dx * dx;
-    p.id[i] = static_cast<std::int64_t>(i);
-  }
+  p = lattice_particles(pts, dx, rho0, eta, c.settings, c.solids);
+  p.body = body;
+  for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = p.body[i] == 0 ? c.speed : -c.speed;
   p.sort_along_curve();
   return c;
 }

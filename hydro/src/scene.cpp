@@ -286,9 +286,8 @@ void read_material(Scene& scene, const config::Table& t, const std::string& name
     make_eos(model, m.eos);
     m.source = "specified in the scene";
     for (const auto& p : eos_parameters(m.eos)) {
-      double v = p.key == "sound_speed_min" ? t.quantity_or(p.key, units::velocity, 0.0)
-                 : p.key == "rho_limit"     ? t.quantity_or(p.key, units::dimensionless, 0.0)
-                                            : t.quantity(p.key, units::parse_unit(p.units).dimension);
+      const auto dim = units::parse_unit(p.units).dimension;
+      double v = p.optional ? t.quantity_or(p.key, dim, p.value) : t.quantity(p.key, dim);
       set_eos_parameter(m.eos, p.key, v);
     }
   }

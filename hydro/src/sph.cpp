@@ -196,6 +196,45 @@ Eigen::Matrix3d cube(const Eigen::Matrix3d& T) {
   return es.eigenvectors() * d.cwiseProduct(d).cwiseProduct(d).asDiagonal() * es.eigenvectors().transpose();
 }
 
+// How many of particle i's flaws a strain opens (they are sorted).
+std::uint32_t opened_flaws(const Particles& p, std::size_t i, double strain) {
+  const double* f = p.flaw_strain.data() + p.flaw_start[i];
+  return static_cast<std::uint32_t>(std::upper_bound(f, f + p.flaw_count(i), strain) - f);
+}
+
+// Crack growth over the particle size, c_g / R_s with R_s = h (seed 001 eq. 13).
+double crack_rate(const SolidModel& s, double D, double rho, double h) {
+  return 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - D) * s.shear_modulus) / rho) / h;
+}
+
+// Scalar damage: the local strain sigma_1 / ((1 - D) E) of the damaged stress.
+double scalar_strain(const SolidState& ls, const SolidModel& s) {
+  return ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * s.youngs_modulus()) : 0.0;
+}
+
+// Tensor damage: the principal directions e of the undamaged stress -p I + S
+// in tension that are not yet broken (e.D.e < 1), with their strains
+// sigma_e / ((1 - e.D.e) E). Returns how many were written to out.
+struct TensileDirection {
+  Eigen::Vector3d e;
+  double strain;
+};
+int tensile_directions(const SolidState& ls, const SolidModel& s, const Eigen::Matrix3d& D, TensileDirection out[3]) {
+  Sym su = ls.S;
+  for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+  es.computeDirect(to_matrix(su));
+  int m = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double sig = es.eigenvalues()(k);
+    const Eigen::Vector3d e = es.eigenvectors().col(k);
+    const double dk = e.dot(D * e);
+    if (sig <= 0.0 || dk >= 1.0) continue;
+    out[m++] = {e, sig / ((1.0 - dk) * s.youngs_modulus())};
+  }
+  return m;
+}
+
 void store(const Eigen::Matrix3d& T, const Particles& p, double* y, std::size_t i) {
   const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
   const double v[6] = {T(0, 0), T(1, 1), T(2, 2), T(0, 1), T(0, 2), T(1, 2)};
@@ -245,7 +284,16 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
     ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
   }
   const double P = ls.eos.pressure;
-  ls.damage = damage(p, y, i);
+  Eigen::Matrix3d Dm = Eigen::Matrix3d::Zero();
+  if (s.tensor_damage()) {  // one decomposition of T gives D and its largest value
+    Dm = cube(cube_root_damage(p, y, i));
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
+    es.computeDirect(Dm, Eigen::EigenvaluesOnly);
+    ls.damage = std::clamp(es.eigenvalues()(2), 0.0, 1.0);
+    ls.damage_tensor = {Dm(0, 0), Dm(1, 1), Dm(2, 2), Dm(0, 1), Dm(0, 2), Dm(1, 2)};
+  } else {
+    ls.damage = damage(p, y, i);
+  }
   const double D = ls.damage;
   if (s.strength()) {
     const double* S = y + static_cast<std::size_t>(p.layout.stress) * n + i;
@@ -269,7 +317,6 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
     es.computeDirect(to_matrix(su));
     Eigen::Vector3d plus = es.eigenvalues().cwiseMax(0.0);
     Eigen::Matrix3d sp = es.eigenvectors() * plus.asDiagonal() * es.eigenvectors().transpose();
-    Eigen::Matrix3d Dm = cube(cube_root_damage(p, y, i));
     Eigen::Matrix3d sd = to_matrix(su) - 0.5 * (Dm * sp + sp * Dm);
     ls.sigma = {sd(0, 0), sd(1, 1), sd(2, 2), sd(0, 1), sd(0, 2), sd(1, 2)};
     return ls;
@@ -379,17 +426,11 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       dd = 0.0;
       if (s.scalar_damage() && p.has_flaws()) {
         const double d = y[static_cast<std::size_t>(l.damage) * n + i];
-        const double E = s.youngs_modulus();
-        const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
-        const double* f = p.flaw_strain.data() + p.flaw_start[i];
         const std::uint32_t nf = p.flaw_count(i);
-        std::uint32_t active = static_cast<std::uint32_t>(std::upper_bound(f, f + nf, strain) - f);
-        active = std::max(active, static_cast<std::uint32_t>(p.active_flaws[i]));
+        const std::uint32_t active =
+            std::max(opened_flaws(p, i, scalar_strain(ls, s)), static_cast<std::uint32_t>(p.active_flaws[i]));
         const double cap = nf ? std::cbrt(static_cast<double>(active) / nf) : 1.0;
-        if (active > 0 && d < cap) {
-          double cg = 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus) / rho);
-          dd = cg / y[H * n + i];
-        }
+        if (active > 0 && d < cap) dd = crack_rate(s, ls.damage, rho, y[H * n + i]);
       }
     }
     if (l.damage_tensor >= 0) {
@@ -399,26 +440,15 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       double* dT = dydt + static_cast<std::size_t>(l.damage_tensor) * n + i;
       for (std::size_t c = 0; c < 6; ++c) dT[c * n] = 0.0;
       if (s.tensor_damage() && p.has_flaws()) {
-        Sym su = ls.S;
-        for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-        es.computeDirect(to_matrix(su));
-        const Eigen::Matrix3d T = cube_root_damage(p, y, i), Dm = cube(T);
-        const double E = s.youngs_modulus();
-        const double* f = p.flaw_strain.data() + p.flaw_start[i];
-        const std::uint32_t nf = p.flaw_count(i);
-        const double cg = 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - ls.damage) * s.shear_modulus) / rho);
+        const Eigen::Matrix3d T = cube_root_damage(p, y, i);
+        const double nf = p.flaw_count(i), rate = crack_rate(s, ls.damage, rho, y[H * n + i]);
+        TensileDirection dirs[3];
+        const int m = tensile_directions(ls, s, to_matrix(ls.damage_tensor), dirs);
         Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
-        for (int k = 0; k < 3; ++k) {
-          const double sig = es.eigenvalues()(k);
-          if (sig <= 0.0) continue;
-          const Eigen::Vector3d e = es.eigenvectors().col(k);
-          const double dk = e.dot(Dm * e);
-          if (dk >= 1.0) continue;
-          const double strain = sig / ((1.0 - dk) * E);
-          const auto active = static_cast<std::uint32_t>(std::upper_bound(f, f + nf, strain) - f);
-          if (active > 0 && e.dot(T * e) < std::cbrt(static_cast<double>(active) / nf))
-            r += (cg / y[H * n + i]) * e * e.transpose();
+        for (int k = 0; k < m; ++k) {
+          const auto& [e, strain] = dirs[k];
+          const std::uint32_t active = opened_flaws(p, i, strain);
+          if (active > 0 && e.dot(T * e) < std::cbrt(active / nf)) r += rate * e * e.transpose();
         }
         const double v[6] = {r(0, 0), r(1, 1), r(2, 2), r(0, 1), r(0, 2), r(1, 2)};
         for (std::size_t c = 0; c < 6; ++c) dT[c * n] = v[c];
@@ -594,28 +624,14 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       changed = 1;
     }
     if (s.tensor_damage() && p.has_flaws()) {  // activated flaws: the most along any direction
-      Sym su = ls.S;
-      for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
-      const Eigen::Matrix3d Dm = cube(cube_root_damage(p, y, i));
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(to_matrix(su));
-      const double* f = p.flaw_strain.data() + p.flaw_start[i];
-      for (int k = 0; k < 3; ++k) {
-        const Eigen::Vector3d e = es.eigenvectors().col(k);
-        const double dk = e.dot(Dm * e);
-        if (es.eigenvalues()(k) <= 0.0 || dk >= 1.0) continue;
-        const double strain = es.eigenvalues()(k) / ((1.0 - dk) * s.youngs_modulus());
-        auto active = static_cast<std::int32_t>(std::upper_bound(f, f + p.flaw_count(i), strain) - f);
-        p.active_flaws[i] = std::max(p.active_flaws[i], active);
-      }
+      TensileDirection dirs[3];
+      const int m = tensile_directions(ls, s, to_matrix(ls.damage_tensor), dirs);
+      for (int k = 0; k < m; ++k)
+        p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened_flaws(p, i, dirs[k].strain)));
     }
     if (s.scalar_damage() && p.has_flaws()) {
-      const double E = s.youngs_modulus();
-      const double strain = ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * E) : 0.0;
-      const double* f = p.flaw_strain.data() + p.flaw_start[i];
       const std::uint32_t nf = p.flaw_count(i);
-      std::int32_t active = static_cast<std::int32_t>(std::upper_bound(f, f + nf, strain) - f);
-      if (active > p.active_flaws[i]) p.active_flaws[i] = active;
+      p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened_flaws(p, i, scalar_strain(ls, s))));
       double& d = y[static_cast<std::size_t>(l.damage) * n + i];
       const double cap = nf ? std::cbrt(static_cast<double>(p.active_flaws[i]) / nf) : 1.0;
       // Never below the damage before the step (an initial damage may exceed the cap).

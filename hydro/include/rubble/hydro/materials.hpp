@@ -31,6 +31,7 @@ struct EosParameter {
   std::string key;    ///< as in scenes: "rho0", "A", "E_iv", ...
   double value;       ///< SI
   std::string units;  ///< "kg/m^3", "Pa", "J/kg", "1"
+  bool optional;      ///< a fully specified material may leave it out (its default is value)
 };
 /// The parameters of an EOS, for printing and for /Materials in state files.
 std::vector<EosParameter> eos_parameters(const EquationOfState& eos);

@@ -104,7 +104,8 @@ struct SolidState {
   double yield = 0.0;    ///< Y(p, D) of the yield model (0 without strength)
   double limiter = 1.0;  ///< min(1, Y / sqrt(3 J2)) of the evolved S
   std::array<double, 6> S{};      ///< limited deviatoric stress
-  std::array<double, 6> sigma{};  ///< -p^ I + (1 - D) S
+  std::array<double, 6> sigma{};  ///< -p^ I + (1 - D) S (tensor damage: sigma- + sigma+ - sym(D sigma+))
+  std::array<double, 6> damage_tensor{};  ///< D of tensor-damaged materials (zero otherwise)
 };
 
 struct TimestepLimit {
