@@ -6,3 +6,6 @@ set_target_properties(rubble_hydro_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${C
 add_executable(rubble_hydro_accuracy hydro_accuracy.cpp)
 target_link_libraries(rubble_hydro_accuracy PRIVATE rubble_hydro)
 set_target_properties(rubble_hydro_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(rubble_gravity_bench gravity_bench.cpp)
+target_link_libraries(rubble_gravity_bench PRIVATE rubble_core)
+set_target_properties(rubble_gravity_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -9,6 +9,7 @@ add_library(rubble_core
   src/h5.cpp
   src/log.cpp
   src/mpi.cpp
+  src/octree.cpp
   src/progress.cpp
   src/provenance.cpp
   src/random.cpp

@@ -12,6 +12,7 @@ add_executable(rubble_core_tests
   core/test_dependencies.cpp
   core/test_formats.cpp
   core/test_h5.cpp
+  core/test_octree.cpp
   core/test_progress.cpp
   core/test_random.cpp
   core/test_units.cpp

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Barnes-Hut octree that the N-body stage and the hydro stage's
+// self-gravity share (docs/gravity.md).
+//
+// Build: particles are sorted along the Morton curve of their bounding cube,
+// and each cell is a contiguous range of that order (O(N log N)); cells are
+// stored depth first with a skip index, so a walk needs no stack. Moments:
+// mass, centre of mass, the traceless quadrupole about it (the dipole
+// vanishes there) and the trace of the second moment, which the Taylor
+// expansion of the Plummer-softened kernel needs.
+//
+// Walk: grouped, as in Barnes (1990) and GADGET-4: for every group of at most
+// `group_size` particles the tree is walked once against the group's bounding
+// box, the accepted cells and the particles of the opened leaves go into two
+// packed interaction lists, and every particle of the group sums both lists in
+// vectorised loops. A particle's sum is formed by one thread in a fixed order,
+// so results do not depend on the thread count.
+//
+// Opening: a cell whose particles span s (the longest side of their box) is
+// accepted when the distance d from its centre of mass to the nearest point
+// of the group's box exceeds s/θ (Barnes-Hut, measured from the whole group,
+// so every member sees the cell at least that far); optionally the relative
+// criterion of GADGET-2 (accept when G M s² / d⁴ ≤ α |a_old|, with d > s + δ
+// as a safety net, δ the offset of the centre of mass from the box centre). Softening: Plummer (ε) or the cubic spline of
+// GADGET-2 (Newtonian beyond the support h); a pair uses the larger of its two
+// softening lengths, and a cell's monopole uses its largest.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "rubble/core/constants.hpp"
+
+namespace rubble::octree {
+
+enum class Softening { plummer, spline };
+enum class Opening { angle, relative };
+
+struct GravitySettings {
+  double theta = 0.5;                ///< opening angle (Opening::angle)
+  int order = 2;                     ///< 0: monopole, 2: monopole + quadrupole
+  Opening opening = Opening::angle;
+  double relative_tolerance = 0.0025;///< α of the relative criterion (needs old accelerations)
+  Softening softening = Softening::plummer;
+  double G = constants::G;
+};
+
+/// Softened pair interaction at separation r² for a pair softening length e:
+/// the acceleration is -G m g r⃗ and the potential -G m p (both per unit G m).
+struct PairKernel {
+  double g;  ///< 1/r³ in the Newtonian limit
+  double p;  ///< 1/r in the Newtonian limit
+};
+PairKernel pair_kernel(Softening s, double r2, double e);
+
+struct WalkStats {
+  double cells_per_particle = 0;     ///< multipole interactions per particle
+  double particles_per_particle = 0; ///< direct interactions per particle
+};
+
+class Octree {
+ public:
+  /// leaf_size: most particles in a leaf; group_size: most particles sharing
+  /// one walk.
+  explicit Octree(std::size_t leaf_size = 8, std::size_t group_size = 32);
+  ~Octree();
+  Octree(Octree&&) noexcept;
+  Octree& operator=(Octree&&) noexcept;
+  Octree(const Octree&) = delete;
+  Octree& operator=(const Octree&) = delete;
+
+  /// Builds the tree over N points (positions N×3). masses and softening
+  /// (N values, Plummer ε or spline support h) are needed for gravity only and
+  /// may be empty for a pure neighbour tree; reach (N values) is what
+  /// close_pairs() uses.
+  void build(std::span<const double> positions, std::span<const double> masses,
+             std::span<const double> softening = {}, std::span<const double> reach = {});
+
+  /// Gravitational accelerations (N×3) and potentials (N, may be empty) at
+  /// the points the tree was built on, in their original order. acc_old (N×3)
+  /// is required by Opening::relative.
+  WalkStats gravity(const GravitySettings& s, std::span<double> acc, std::span<double> potential,
+                    std::span<const double> acc_old = {}) const;
+
+  /// All pairs (i < j, original indices) with |x_i - x_j| ≤ reach_i + reach_j,
+  /// sorted; the tree must have been built with reach.
+  void close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const;
+
+  std::size_t size() const { return n_; }
+  std::size_t node_count() const { return node_first_.size(); }
+  /// Bytes held by the tree (arrays, including per-thread scratch).
+  std::size_t bytes() const;
+
+ private:
+  struct Scratch;
+  std::uint32_t build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
+  void add_group(std::uint32_t first_node, std::uint32_t last_node);
+
+  std::size_t leaf_size_, group_size_;
+  std::size_t n_ = 0;
+  bool has_mass_ = false, has_reach_ = false;
+  // particles in tree order
+  std::vector<std::uint32_t> order_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<double> px_, py_, pz_, pm_, peps_, preach_;
+  // nodes, depth first
+  std::vector<std::uint32_t> node_first_, node_count_, node_next_;
+  std::vector<std::uint8_t> node_leaf_;
+  std::vector<double> node_lo_, node_hi_;    ///< tight box, 3 per node
+  std::vector<double> node_mass_, node_com_;  ///< com: 3 per node
+  std::vector<double> node_trace_;           ///< Σ m |x - com|² (the softened quadrupole needs it)
+  std::vector<double> node_quad_;            ///< 6 per node: xx yy zz xy xz yz (traceless, Σ m (3 x x - r² I))
+  std::vector<double> node_size_, node_offset_, node_eps_, node_reach_;
+  struct Group {
+    std::uint32_t first, last;  ///< particle range in tree order
+    double lo[3], hi[3], eps;
+  };
+  std::vector<Group> groups_;
+  mutable std::vector<Scratch> scratch_;
+};
+
+/// O(N²) reference: the same pair kernel summed over every pair (OpenMP over
+/// targets, fixed order per target).
+void direct_gravity(const GravitySettings& s, std::span<const double> positions, std::span<const double> masses,
+                    std::span<const double> softening, std::span<double> acc, std::span<double> potential);
+
+}  // namespace rubble::octree

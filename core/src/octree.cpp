@@ -1,0 +1,605 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/core/octree.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include <omp.h>
+
+#include "rubble/core/sfc.hpp"
+
+namespace rubble::octree {
+
+namespace {
+constexpr int max_level = 21;  // Morton keys carry 21 bits per axis
+
+// GADGET-2's cubic-spline softening (Springel 2005, forcetree.c), support h;
+// Newtonian beyond h. Written branch-free enough for the compiler to
+// vectorise the callers' loops.
+inline void spline(double r2, double h, double& g, double& p) {
+  const double r = std::sqrt(r2);
+  if (r >= h) {
+    const double inv = 1.0 / r;
+    g = inv * inv * inv;
+    p = inv;
+    return;
+  }
+  const double hinv = 1.0 / h, u = r * hinv, u2 = u * u;
+  if (u < 0.5) {
+    g = hinv * hinv * hinv * (10.666666666667 + u2 * (32.0 * u - 38.4));
+    p = -hinv * (-2.8 + u2 * (5.333333333333 + u2 * (6.4 * u - 9.6)));
+  } else {
+    g = hinv * hinv * hinv *
+        (21.333333333333 - 48.0 * u + 38.4 * u2 - 10.666666666667 * u2 * u - 0.066666666667 / (u2 * u));
+    p = -hinv * (-3.2 + 0.066666666667 / u + u2 * (10.666666666667 + u * (-16.0 + u * (9.6 - 2.133333333333 * u))));
+  }
+}
+
+inline void plummer(double r2, double e, double& g, double& p) {
+  const double inv = 1.0 / std::sqrt(r2 + e * e);
+  p = inv;
+  g = inv * inv * inv;
+}
+
+// The same spline written without early exits, for vector loops (h > 0).
+[[gnu::always_inline]] inline void spline_vec(double r2, double h, double& g, double& p) {
+  const double r = std::sqrt(r2), hinv = 1.0 / h, u = r * hinv, u2 = u * u, h3 = hinv * hinv * hinv;
+  const double inv = 1.0 / r;
+  const double g_in = h3 * (10.666666666667 + u2 * (32.0 * u - 38.4));
+  const double p_in = -hinv * (-2.8 + u2 * (5.333333333333 + u2 * (6.4 * u - 9.6)));
+  const double g_mid =
+      h3 * (21.333333333333 - 48.0 * u + 38.4 * u2 - 10.666666666667 * u2 * u - 0.066666666667 / (u2 * u));
+  const double p_mid =
+      -hinv * (-3.2 + 0.066666666667 / u + u2 * (10.666666666667 + u * (-16.0 + u * (9.6 - 2.133333333333 * u))));
+  g = u >= 1.0 ? inv * inv * inv : (u < 0.5 ? g_in : g_mid);
+  p = u >= 1.0 ? inv : (u < 0.5 ? p_in : p_mid);
+}
+
+// Packed interaction lists and the sums over them. The loops are templates
+// over the choices so that each compiles to one branch-free vector loop.
+struct Cells {
+  const double *x, *y, *z, *m, *e, *t;
+  const double* q[6];
+  std::size_t n;
+};
+struct Points {
+  const double *x, *y, *z, *m, *e;
+  std::size_t n;
+};
+struct Target {
+  double x, y, z, e;
+};
+struct Sum {
+  double ax, ay, az, phi;
+};
+
+// Multipoles (r from the cell's centre of mass to the target). With Plummer
+// softening the Taylor expansion of the softened kernel is used: R² = r² + e²,
+// and the trace of the second moment enters with e² (it vanishes for e = 0).
+template <bool Quad, bool Soft>
+[[gnu::always_inline]] inline void sum_cells(const Cells& c, const Target& t, Sum& s) {
+  double ax = 0, ay = 0, az = 0, phi = 0;
+  const double *cx = c.x, *cy = c.y, *cz = c.z, *cm = c.m, *ce = c.e, *ct = c.t;
+  const double *q0 = c.q[0], *q1 = c.q[1], *q2 = c.q[2], *q3 = c.q[3], *q4 = c.q[4], *q5 = c.q[5];
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+  for (std::size_t j = 0; j < c.n; ++j) {
+    const double dx = t.x - cx[j], dy = t.y - cy[j], dz = t.z - cz[j];
+    const double e = Soft ? std::max(t.e, ce[j]) : 0.0;
+    const double r2 = dx * dx + dy * dy + dz * dz + e * e;
+    const double is = 1.0 / std::sqrt(r2);
+    double fr = -cm[j] * is * is * is, ph = -cm[j] * is;
+    if constexpr (Quad) {
+      const double inv2 = is * is, inv5 = inv2 * inv2 * is;
+      const double qrx = q0[j] * dx + q3[j] * dy + q4[j] * dz;
+      const double qry = q3[j] * dx + q1[j] * dy + q5[j] * dz;
+      const double qrz = q4[j] * dx + q5[j] * dy + q2[j] * dz;
+      const double rqr = dx * qrx + dy * qry + dz * qrz - (Soft ? ct[j] * e * e : 0.0);
+      ax += qrx * inv5;
+      ay += qry * inv5;
+      az += qrz * inv5;
+      fr -= 2.5 * rqr * inv5 * inv2;
+      ph -= 0.5 * rqr * inv5;
+    }
+    ax += fr * dx;
+    ay += fr * dy;
+    az += fr * dz;
+    phi += ph;
+  }
+  s.ax += ax, s.ay += ay, s.az += az, s.phi += phi;
+}
+
+// Particles of opened leaves; the target itself and coincident points are
+// excluded by r² > 0.
+template <bool Spline>
+[[gnu::always_inline]] inline void sum_points(const Points& p, const Target& t, Sum& s) {
+  double ax = 0, ay = 0, az = 0, phi = 0;
+  const double *qx = p.x, *qy = p.y, *qz = p.z, *qm = p.m, *qe = p.e;
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+  for (std::size_t j = 0; j < p.n; ++j) {
+    const double dx = t.x - qx[j], dy = t.y - qy[j], dz = t.z - qz[j];
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double w = r2 > 0 ? qm[j] : 0.0;
+    const double e = std::max(t.e, qe[j]);
+    double g, pk;
+    if constexpr (Spline) {
+      spline_vec(r2 > 0 ? r2 : 1.0, e, g, pk);
+    } else {
+      const double is = 1.0 / std::sqrt((r2 > 0 ? r2 : 1.0) + e * e);
+      pk = is;
+      g = is * is * is;
+    }
+    ax -= w * g * dx;
+    ay -= w * g * dy;
+    az -= w * g * dz;
+    phi -= w * pk;
+  }
+  s.ax += ax, s.ay += ay, s.az += az, s.phi += phi;
+}
+
+struct Targets {
+  const double *x, *y, *z, *e;
+  std::size_t n;
+};
+
+// One group's sums, compiled for several instruction sets and chosen at run
+// time (GCC function multiversioning), so a generic build still uses the
+// vector width of the machine it runs on.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RUBBLE_NO_CLONES)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void sum_group(const Cells& cells, const Points& points, const Targets& t, bool quad, bool spline_soft,
+               std::vector<Sum>& out) {
+  out.assign(t.n, Sum{});
+  for (std::size_t k = 0; k < t.n; ++k) {
+    const Target tk{t.x[k], t.y[k], t.z[k], t.e[k]};
+    Sum& sum = out[k];
+    if (quad) {
+      if (spline_soft)
+        sum_cells<true, false>(cells, tk, sum);
+      else
+        sum_cells<true, true>(cells, tk, sum);
+    } else {
+      if (spline_soft)
+        sum_cells<false, false>(cells, tk, sum);
+      else
+        sum_cells<false, true>(cells, tk, sum);
+    }
+    if (spline_soft)
+      sum_points<true>(points, tk, sum);
+    else
+      sum_points<false>(points, tk, sum);
+  }
+}
+}  // namespace
+
+PairKernel pair_kernel(Softening s, double r2, double e) {
+  PairKernel k{};
+  if (s == Softening::plummer)
+    plummer(r2, e, k.g, k.p);
+  else
+    spline(r2, e, k.g, k.p);
+  return k;
+}
+
+// Per-thread interaction lists, packed for unit-stride loops.
+struct Octree::Scratch {
+  std::vector<double> cx, cy, cz, cm, ce, ct, q0, q1, q2, q3, q4, q5;  // accepted cells
+  std::vector<double> px, py, pz, pm, pe;                          // particles of opened leaves
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  std::vector<Sum> sums;                              // one group's results
+  std::vector<std::uint32_t> cell_nodes, leaf_nodes;  // what the walk accepted and opened
+
+  // Copies the accepted cells' moments and the opened leaves' particles into
+  // the packed lists (grown, never shrunk, so a warm walk allocates nothing).
+  void pack(const Octree& t, std::size_t np) {
+    const std::size_t nc = cell_nodes.size();
+    if (cx.size() < nc)
+      for (auto* v : {&cx, &cy, &cz, &cm, &ce, &ct, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(2 * nc);
+    if (px.size() < np)
+      for (auto* v : {&px, &py, &pz, &pm, &pe}) v->resize(2 * np);
+    for (std::size_t j = 0; j < nc; ++j) {
+      const std::uint32_t i = cell_nodes[j];
+      const double* c = &t.node_com_[3 * i];
+      const double* q = &t.node_quad_[6 * i];
+      cx[j] = c[0], cy[j] = c[1], cz[j] = c[2];
+      cm[j] = t.node_mass_[i], ce[j] = t.node_eps_[i], ct[j] = t.node_trace_[i];
+      q0[j] = q[0], q1[j] = q[1], q2[j] = q[2], q3[j] = q[3], q4[j] = q[4], q5[j] = q[5];
+    }
+    std::size_t k = 0;
+    for (const std::uint32_t i : leaf_nodes) {
+      const std::uint32_t f = t.node_first_[i], cnt = t.node_count_[i];
+      std::copy_n(t.px_.begin() + f, cnt, px.begin() + k);
+      std::copy_n(t.py_.begin() + f, cnt, py.begin() + k);
+      std::copy_n(t.pz_.begin() + f, cnt, pz.begin() + k);
+      std::copy_n(t.pm_.begin() + f, cnt, pm.begin() + k);
+      std::copy_n(t.peps_.begin() + f, cnt, pe.begin() + k);
+      k += cnt;
+    }
+  }
+};
+
+Octree::Octree(std::size_t leaf_size, std::size_t group_size)
+    : leaf_size_(std::max<std::size_t>(1, leaf_size)), group_size_(std::max<std::size_t>(1, group_size)) {}
+Octree::~Octree() = default;
+Octree::Octree(Octree&&) noexcept = default;
+Octree& Octree::operator=(Octree&&) noexcept = default;
+
+void Octree::build(std::span<const double> x, std::span<const double> m, std::span<const double> eps,
+                   std::span<const double> reach) {
+  n_ = x.size() / 3;
+  if (n_ > std::numeric_limits<std::uint32_t>::max() / 2) throw std::invalid_argument("octree: too many points");
+  has_mass_ = !m.empty() || n_ == 0;
+  has_reach_ = !reach.empty() || n_ == 0;
+  if (has_mass_ && m.size() != n_) throw std::invalid_argument("octree: masses and positions differ in count");
+  if (!eps.empty() && eps.size() != n_) throw std::invalid_argument("octree: softening and positions differ in count");
+  if (has_reach_ && reach.size() != n_) throw std::invalid_argument("octree: reach and positions differ in count");
+
+  // Morton order in the bounding cube (sfc::morton_keys uses the same cube).
+  keys_ = sfc::morton_keys(x);
+  order_.resize(n_);
+  std::iota(order_.begin(), order_.end(), 0u);
+  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return keys_[a] < keys_[b] || (keys_[a] == keys_[b] && a < b);
+  });
+  std::vector<std::uint64_t> sorted(n_);
+  for (std::size_t k = 0; k < n_; ++k) sorted[k] = keys_[order_[k]];
+  keys_.swap(sorted);
+
+  for (auto* v : {&px_, &py_, &pz_, &pm_, &peps_, &preach_}) v->resize(n_);
+  for (std::size_t k = 0; k < n_; ++k) {
+    const std::size_t i = order_[k];
+    px_[k] = x[3 * i];
+    py_[k] = x[3 * i + 1];
+    pz_[k] = x[3 * i + 2];
+    pm_[k] = has_mass_ ? m[i] : 0.0;
+    peps_[k] = eps.empty() ? 0.0 : eps[i];
+    preach_[k] = has_reach_ ? reach[i] : 0.0;
+  }
+
+  for (auto* v : {&node_first_, &node_count_, &node_next_}) v->clear();
+  groups_.clear();
+  node_leaf_.clear();
+  for (auto* v : {&node_lo_, &node_hi_, &node_mass_, &node_trace_, &node_com_, &node_quad_, &node_size_, &node_offset_, &node_eps_,
+                  &node_reach_})
+    v->clear();
+  if (n_ == 0) return;
+  build_node(0, 0, static_cast<std::uint32_t>(n_), std::numeric_limits<std::uint32_t>::max());
+}
+
+std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count) {
+  const auto node = static_cast<std::uint32_t>(node_first_.size());
+  const std::uint32_t count = last - first;
+  node_first_.push_back(first);
+  node_count_.push_back(count);
+  node_next_.push_back(0);
+  const bool leaf = count <= leaf_size_ || level == max_level;
+  node_leaf_.push_back(leaf ? 1 : 0);
+  for (auto* v : {&node_lo_, &node_hi_, &node_com_}) v->insert(v->end(), 3, 0.0);
+  node_quad_.insert(node_quad_.end(), 6, 0.0);
+  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_, &node_reach_}) v->push_back(0.0);
+
+  std::uint32_t children[8];
+  int nchildren = 0;
+  if (!leaf) {
+    const int shift = 3 * (max_level - 1 - level);
+    std::uint32_t begin = first;
+    for (std::uint64_t octant = 0; octant < 8 && begin < last; ++octant) {
+      const auto it = std::partition_point(keys_.begin() + begin, keys_.begin() + last,
+                                           [&](std::uint64_t k) { return ((k >> shift) & 7u) <= octant; });
+      const auto end = static_cast<std::uint32_t>(it - keys_.begin());
+      if (end > begin) children[nchildren++] = build_node(level + 1, begin, end, count);
+      begin = end;
+    }
+  }
+  node_next_[node] = static_cast<std::uint32_t>(node_first_.size());
+
+  // Moments: leaves from their particles, cells from their children (parallel-axis theorem).
+  double lo[3], hi[3], com[3] = {0, 0, 0}, mass = 0, eps = 0, reach = 0, q[6] = {0, 0, 0, 0, 0, 0}, trace = 0;
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = std::numeric_limits<double>::infinity();
+    hi[d] = -lo[d];
+  }
+  auto add_box = [&](const double* l, const double* h) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = std::min(lo[d], l[d]);
+      hi[d] = std::max(hi[d], h[d]);
+    }
+  };
+  auto add_quad = [&](double dm, const double* c, const double* qc, double tc) {
+    // Q += Q_c + m (3 d d - d² I) and T += T_c + m d², d = c - com
+    const double dx = c[0] - com[0], dy = c[1] - com[1], dz = c[2] - com[2], r2 = dx * dx + dy * dy + dz * dz;
+    trace += dm * r2 + tc;
+    q[0] += dm * (3 * dx * dx - r2) + (qc ? qc[0] : 0);
+    q[1] += dm * (3 * dy * dy - r2) + (qc ? qc[1] : 0);
+    q[2] += dm * (3 * dz * dz - r2) + (qc ? qc[2] : 0);
+    q[3] += dm * 3 * dx * dy + (qc ? qc[3] : 0);
+    q[4] += dm * 3 * dx * dz + (qc ? qc[4] : 0);
+    q[5] += dm * 3 * dy * dz + (qc ? qc[5] : 0);
+  };
+  if (leaf) {
+    for (std::uint32_t k = first; k < last; ++k) {
+      const double p[3] = {px_[k], py_[k], pz_[k]};
+      add_box(p, p);
+      mass += pm_[k];
+      for (int d = 0; d < 3; ++d) com[d] += pm_[k] * p[d];
+      eps = std::max(eps, peps_[k]);
+      reach = std::max(reach, preach_[k]);
+    }
+  } else {
+    for (int c = 0; c < nchildren; ++c) {
+      const std::uint32_t ch = children[c];
+      add_box(&node_lo_[3 * ch], &node_hi_[3 * ch]);
+      mass += node_mass_[ch];
+      for (int d = 0; d < 3; ++d) com[d] += node_mass_[ch] * node_com_[3 * ch + d];
+      eps = std::max(eps, node_eps_[ch]);
+      reach = std::max(reach, node_reach_[ch]);
+    }
+  }
+  for (int d = 0; d < 3; ++d) com[d] = mass > 0 ? com[d] / mass : 0.5 * (lo[d] + hi[d]);
+  if (has_mass_) {
+    if (leaf) {
+      for (std::uint32_t k = first; k < last; ++k) {
+        const double p[3] = {px_[k], py_[k], pz_[k]};
+        add_quad(pm_[k], p, nullptr, 0.0);
+      }
+    } else {
+      for (int c = 0; c < nchildren; ++c)
+        add_quad(node_mass_[children[c]], &node_com_[3 * children[c]], &node_quad_[6 * children[c]],
+                 node_trace_[children[c]]);
+    }
+  }
+  double size = 0, off2 = 0;
+  for (int d = 0; d < 3; ++d) {
+    size = std::max(size, hi[d] - lo[d]);
+    const double o = com[d] - 0.5 * (lo[d] + hi[d]);
+    off2 += o * o;
+  }
+  for (int d = 0; d < 3; ++d) {
+    node_lo_[3 * node + d] = lo[d];
+    node_hi_[3 * node + d] = hi[d];
+    node_com_[3 * node + d] = com[d];
+  }
+  for (int k = 0; k < 6; ++k) node_quad_[6 * node + k] = q[k];
+  node_mass_[node] = mass;
+  node_trace_[node] = trace;
+  node_size_[node] = size;
+  node_offset_[node] = std::sqrt(off2);
+  node_eps_[node] = eps;
+  node_reach_[node] = reach;
+
+  // Walk groups: the root if it is small; a big leaf (coincident points) on
+  // its own; otherwise runs of consecutive small children of a big node,
+  // merged while they hold at most group_size points together (siblings, so
+  // the group's box stays compact).
+  if (parent_count == std::numeric_limits<std::uint32_t>::max() && count <= group_size_) add_group(node, node + 1);
+  if (count > group_size_) {
+    if (leaf) {
+      add_group(node, node + 1);
+    } else {
+      int run = 0;
+      std::uint32_t run_count = 0;
+      for (int c = 0; c <= nchildren; ++c) {
+        const bool small = c < nchildren && node_count_[children[c]] <= group_size_;
+        if (run > 0 && (!small || run_count + node_count_[children[c]] > group_size_)) {
+          add_group(children[c - run], children[c - 1] + 1);
+          run = 0;
+          run_count = 0;
+        }
+        if (small) ++run, run_count += node_count_[children[c]];
+      }
+    }
+  }
+  return node;
+}
+
+// A group of the nodes [a, b) whose particle ranges follow each other
+// (siblings in order, or one node): their box and largest softening.
+void Octree::add_group(std::uint32_t a, std::uint32_t last_node) {
+  const std::uint32_t b = last_node - 1;
+  Group g{node_first_[a], node_first_[b] + node_count_[b], {}, {}, 0.0};
+  for (int d = 0; d < 3; ++d) {
+    g.lo[d] = std::numeric_limits<double>::infinity();
+    g.hi[d] = -g.lo[d];
+  }
+  for (std::uint32_t i = a; i <= b; i = node_next_[i]) {
+    for (int d = 0; d < 3; ++d) {
+      g.lo[d] = std::min(g.lo[d], node_lo_[3 * i + d]);
+      g.hi[d] = std::max(g.hi[d], node_hi_[3 * i + d]);
+    }
+    g.eps = std::max(g.eps, node_eps_[i]);
+  }
+  groups_.push_back(g);
+}
+
+WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::span<double> pot,
+                          std::span<const double> acc_old) const {
+  if (!has_mass_) throw std::logic_error("octree: built without masses");
+  if (acc.size() != 3 * n_) throw std::invalid_argument("octree: acceleration array has the wrong size");
+  const bool want_pot = !pot.empty();
+  if (want_pot && pot.size() != n_) throw std::invalid_argument("octree: potential array has the wrong size");
+  const bool relative = s.opening == Opening::relative;
+  if (relative && acc_old.size() != 3 * n_)
+    throw std::invalid_argument("octree: the relative opening criterion needs the previous accelerations");
+  if (!(s.theta > 0)) throw std::invalid_argument("octree: theta must be positive");
+  const bool quad = s.order >= 2, spline_soft = s.softening == Softening::spline;
+  const double inv_theta = 1.0 / s.theta, G = s.G, alpha = s.relative_tolerance;
+
+  scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  double cells_total = 0, parts_total = 0;
+  const auto ngroups = static_cast<std::int64_t>(groups_.size());
+  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+
+#pragma omp parallel reduction(+ : cells_total, parts_total)
+  {
+    Scratch& S = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 4)
+    for (std::int64_t gi = 0; gi < ngroups; ++gi) {
+      const Group& grp = groups_[static_cast<std::size_t>(gi)];
+      const double* glo = grp.lo;
+      const double* ghi = grp.hi;
+      const std::uint32_t gfirst = grp.first, glast = grp.last;
+      const double geps = grp.eps;
+      double amin = std::numeric_limits<double>::infinity();
+      if (relative)
+        for (std::uint32_t k = gfirst; k < glast; ++k) {
+          const double* a = &acc_old[3 * order_[k]];
+          amin = std::min(amin, std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]));
+        }
+
+      S.cell_nodes.clear();
+      S.leaf_nodes.clear();
+      std::size_t np_total = 0;
+      std::uint32_t i = 0;
+      while (i < nnodes) {
+        const std::uint32_t cnt = node_count_[i];
+        const double* c = &node_com_[3 * i];
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) {
+          const double t = std::max({glo[d] - c[d], 0.0, c[d] - ghi[d]});
+          d2 += t * t;
+        }
+        bool accept = false;
+        if (cnt > 1 && d2 > 0) {
+          const double sz = node_size_[i], dmin = relative ? sz + node_offset_[i] : sz * inv_theta;
+          accept = d2 > dmin * dmin;
+          // spline softening: every pair of an accepted cell must lie beyond
+          // both supports (the farthest member is less than s + δ from the
+          // centre of mass), so the multipole is the exact Newtonian sum
+          if (accept && spline_soft) {
+            const double dsoft = std::max(node_eps_[i], geps) + sz + node_offset_[i];
+            accept = d2 > dsoft * dsoft;
+          }
+          if (accept && relative) accept = G * node_mass_[i] * sz * sz <= alpha * amin * d2 * d2;
+        }
+        if (accept) {
+          S.cell_nodes.push_back(i);
+          i = node_next_[i];
+        } else if (node_leaf_[i]) {
+          S.leaf_nodes.push_back(i);
+          np_total += cnt;
+          i = node_next_[i];
+        } else {
+          ++i;
+        }
+      }
+      S.pack(*this, np_total);
+
+      const std::size_t nc = S.cell_nodes.size(), np = np_total;
+      cells_total += static_cast<double>(nc) * (glast - gfirst);
+      parts_total += static_cast<double>(np) * (glast - gfirst);
+      const Cells cells{S.cx.data(), S.cy.data(), S.cz.data(), S.cm.data(), S.ce.data(), S.ct.data(),
+                        {S.q0.data(), S.q1.data(), S.q2.data(), S.q3.data(), S.q4.data(), S.q5.data()}, nc};
+      const Points points{S.px.data(), S.py.data(), S.pz.data(), S.pm.data(), S.pe.data(), np};
+      const Targets targets{px_.data() + gfirst, py_.data() + gfirst, pz_.data() + gfirst, peps_.data() + gfirst,
+                            glast - gfirst};
+      sum_group(cells, points, targets, quad, spline_soft, S.sums);
+      for (std::uint32_t k = gfirst; k < glast; ++k) {
+        const std::size_t o = order_[k];
+        const Sum& sum = S.sums[k - gfirst];
+        acc[3 * o] = G * sum.ax;
+        acc[3 * o + 1] = G * sum.ay;
+        acc[3 * o + 2] = G * sum.az;
+        if (want_pot) pot[o] = G * sum.phi;
+      }
+    }
+  }
+  WalkStats st;
+  if (n_ > 0) {
+    st.cells_per_particle = cells_total / static_cast<double>(n_);
+    st.particles_per_particle = parts_total / static_cast<double>(n_);
+  }
+  return st;
+}
+
+void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const {
+  if (!has_reach_) throw std::logic_error("octree: built without reach");
+  out.clear();
+  scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+#pragma omp parallel
+  {
+    auto& pairs = scratch_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
+    pairs.clear();
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
+      const auto k = static_cast<std::uint32_t>(kk);
+      const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach_[k];
+      std::uint32_t i = 0;
+      while (i < nnodes) {
+        const std::uint32_t f = node_first_[i], cnt = node_count_[i];
+        if (f + cnt <= k + 1) {  // only partners later in tree order
+          i = node_next_[i];
+          continue;
+        }
+        double d2 = 0;
+        for (int d = 0; d < 3; ++d) {
+          const double t = std::max({node_lo_[3 * i + d] - x[d], 0.0, x[d] - node_hi_[3 * i + d]});
+          d2 += t * t;
+        }
+        const double lim = rk + node_reach_[i];
+        if (d2 > lim * lim) {
+          i = node_next_[i];
+        } else if (node_leaf_[i]) {
+          for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
+            const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach_[j];
+            if (dx * dx + dy * dy + dz * dz <= l * l) {
+              const std::uint32_t a = order_[k], b = order_[j];
+              pairs.emplace_back(std::min(a, b), std::max(a, b));
+            }
+          }
+          i = node_next_[i];
+        } else {
+          ++i;
+        }
+      }
+    }
+  }
+  for (const auto& s : scratch_) out.insert(out.end(), s.pairs.begin(), s.pairs.end());
+  std::sort(out.begin(), out.end());
+}
+
+std::size_t Octree::bytes() const {
+  auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  std::size_t t = b(order_) + b(keys_) + b(px_) + b(py_) + b(pz_) + b(pm_) + b(peps_) + b(preach_) + b(node_first_) +
+                  b(node_count_) + b(node_next_) + b(node_leaf_) + b(node_lo_) + b(node_hi_) + b(node_mass_) + b(node_trace_) +
+                  b(node_com_) + b(node_quad_) + b(node_size_) + b(node_offset_) + b(node_eps_) + b(node_reach_) +
+                  b(groups_);
+  for (const auto& s : scratch_)
+    for (const auto* v : {&s.cx, &s.cy, &s.cz, &s.cm, &s.ce, &s.ct, &s.q0, &s.q1, &s.q2, &s.q3, &s.q4, &s.q5, &s.px, &s.py,
+                          &s.pz, &s.pm, &s.pe})
+      t += b(*v);
+  return t;
+}
+
+void direct_gravity(const GravitySettings& s, std::span<const double> x, std::span<const double> m,
+                    std::span<const double> eps, std::span<double> acc, std::span<double> pot) {
+  const std::size_t n = m.size();
+  if (x.size() != 3 * n || acc.size() != 3 * n || (!eps.empty() && eps.size() != n) ||
+      (!pot.empty() && pot.size() != n))
+    throw std::invalid_argument("direct_gravity: array sizes differ");
+#pragma omp parallel for schedule(dynamic, 16)
+  for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    double ax = 0, ay = 0, az = 0, phi = 0;
+    const double ei = eps.empty() ? 0.0 : eps[i];
+    for (std::size_t j = 0; j < n; ++j) {
+      const double dx = x[3 * i] - x[3 * j], dy = x[3 * i + 1] - x[3 * j + 1], dz = x[3 * i + 2] - x[3 * j + 2];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      if (!(r2 > 0)) continue;
+      const PairKernel k = pair_kernel(s.softening, r2, std::max(ei, eps.empty() ? 0.0 : eps[j]));
+      ax -= m[j] * k.g * dx;
+      ay -= m[j] * k.g * dy;
+      az -= m[j] * k.g * dz;
+      phi -= m[j] * k.p;
+    }
+    acc[3 * i] = s.G * ax;
+    acc[3 * i + 1] = s.G * ay;
+    acc[3 * i + 2] = s.G * az;
+    if (!pot.empty()) pot[i] = s.G * phi;
+  }
+}
+
+}  // namespace rubble::octree
