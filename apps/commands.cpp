@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "rubble/hydro/hydro.hpp"
+#include "rubble/nbody/nbody.hpp"
 
 namespace rubble::app {
 
@@ -12,6 +13,7 @@ const std::vector<Command>& builtin_commands() {
   static const std::vector<Command> commands = {
       {"hydro", [](CLI::App& app, Context& ctx) { hydro::add_hydro_command(app, ctx.exit_code); }},
       {"inspect", add_inspect_command},
+      {"nbody", [](CLI::App& app, Context& ctx) { nbody::add_nbody_command(app, ctx.exit_code); }},
       {"formats", add_formats_command},
   };
   return commands;

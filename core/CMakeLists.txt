@@ -14,6 +14,7 @@ add_library(rubble_core
   src/provenance.cpp
   src/random.cpp
   src/sfc.cpp
+  src/signals.cpp
   src/units.cpp
   src/xdmf.cpp
   ${RUBBLE_VERSION_CPP})

@@ -126,3 +126,21 @@ rubble_cli_test(hydro_collins_bad_yield_max 2 "materials.target.strength.yield_m
 add_test(NAME cli.hydro_interrupt COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt.sh ${RUBBLE}
          ${SCENES}/impact_fluid.toml ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(cli.hydro_interrupt PROPERTIES LABELS "cli")
+
+add_executable(rubble_nbody_tests nbody/test_collisions.cpp nbody/test_dynamics.cpp nbody/test_soft.cpp)
+target_link_libraries(rubble_nbody_tests PRIVATE rubble_nbody GTest::gtest_main Eigen3::Eigen)
+gtest_discover_tests(rubble_nbody_tests TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(rubble_nbody_tests TEST_FILTER "*Validation.*" TEST_PREFIX "validation." PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
+
+# nbody stage from the command line
+set(NBODY_CONFIGS ${CMAKE_SOURCE_DIR}/workflows/nbody)
+set(NBODY_OUT ${CMAKE_CURRENT_BINARY_DIR}/nbody_out)
+rubble_cli_test(nbody_cloud_collapse 0 "1000 bodies from \\[initial\\].*collisions: merge.*wrote .*bodies_0002.h5.*\\|E \\+ dissipated - E0\\|/\\|E0\\| = [0-9.e-]+.*largest remnant: 1.0000 of the mass, 1 aggregates"
+                ${RUBBLE} nbody run ${NBODY_CONFIGS}/cloud_collapse.toml --out ${NBODY_OUT}/cloud --set run.duration=\"2h\" --set run.outputs=2)
+rubble_cli_test(nbody_from_bodies_file 0 "bodies from .*bodies.h5, t = 1.000 h to 2.000 h.*collisions: bounce.*catalogue: .*fragments.h5"
+                ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/file --duration 1h --set collisions.model=\"bounce\")
+rubble_cli_test(nbody_unknown_key 2 "unknown key 'gravity.thetta'.*did you mean 'theta'"
+                ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/bad --duration 1h --set gravity.thetta=0.3)
+rubble_cli_test(nbody_needs_duration 2 "run.duration.*give the time to follow"
+                ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/bad)
+rubble_cli_test(nbody_missing_input 2 "absent.h5: no such file" ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/absent.h5 --duration 1h)

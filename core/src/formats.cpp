@@ -81,6 +81,7 @@ FormatSpec make_bodies() {
                                    {"Radii", 1, EK::real, "m", true, "body radii"},
                                    {"Spins", 3, EK::real, "rad/s", true, "spin angular velocities"},
                                    {"AggregateIDs", 1, EK::integer, "1", false, "aggregate the body belongs to"},
+                                   {"Damage", 1, EK::real, "1", false, "mass-weighted damage of the body's material (0 intact)"},
                                },
                                "N-body bodies"}},
                     false,

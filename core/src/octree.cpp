@@ -15,6 +15,10 @@ namespace rubble::octree {
 
 namespace {
 constexpr int max_level = 21;  // Morton keys carry 21 bits per axis
+// Below this many points a walk runs on one thread: a parallel region costs
+// more than it saves, and with other processes on the cores its barrier can
+// cost far more.
+constexpr std::size_t parallel_threshold = 1024;
 
 // GADGET-2's cubic-spline softening (Springel 2005, forcetree.c), support h;
 // Newtonian beyond h. Written branch-free enough for the compiler to
@@ -432,7 +436,7 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
   const auto ngroups = static_cast<std::int64_t>(groups_.size());
   const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
 
-#pragma omp parallel reduction(+ : cells_total, parts_total)
+#pragma omp parallel reduction(+ : cells_total, parts_total) if (n_ > parallel_threshold)
   {
     Scratch& S = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 4)
@@ -519,7 +523,7 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
   out.clear();
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
-#pragma omp parallel
+#pragma omp parallel if (n_ > parallel_threshold)
   {
     auto& pairs = scratch_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
     pairs.clear();
@@ -561,6 +565,32 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
   std::sort(out.begin(), out.end());
 }
 
+void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>& out) const {
+  if (!has_reach_) throw std::logic_error("octree: built without reach");
+  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+  std::uint32_t i = 0;
+  while (i < nnodes) {
+    double d2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double t = std::max({node_lo_[3 * i + d] - p[d], 0.0, p[d] - node_hi_[3 * i + d]});
+      d2 += t * t;
+    }
+    const double lim = radius + node_reach_[i];
+    if (d2 > lim * lim) {
+      i = node_next_[i];
+    } else if (node_leaf_[i]) {
+      const std::uint32_t f = node_first_[i], cnt = node_count_[i];
+      for (std::uint32_t j = f; j < f + cnt; ++j) {
+        const double dx = px_[j] - p[0], dy = py_[j] - p[1], dz = pz_[j] - p[2], l = radius + preach_[j];
+        if (dx * dx + dy * dy + dz * dz <= l * l) out.push_back(order_[j]);
+      }
+      i = node_next_[i];
+    } else {
+      ++i;
+    }
+  }
+}
+
 std::size_t Octree::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t t = b(order_) + b(keys_) + b(px_) + b(py_) + b(pz_) + b(pm_) + b(peps_) + b(preach_) + b(node_first_) +
@@ -580,7 +610,7 @@ void direct_gravity(const GravitySettings& s, std::span<const double> x, std::sp
   if (x.size() != 3 * n || acc.size() != 3 * n || (!eps.empty() && eps.size() != n) ||
       (!pot.empty() && pot.size() != n))
     throw std::invalid_argument("direct_gravity: array sizes differ");
-#pragma omp parallel for schedule(dynamic, 16)
+#pragma omp parallel for schedule(dynamic, 16) if (n > parallel_threshold)
   for (std::int64_t ii = 0; ii < static_cast<std::int64_t>(n); ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     double ax = 0, ay = 0, az = 0, phi = 0;

@@ -34,7 +34,7 @@ std::vector<std::uint64_t> morton_keys(std::span<const double> p) {
     }
   double extent = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
   double scale = extent > 0 ? (double((1u << 21) - 1)) / extent : 0.0;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) {
     std::uint32_t c[3];
     for (int d = 0; d < 3; ++d) c[d] = static_cast<std::uint32_t>((p[3 * i + d] - lo[d]) * scale);

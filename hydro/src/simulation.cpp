@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -15,29 +14,12 @@
 #include "rubble/core/formats.hpp"
 #include "rubble/core/log.hpp"
 #include "rubble/core/progress.hpp"
+#include "rubble/core/signals.hpp"
 #include "rubble/core/xdmf.hpp"
 #include "rubble/hydro/materials.hpp"
 
 namespace rubble::hydro {
 namespace {
-
-std::atomic<int> g_signal{0};
-extern "C" void on_signal(int sig) { g_signal = sig; }
-
-// Installs SIGINT/SIGTERM handlers for the lifetime of a run.
-struct SignalGuard {
-  void (*old_int)(int);
-  void (*old_term)(int);
-  SignalGuard() {
-    g_signal = 0;
-    old_int = std::signal(SIGINT, on_signal);
-    old_term = std::signal(SIGTERM, on_signal);
-  }
-  ~SignalGuard() {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
-  }
-};
 
 std::vector<double> interleave(const Particles& p, int first) {
   std::vector<double> v(3 * p.n);
@@ -314,14 +296,14 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
 
   RunSummary sum;
   if (opt.restart.empty()) sum.last_state = write_output("initial state");
-  SignalGuard guard;
+  SignalGuard signals;
   Progress progress("hydro", t, t_end);
   std::size_t next = 0;
   while (t < t_end) {
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    if (g_signal) {
+    if (const int sig = SignalGuard::received()) {
       sum.end = RunEnd::interrupted;
-      sum.last_state = write_output(g_signal == SIGINT ? "interrupted by Ctrl-C" : "terminated");
+      sum.last_state = write_output(sig == SIGINT ? "interrupted by Ctrl-C" : "terminated");
       break;
     }
     if (scene.max_steps > 0 && step >= scene.max_steps) {

@@ -233,4 +233,18 @@ TEST(Octree, ClosePairsMatchBruteForce) {
     }
   EXPECT_GT(brute.size(), 1000u);
   EXPECT_EQ(pairs, brute);
+
+  // point queries against the same brute force
+  for (std::uint32_t i = 0; i < n; i += 97) {
+    const double p[3] = {x[3 * i] + 0.01, x[3 * i + 1], x[3 * i + 2]}, radius = 0.02;
+    std::vector<std::uint32_t> got, want;
+    tree.query(p, radius, got);
+    std::sort(got.begin(), got.end());
+    for (std::uint32_t j = 0; j < n; ++j) {
+      double d2 = 0;
+      for (int k = 0; k < 3; ++k) d2 += (x[3 * j + k] - p[k]) * (x[3 * j + k] - p[k]);
+      if (d2 <= (radius + reach[j]) * (radius + reach[j])) want.push_back(j);
+    }
+    EXPECT_EQ(got, want);
+  }
 }

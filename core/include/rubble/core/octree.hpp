@@ -89,6 +89,10 @@ class Octree {
   /// sorted; the tree must have been built with reach.
   void close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const;
 
+  /// Appends to `out` the original indices j with |x_j - p| ≤ radius + reach_j
+  /// (unsorted); the tree must have been built with reach.
+  void query(const double p[3], double radius, std::vector<std::uint32_t>& out) const;
+
   std::size_t size() const { return n_; }
   std::size_t node_count() const { return node_first_.size(); }
   /// Bytes held by the tree (arrays, including per-thread scratch).

@@ -1,0 +1,9 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rubble_nbody: the N-body reaccumulation stage.
+add_library(rubble_nbody
+  src/bodies.cpp
+  src/collisions.cpp
+  src/run.cpp
+  src/system.cpp)
+target_include_directories(rubble_nbody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(rubble_nbody PUBLIC rubble_core PRIVATE CLI11::CLI11 Eigen3::Eigen)

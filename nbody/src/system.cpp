@@ -1,0 +1,389 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The N-body system: forces (tree or direct gravity, soft-sphere contacts and
+// cohesive springs), the kick-drift-kick step and the event-driven drift that
+// finds and resolves collisions in time order.
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_map>
+
+#include "rubble/core/error.hpp"
+#include "rubble/nbody/nbody.hpp"
+
+namespace rubble::nbody {
+
+using Vec = Eigen::Vector3d;
+
+namespace {
+Vec get(const std::vector<double>& a, std::size_t i) { return Vec(a[3 * i], a[3 * i + 1], a[3 * i + 2]); }
+void add(std::vector<double>& a, std::size_t i, const Vec& v) {
+  a[3 * i] += v.x();
+  a[3 * i + 1] += v.y();
+  a[3 * i + 2] += v.z();
+}
+
+// Damping coefficient of a linear spring-dashpot of stiffness k and reduced
+// mass mu with coefficient of restitution e: γ = 2 ζ sqrt(mu k), with
+// ζ = -ln e / sqrt(π² + ln² e) (e.g. Schwartz, Richardson & Michel 2012).
+double damping(double e, double mu, double k) {
+  if (e >= 1) return 0.0;
+  const double l = std::log(std::max(e, 1e-12));
+  return 2 * (-l / std::sqrt(M_PI * M_PI + l * l)) * std::sqrt(mu * k);
+}
+
+std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
+}
+}  // namespace
+
+// Contact history (tangential springs) and cohesive springs of the soft model.
+struct System::Contacts {
+  std::unordered_map<std::uint64_t, Vec> tangential;  // by body-id pair
+  struct Spring {
+    std::uint32_t i, j;
+    double length0, k, c;
+  };
+  std::vector<Spring> springs;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  std::size_t broken = 0;
+  double elastic = 0;  // energy stored in contacts and springs at the last force evaluation
+};
+
+System::System(Bodies bodies, Settings settings, double time)
+    : b_(std::move(bodies)), s_(settings), time_(time), contacts_(std::make_unique<Contacts>()) {
+  if (s_.collisions.model == CollisionModel::soft) {
+    if (!(s_.collisions.youngs_modulus > 0))
+      throw InputError("collisions.youngs_modulus: the soft-sphere model needs a positive Young's modulus");
+    if (s_.collisions.cohesion) {
+      // springs between the bodies in contact now
+      std::vector<double> reach(b_.size());
+      for (std::size_t i = 0; i < b_.size(); ++i) reach[i] = 0.5 * s_.collisions.cohesion_range * 2 * b_.r[i];
+      octree::Octree t;
+      t.build(b_.x, {}, {}, reach);
+      std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+      t.close_pairs(pairs);
+      for (const auto& [i, j] : pairs) {
+        const double L0 = (get(b_.x, j) - get(b_.x, i)).norm();
+        if (!(L0 > 0)) continue;
+        const double rc = std::min(b_.r[i], b_.r[j]);
+        const double k = s_.collisions.cohesion_youngs_modulus * M_PI * rc * rc / L0;
+        const double mu = b_.m[i] * b_.m[j] / (b_.m[i] + b_.m[j]);
+        contacts_->springs.push_back({i, j, L0, k, 2 * s_.collisions.cohesion_damping * std::sqrt(mu * k)});
+      }
+    }
+  }
+  forces(0.0);
+}
+
+System::~System() = default;
+System::System(System&&) noexcept = default;
+System& System::operator=(System&&) noexcept = default;
+
+std::size_t System::springs() const { return contacts_->springs.size(); }
+
+void System::forces(double contact_dt) {
+  const std::size_t n = b_.size();
+  a_.assign(3 * n, 0.0);
+  pot_.assign(n, 0.0);
+  alpha_.assign(3 * n, 0.0);
+  soft_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) soft_[i] = s_.softening_length >= 0 ? s_.softening_length : b_.r[i];
+  if (s_.gravity == GravityMethod::tree) {
+    tree_.build(b_.x, b_.m, soft_);
+    tree_.gravity(s_.tree, a_, pot_);
+  } else if (s_.gravity == GravityMethod::direct) {
+    octree::direct_gravity(s_.tree, b_.x, b_.m, soft_, a_, pot_);
+  }
+  if (s_.collisions.model == CollisionModel::soft) contact_forces(contact_dt);
+}
+
+// Soft-sphere contacts: a linear spring-dashpot along the normal and a
+// tangential spring limited by Coulomb friction (Cundall & Strack 1979, as in
+// pkdgrav's soft-sphere code, Schwartz et al. 2012), plus cohesive springs.
+// `dt` advances the tangential springs (0 for the first evaluation).
+void System::contact_forces(double dt) {
+  Contacts& C = *contacts_;
+  const auto& cs = s_.collisions;
+  const std::size_t n = b_.size();
+  std::vector<double> reach(b_.r);
+  octree::Octree t;
+  t.build(b_.x, {}, {}, reach);
+  t.close_pairs(C.pairs);
+  std::unordered_map<std::uint64_t, Vec> next;
+  next.reserve(C.pairs.size());
+  C.elastic = 0;
+  auto apply = [&](std::uint32_t i, std::uint32_t j, const Vec& Fj, const Vec& si, const Vec& sj) {
+    add(a_, j, Fj / b_.m[j]);
+    add(a_, i, -Fj / b_.m[i]);
+    add(alpha_, j, sj.cross(Fj) / (inertia_factor * b_.m[j] * b_.r[j] * b_.r[j]));
+    add(alpha_, i, si.cross(-Fj) / (inertia_factor * b_.m[i] * b_.r[i] * b_.r[i]));
+  };
+  for (const auto& [i, j] : C.pairs) {
+    const Vec d = get(b_.x, j) - get(b_.x, i);
+    const double dist = d.norm(), R = b_.r[i] + b_.r[j];
+    if (!(dist > 0) || dist >= R) continue;
+    const Vec nrm = d / dist;
+    const double overlap = R - dist, ai = dist * b_.r[i] / R, aj = dist - ai;
+    const Vec si = ai * nrm, sj = -aj * nrm;
+    const Vec u = (get(b_.v, j) + get(b_.w, j).cross(sj)) - (get(b_.v, i) + get(b_.w, i).cross(si));
+    const double un = u.dot(nrm);
+    const Vec ut = u - un * nrm;
+    const double mu = b_.m[i] * b_.m[j] / (b_.m[i] + b_.m[j]);
+    const double kn = cs.youngs_modulus * b_.r[i] * b_.r[j] / R, kt = cs.tangential_stiffness * kn;
+    // the classical linear model: the dashpot may pull briefly at the end of
+    // the contact, which makes the restitution exactly eps_n (clamping the
+    // force at zero would raise it, Schwager & Pöschel 2007)
+    const double fn = kn * overlap - damping(cs.restitution_normal, mu, kn) * un;
+    // tangential spring: carried over from the last step, rotated into the
+    // current tangent plane, stretched by the tangential contact velocity
+    const std::uint64_t key = pair_key(b_.id[i], b_.id[j]);
+    Vec xi = Vec::Zero();
+    if (auto it = C.tangential.find(key); it != C.tangential.end()) xi = it->second - it->second.dot(nrm) * nrm;
+    xi += ut * dt;
+    Vec ft = -kt * xi;
+    const double limit = cs.friction * std::max(fn, 0.0);  // no friction while the dashpot pulls
+    if (ft.norm() > limit) {  // sliding: the spring is cut back to the Coulomb limit
+      ft *= ft.norm() > 0 ? limit / ft.norm() : 0.0;
+      xi = -ft / kt;
+    }
+    next[key] = xi;
+    C.elastic += 0.5 * kn * overlap * overlap + 0.5 * kt * xi.squaredNorm();
+    apply(i, j, fn * nrm + ft, si, sj);
+  }
+  C.tangential.swap(next);
+  // cohesive springs: broken beyond the maximum strain
+  std::size_t k = 0;
+  for (std::size_t s = 0; s < C.springs.size(); ++s) {
+    const auto& sp = C.springs[s];
+    if (sp.i >= n || sp.j >= n) continue;
+    const Vec d = get(b_.x, sp.j) - get(b_.x, sp.i);
+    const double L = d.norm(), strain = (L - sp.length0) / sp.length0;
+    if (std::abs(strain) > cs.cohesion_max_strain || !(L > 0)) {
+      ++C.broken;
+      continue;
+    }
+    const Vec nrm = d / L;
+    const double un = (get(b_.v, sp.j) - get(b_.v, sp.i)).dot(nrm);
+    const Vec Fj = -(sp.k * (L - sp.length0) + sp.c * un) * nrm;
+    add(a_, sp.j, Fj / b_.m[sp.j]);
+    add(a_, sp.i, -Fj / b_.m[sp.i]);
+    C.elastic += 0.5 * sp.k * (L - sp.length0) * (L - sp.length0);
+    C.springs[k++] = sp;
+  }
+  C.springs.resize(k);
+}
+
+double System::next_dt() const {
+  if (s_.dt > 0) return s_.dt;
+  const std::size_t n = b_.size();
+  const double G = s_.tree.G;
+  double rho_max = 0, t_acc = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    rho_max = std::max(rho_max, b_.m[i] / (4.0 / 3.0 * M_PI * b_.r[i] * b_.r[i] * b_.r[i]));
+    const double a = get(a_, i).norm();
+    if (a > 0) t_acc = std::min(t_acc, std::sqrt(std::max(soft_[i], b_.r[i]) / a));
+  }
+  double dt = s_.eta * std::min(1.0 / std::sqrt(G * rho_max), t_acc);
+  dt = std::min(dt, s_.eta_collision * t_collision_);
+  if (s_.collisions.model == CollisionModel::soft && n > 0) {
+    // contact duration of the stiffest, lightest pair: π sqrt(μ / k_n)
+    const double m_min = *std::min_element(b_.m.begin(), b_.m.end()), r_max = *std::max_element(b_.r.begin(), b_.r.end());
+    dt = std::min(dt, M_PI * std::sqrt(0.5 * m_min / (s_.collisions.youngs_modulus * 0.5 * r_max)) / 20);
+    for (const auto& sp : contacts_->springs)
+      dt = std::min(dt, 2 * M_PI * std::sqrt(0.5 * m_min / sp.k) / 20);
+  }
+  if (s_.dt_max > 0) dt = std::min(dt, s_.dt_max);
+  return dt;
+}
+
+StepReport System::step(double dt_limit) {
+  StepReport rep;
+  const double dt = std::min(next_dt(), dt_limit);
+  if (!(dt > 0) || !std::isfinite(dt))
+    throw RunError("nbody: time step " + std::to_string(dt) + " s at t = " + std::to_string(time_) + " s");
+  rep.dt = dt;
+  const std::size_t n = b_.size();
+  for (std::size_t k = 0; k < 3 * n; ++k) b_.v[k] += 0.5 * dt * a_[k], b_.w[k] += 0.5 * dt * alpha_[k];
+  drift(dt, rep);
+  time_ += dt;
+  const std::size_t broken_before = contacts_->broken;
+  forces(dt);  // the contacts' tangential springs advance by this step
+  rep.springs_broken = contacts_->broken - broken_before;
+  const std::size_t m = b_.size();
+  for (std::size_t k = 0; k < 3 * m; ++k) b_.v[k] += 0.5 * dt * a_[k], b_.w[k] += 0.5 * dt * alpha_[k];
+  ++steps_;
+  for (std::size_t k = 0; k < 3 * m; ++k)
+    if (!std::isfinite(b_.x[k]) || !std::isfinite(b_.v[k]))
+      throw NumericalError("nbody: body id " + std::to_string(b_.id[k / 3]) + " has a non-finite " +
+                           (std::isfinite(b_.x[k]) ? "velocity" : "position") + " after step " +
+                           std::to_string(steps_));
+  return rep;
+}
+
+// The drift with collisions: every body moves on a straight line
+// x(τ) = x0 + v τ over the step; candidate pairs are those whose swept spheres
+// (radius + |v| dt) overlap (the collision tree); each pair's contact time is
+// predicted and the events are resolved in time order. After a resolution the
+// bodies involved get new lines and are predicted again against the tree's
+// bodies and against every body whose line changed this step. Stale events
+// are recognised by per-body version counters.
+void System::drift(double dt, StepReport& rep) {
+  const std::size_t n = b_.size();
+  const auto model = s_.collisions.model;
+  if (model == CollisionModel::none || model == CollisionModel::soft || n < 2) {
+    for (std::size_t k = 0; k < 3 * n; ++k) b_.x[k] += dt * b_.v[k];
+    return;
+  }
+  const bool merging = model == CollisionModel::merge;
+  std::vector<double> reach(n), x0(b_.x);
+  for (std::size_t i = 0; i < n; ++i) reach[i] = b_.r[i] + get(b_.v, i).norm() * dt;
+  octree::Octree tree;
+  tree.build(b_.x, {}, {}, reach);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
+  tree.close_pairs(pairs);
+
+  struct Event {
+    double t;
+    std::uint32_t i, j, vi, vj;
+    bool operator>(const Event& o) const {
+      return t > o.t || (t == o.t && (i > o.i || (i == o.i && j > o.j)));
+    }
+  };
+  std::priority_queue<Event, std::vector<Event>, std::greater<Event>> queue;
+  std::vector<std::uint32_t> version(n, 0);
+  std::vector<char> dead(n, 0), changed_flag(n, 0);
+  std::vector<std::uint32_t> changed;
+
+  auto predict = [&](std::uint32_t i, std::uint32_t j, double now) {
+    double d[3], u[3];
+    for (int k = 0; k < 3; ++k) {
+      u[k] = b_.v[3 * j + k] - b_.v[3 * i + k];
+      d[k] = (x0[3 * j + k] + b_.v[3 * j + k] * now) - (x0[3 * i + k] + b_.v[3 * i + k] * now);
+    }
+    const double tc = contact_time(d, u, b_.r[i] + b_.r[j], dt - now, merging);
+    if (tc >= 0) {
+      const std::uint32_t a = std::min(i, j), c = std::max(i, j);
+      queue.push(Event{now + tc, a, c, version[a], version[c]});
+    }
+  };
+  for (const auto& [i, j] : pairs) predict(i, j, 0.0);
+  // collisional time scale for the next step: the time an approaching
+  // candidate pair needs to close the smaller radius
+  t_collision_ = std::numeric_limits<double>::infinity();
+  for (const auto& [i, j] : pairs) {
+    const Vec u = get(b_.v, j) - get(b_.v, i), d = get(b_.x, j) - get(b_.x, i);
+    if (u.dot(d) < 0) t_collision_ = std::min(t_collision_, std::min(b_.r[i], b_.r[j]) / u.norm());
+  }
+
+  const std::size_t max_events = 100 * n + 100000;
+  std::size_t events = 0;
+  std::vector<std::uint32_t> candidates, near;
+  while (!queue.empty()) {
+    const Event e = queue.top();
+    queue.pop();
+    if (dead[e.i] || dead[e.j] || version[e.i] != e.vi || version[e.j] != e.vj) continue;
+    if (++events > max_events)
+      throw RunError("nbody: more than " + std::to_string(max_events) + " collisions in one step at t = " +
+                     std::to_string(time_) + " s (an inelastic collapse?): use collisions.model = \"soft\", a "
+                     "larger collisions.merge_speed_factor, or a shorter time step");
+    const double tau = e.t;
+    for (std::uint32_t k : {e.i, e.j})
+      for (int d = 0; d < 3; ++d) b_.x[3 * k + d] = x0[3 * k + d] + b_.v[3 * k + d] * tau;
+    bool merge_now = merging;
+    if (!merging && s_.collisions.merge_speed_factor > 0) {
+      const double vrel = (get(b_.v, e.j) - get(b_.v, e.i)).norm();
+      const double vesc = std::sqrt(2 * s_.tree.G * (b_.m[e.i] + b_.m[e.j]) / (b_.r[e.i] + b_.r[e.j]));
+      merge_now = vrel < s_.collisions.merge_speed_factor * vesc;
+    }
+    ++rep.collisions;
+    if (merge_now) {
+      // Energy leaving the bodies' budget: the kinetic energy the merger
+      // removes, the pair's mutual potential (both become the merged body's
+      // internal and self-gravitational energy) and the change of the
+      // potential energy with the neighbours, whose partner mass moved to the
+      // centre of mass (summed over the bodies within 10 contact distances;
+      // beyond, it falls off as the cube of the distance).
+      const bool gravity = s_.gravity != GravityMethod::none;
+      if (gravity) {
+        near.clear();
+        const double here[3] = {b_.x[3 * e.i], b_.x[3 * e.i + 1], b_.x[3 * e.i + 2]};
+        tree.query(here, 10 * (b_.r[e.i] + b_.r[e.j]), near);
+        near.insert(near.end(), changed.begin(), changed.end());
+        std::sort(near.begin(), near.end());
+        near.erase(std::unique(near.begin(), near.end()), near.end());
+      }
+      const double W_before = gravity ? merger_potential(e.i, e.j, tau, x0, dead, near) : 0.0;
+      dissipated_ += merge(b_, e.i, e.j);
+      dead[e.j] = 1;
+      if (gravity) dissipated_ += W_before - merger_potential(e.i, e.i, tau, x0, dead, near);
+      ++rep.merges;
+    } else {
+      dissipated_ += bounce(b_, e.i, e.j, s_.collisions.restitution_normal, s_.collisions.restitution_tangential);
+      ++rep.bounces;
+    }
+    for (std::uint32_t k : {e.i, e.j}) {
+      ++version[k];
+      if (dead[k]) continue;
+      for (int d = 0; d < 3; ++d) x0[3 * k + d] = b_.x[3 * k + d] - b_.v[3 * k + d] * tau;
+      if (!changed_flag[k]) changed_flag[k] = 1, changed.push_back(k);
+    }
+    // new predictions for the bodies whose lines changed
+    for (std::uint32_t k : {e.i, e.j}) {
+      if (dead[k]) continue;
+      candidates.clear();
+      const double here[3] = {b_.x[3 * k], b_.x[3 * k + 1], b_.x[3 * k + 2]};
+      tree.query(here, b_.r[k] + get(b_.v, k).norm() * (dt - tau), candidates);
+      candidates.insert(candidates.end(), changed.begin(), changed.end());
+      std::sort(candidates.begin(), candidates.end());
+      candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+      for (std::uint32_t c : candidates)
+        if (c != k && !dead[c]) predict(k, c, tau);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) b_.x[3 * i + d] = x0[3 * i + d] + b_.v[3 * i + d] * dt;
+  if (rep.merges > 0) b_.remove(dead);
+}
+
+// The potential energy of bodies i and j (one body if i == j) with each other
+// and with the live bodies of `near` at time tau of the drift.
+double System::merger_potential(std::size_t i, std::size_t j, double tau, const std::vector<double>& x0,
+                                const std::vector<char>& dead, const std::vector<std::uint32_t>& near) const {
+  auto len = [&](std::size_t k) { return s_.softening_length >= 0 ? s_.softening_length : b_.r[k]; };
+  auto pos = [&](std::size_t k) {
+    return (k == i || k == j) ? get(b_.x, k) : Vec(get(x0, k) + get(b_.v, k) * tau);
+  };
+  auto pair_w = [&](std::size_t a, std::size_t c) {
+    const double d2 = (pos(a) - pos(c)).squaredNorm();
+    return -s_.tree.G * b_.m[a] * b_.m[c] *
+           octree::pair_kernel(s_.tree.softening, d2, std::max(len(a), len(c))).p;
+  };
+  double w = i != j ? pair_w(i, j) : 0.0;
+  for (std::uint32_t k : near) {
+    if (k == i || k == j || dead[k]) continue;
+    w += pair_w(i, k);
+    if (j != i) w += pair_w(j, k);
+  }
+  return w;
+}
+
+Totals System::totals() const {
+  Totals t;
+  for (std::size_t i = 0; i < b_.size(); ++i) {
+    const Vec x = get(b_.x, i), v = get(b_.v, i), w = get(b_.w, i);
+    const double I = inertia_factor * b_.m[i] * b_.r[i] * b_.r[i];
+    t.mass += b_.m[i];
+    t.kinetic += 0.5 * b_.m[i] * v.squaredNorm();
+    t.spin += 0.5 * I * w.squaredNorm();
+    if (i < pot_.size()) t.potential += 0.5 * b_.m[i] * pot_[i];
+    const Vec p = b_.m[i] * v, L = x.cross(p) + I * w;
+    for (int d = 0; d < 3; ++d) t.momentum[d] += p[d], t.angular_momentum[d] += L[d];
+  }
+  t.potential += contacts_->elastic;
+  return t;
+}
+
+}  // namespace rubble::nbody

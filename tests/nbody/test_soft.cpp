@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Soft-sphere contacts and cohesive springs: the linear spring-dashpot's
+// coefficient of restitution and contact time (exact for the linear model),
+// energy conservation without damping, Coulomb friction, spring breaking, and
+// a self-gravitating rubble pile that settles.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rubble/nbody/nbody.hpp"
+
+using namespace rubble;
+using namespace rubble::nbody;
+
+namespace {
+Settings soft(double E, double en) {
+  Settings s;
+  s.gravity = GravityMethod::none;
+  s.collisions.model = CollisionModel::soft;
+  s.collisions.youngs_modulus = E;
+  s.collisions.restitution_normal = en;
+  return s;
+}
+Bodies head_on(double speed) {
+  Bodies b;
+  const double x1[3] = {0, 0, 0}, v1[3] = {speed / 2, 0, 0}, x2[3] = {2.5, 0, 0}, v2[3] = {-speed / 2, 0, 0};
+  b.add(x1, v1, 1.0, 1.0, 0);
+  b.add(x2, v2, 1.0, 1.0, 1);
+  return b;
+}
+}  // namespace
+
+TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
+  // Linear spring-dashpot (k = E r_i r_j/(r_i + r_j) = E/2, mu = 1/2): the
+  // restitution is exactly eps for the damping 2 zeta sqrt(mu k) with
+  // zeta = -ln eps / sqrt(pi^2 + ln^2 eps), and the contact lasts
+  // pi / sqrt(k/mu (1 - zeta^2)). The step is a twentieth of the undamped
+  // contact time, so the bound is a few per cent.
+  for (double en : {1.0, 0.8, 0.5, 0.2}) {
+    Settings s = soft(1e4, en);
+    System sys(head_on(1.0), s);
+    double t_in = -1, t_out = -1;
+    while (sys.time() < 5.0) {
+      sys.step(1e30);
+      const double gap = sys.bodies().x[3] - sys.bodies().x[0] - 2.0;
+      if (gap < 0 && t_in < 0) t_in = sys.time();
+      if (gap > 0 && t_in > 0 && t_out < 0) t_out = sys.time();
+    }
+    const double u = sys.bodies().v[3] - sys.bodies().v[0];
+    const double k = 1e4 / 2, mu = 0.5, l = std::log(en), zeta = en < 1 ? -l / std::sqrt(M_PI * M_PI + l * l) : 0.0;
+    const double tc = M_PI / std::sqrt(k / mu * (1 - zeta * zeta));
+    std::printf("eps_n %.1f: separation speed %.4f, contact %.4f s (linear model %.4f s)\n", en, u, t_out - t_in, tc);
+    EXPECT_NEAR(u, en, 0.03);
+    EXPECT_NEAR(t_out - t_in, tc, 0.1 * tc);
+  }
+}
+
+TEST(Soft, ElasticContactConservesEnergyAndMomentum) {
+  Settings s = soft(1e4, 1.0);
+  System sys(head_on(1.0), s);
+  const Totals t0 = sys.totals();
+  double worst = 0;
+  while (sys.time() < 3.0) {
+    sys.step(1e30);
+    worst = std::max(worst, std::abs(sys.totals().energy() / t0.energy() - 1));  // includes the spring energy
+  }
+  EXPECT_LT(worst, 1e-2);
+  EXPECT_NEAR(sys.totals().momentum[0], 0.0, 1e-14);
+  EXPECT_NEAR(sys.totals().energy(), t0.energy(), 1e-3 * t0.energy());
+}
+
+TEST(Soft, SlidingContactObeysCoulombFriction) {
+  // A sphere hitting a much heavier one while sliding tangentially: the
+  // tangential impulse never exceeds mu_f times the normal impulse, and the
+  // sliding sphere starts to spin. eps_n = 1, so the normal force never pulls
+  // and the Coulomb bound holds for the impulses exactly.
+  Bodies b;
+  const double x1[3] = {0, 0, 0}, v1[3] = {0, 0, 0}, x2[3] = {2.0, 0, 0}, v2[3] = {-0.5, 3.0, 0};
+  b.add(x1, v1, 1e6, 1.0, 0);
+  b.add(x2, v2, 1.0, 1.0, 1);
+  Settings s = soft(1e5, 1.0);
+  s.collisions.friction = 0.3;
+  System sys(std::move(b), s);
+  while (sys.time() < 1.0) sys.step(1e30);
+  const double dvx = sys.bodies().v[3] - (-0.5), dvy = sys.bodies().v[4] - 3.0;
+  EXPECT_GT(dvx, 0);                                 // pushed back
+  EXPECT_LT(dvy, 0);                                 // slowed by friction
+  EXPECT_LE(-dvy, 0.3 * dvx * (1 + 1e-9));           // Coulomb bound on the impulses
+  EXPECT_GT(std::abs(sys.bodies().w[5]), 0.1);       // rolling starts
+}
+
+TEST(Soft, CohesiveSpringHoldsBelowItsStrainAndBreaksAbove) {
+  // Two touching spheres joined by a cohesive spring (k = E pi r^2 / L0) fly
+  // apart at speed u: the spring stretches by u / omega (omega = sqrt(k/mu));
+  // below the maximum strain the pair stays bound, above it the spring breaks.
+  for (double u : {0.5, 5.0}) {
+    Bodies b;
+    const double x1[3] = {0, 0, 0}, v1[3] = {-u / 2, 0, 0}, x2[3] = {2.0, 0, 0}, v2[3] = {u / 2, 0, 0};
+    b.add(x1, v1, 1.0, 1.0, 0);
+    b.add(x2, v2, 1.0, 1.0, 1);
+    Settings s = soft(1e4, 0.5);
+    s.collisions.cohesion = true;
+    s.collisions.cohesion_youngs_modulus = 1e4;  // k = 1e4 pi / 2, omega = 177 1/s
+    s.collisions.cohesion_max_strain = 0.01;     // stretch limit 0.02 m: breaks for u / omega > 0.02
+    s.collisions.cohesion_damping = 0.0;
+    System sys(std::move(b), s);
+    ASSERT_EQ(sys.springs(), 1u);
+    while (sys.time() < 0.5) sys.step(1e30);
+    const double gap = sys.bodies().x[3] - sys.bodies().x[0] - 2.0;
+    if (u < 1) {
+      EXPECT_EQ(sys.springs(), 1u);
+      EXPECT_LT(std::abs(gap), 0.02 * 1.01);
+    } else {
+      EXPECT_EQ(sys.springs(), 0u);
+      EXPECT_GT(gap, 1.0);
+    }
+  }
+}
+
+TEST(Soft, SelfGravitatingRubblePileSettles) {
+  // Hard case: a pile of spheres (hcp with 2 % gaps, jittered) under its own
+  // gravity with soft contacts and friction settles: it stays finite, loses
+  // its kinetic energy, no body escapes, and the overlaps stay small (the
+  // spring is stiff against the pile's weight).
+  // 50 m pile of 5 m spheres: surface gravity 2e-5 m/s^2, so E = 1e5 Pa
+  // keeps overlaps near 1e-3 of a radius; the 2 % gaps close in ~150 s.
+  Bodies b = rubble_pile(50.0, 5.0, 2000.0, 0.5, 3);
+  const std::size_t n = b.size();
+  Settings s;
+  s.collisions.model = CollisionModel::soft;
+  s.collisions.youngs_modulus = 1e5;
+  s.collisions.restitution_normal = 0.3;
+  s.collisions.friction = 0.6;
+  System sys(std::move(b), s);
+  double peak_ke = 0;
+  const double t_end = 1200;
+  while (sys.time() < t_end) {
+    sys.step(t_end - sys.time());
+    peak_ke = std::max(peak_ke, sys.totals().kinetic);
+  }
+  const auto& bb = sys.bodies();
+  ASSERT_EQ(bb.size(), n);
+  double rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) rmax = std::max(rmax, std::hypot(bb.x[3 * i], bb.x[3 * i + 1], bb.x[3 * i + 2]));
+  std::size_t count = 0;
+  aggregates(bb, -0.02, count);  // pairs overlapping by more than 2 % of the contact distance
+  std::printf("%zu bodies, %lld steps, peak kinetic %.3e J, final %.3e J, outermost centre %.1f m\n", n,
+              static_cast<long long>(sys.steps()), peak_ke, sys.totals().kinetic, rmax);
+  EXPECT_GT(n, 300u);
+  EXPECT_LT(sys.totals().kinetic, 0.05 * peak_ke);
+  EXPECT_LT(rmax, 50.0);
+  EXPECT_EQ(count, n);
+}
