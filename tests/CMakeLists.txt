@@ -72,7 +72,7 @@ add_test(NAME docs.formats_schema
 set_tests_properties(docs.formats_schema PROPERTIES LABELS "docs")
 
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp hydro/test_scene.cpp hydro/test_solid.cpp)
-add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp hydro/test_strength.cpp)
+add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_gravity.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp hydro/test_strength.cpp)
 target_compile_definitions(rubble_hydro_verification PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(rubble_hydro_verification TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
@@ -144,3 +144,11 @@ rubble_cli_test(nbody_unknown_key 2 "unknown key 'gravity.thetta'.*did you mean 
 rubble_cli_test(nbody_needs_duration 2 "run.duration.*give the time to follow"
                 ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/bad)
 rubble_cli_test(nbody_missing_input 2 "absent.h5: no such file" ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/absent.h5 --duration 1h)
+# Self-gravity from a scene key: the effect is logged, the state carries the potential.
+rubble_cli_test(hydro_self_gravity 0 "effects: .*self-gravity \\(tree\\).*fields: .*Potential.*run finished"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/gravity_run
+                --set "bodies.target.spacing=2 m" --set "bodies.impactor.spacing=0.7 m" --set "run.end_time=0.1 ms"
+                --set "output.every=0.1 ms" --set physics.self_gravity=true)
+rubble_cli_test(hydro_self_gravity_potential 0 "/PartType0/Potential +\\[[0-9]+\\] +float64 +J/kg +min -[0-9]"
+                ${RUBBLE} inspect ${CMAKE_CURRENT_BINARY_DIR}/gravity_run/state_0001.h5)
+set_tests_properties(cli.hydro_self_gravity_potential PROPERTIES DEPENDS cli.hydro_self_gravity)

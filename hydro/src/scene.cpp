@@ -380,6 +380,15 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     if (sc.sph.artificial_stress < 0) phys->fail("artificial_stress", "must not be negative (0: off, 0.3 typical)");
     sc.sph.artificial_stress_n = phys->get_or<double>("artificial_stress_n", 4.0);
     sc.sph.eta = sc.eta;
+    sc.sph.self_gravity = phys->get_or<bool>("self_gravity", false);
+    if (sc.sph.self_gravity) {
+      sc.sph.gravity.theta = phys->get_or<double>("gravity_theta", 0.5);
+      if (!(sc.sph.gravity.theta > 0 && sc.sph.gravity.theta < 1.5)) phys->fail("gravity_theta", "must be in (0, 1.5)");
+      sc.sph.gravity.order =
+          phys->choice_or("gravity_multipole", {"quadrupole", "monopole"}, "quadrupole") == "quadrupole" ? 2 : 0;
+      sc.sph.gravity_softening = phys->quantity_or("gravity_softening", units::length, 0.0);
+      if (sc.sph.gravity_softening < 0) phys->fail("gravity_softening", "must be positive (or absent: the kernel support 2h)");
+    }
   }
 
   {

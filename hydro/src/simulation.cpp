@@ -112,6 +112,10 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     columns.push_back(Column{"TotalFlaws", "1", 1, std::span<const std::int32_t>(total_flaws), ""});
   }
   if (!alpha.empty()) columns.push_back(Column{"Distention", "1", 1, d(alpha), ""});
+  // self-gravity: the potential of the last derivative evaluation (the end of
+  // a leapfrog step; the initial state once the integrator has started)
+  if (sph.effects().self_gravity && sph.potential().size() == p.n)
+    columns.push_back(Column{"Potential", "J/kg", 1, d(sph.potential()), ""});
   formats::Writer w(path, formats::Format::state, formats::WriterOptions{scene.compression, true});
   w.set_time(time, step);
   w.set_parameters(resolved);
@@ -290,7 +294,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   std::ofstream steps(log_path, opt.restart.empty() ? std::ios::trunc : std::ios::app);
   if (!steps) throw RunError("cannot write " + log_path.string());
   if (opt.restart.empty())
-    steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,momentum_x,"
+    steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,potential_energy,momentum_x,"
              "momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,wall_time\n";
   steps.precision(17);
 
@@ -345,10 +349,11 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     bool reached = std::fabs(t - target) <= 1e-12 * std::max(std::fabs(target), 1e-300) || t > target;
     if (reached) t = target;
     Totals tot = totals(p, p.state.data());
+    tot.potential_energy = sph.potential_energy();  // of the last evaluation: the end of a leapfrog step
     double wall_now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     steps << step << ',' << t << ',' << r.dt << ',' << criterion_name(r.limit.criterion) << ','
           << (r.limit.particle < p.n ? p.id[r.limit.particle] : -1) << ',' << tot.kinetic_energy << ','
-          << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.momentum[0] << ',' << tot.momentum[1]
+          << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.potential_energy << ',' << tot.momentum[0] << ',' << tot.momentum[1]
           << ',' << tot.momentum[2] << ',' << tot.angular_momentum[0] << ',' << tot.angular_momentum[1] << ','
           << tot.angular_momentum[2] << ',' << wall_now << '\n';
     if (step % 100 == 0) steps.flush();

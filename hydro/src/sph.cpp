@@ -25,6 +25,7 @@ std::string Effects::describe() const {
   if (porosity) s += volumetric_strain ? ", porosity (P-alpha or epsilon-alpha)" : ", porosity (P-alpha)";
   if (compaction_damage) s += ", compaction damage";
   if (filling_factor) s += ", filling-factor porosity (Sirono / Guettler)";
+  if (self_gravity) s += ", self-gravity (tree)";
   return s;
 }
 
@@ -40,6 +41,7 @@ std::string Effects::fields() const {
   if (tensor_damage) s += " DamageTensor";
   if (fracture) s += " ActiveFlaws TotalFlaws";
   if (porosity || filling_factor) s += " Distention";
+  if (self_gravity) s += " Potential";
   return s;
 }
 
@@ -61,6 +63,7 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
     e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
   }
   e.artificial_stress = e.strength && s.artificial_stress != 0.0;
+  e.self_gravity = s.self_gravity;
   return e;
 }
 
@@ -98,14 +101,20 @@ void Sph::resize(std::size_t n) {
     gradv_.resize(9 * n);
   }
   if (effects_.artificial_stress) astress_.resize(6 * n);
+  if (effects_.self_gravity) {
+    positions_.resize(3 * n);
+    gravity_acc_.resize(3 * n);
+    potential_.resize(n);
+  }
 }
 
 double Sph::bytes_per_particle() const {
   std::size_t n = support_.size();
   if (n == 0) return 0.0;
   std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
-                   balsara_.size() + sigma_.size() + gradv_.size() + astress_.size()) * sizeof(double) +
-                  neighbours_.size() * sizeof(std::uint32_t);
+                   balsara_.size() + sigma_.size() + gradv_.size() + astress_.size() + positions_.size() +
+                   gravity_acc_.size() + potential_.size()) * sizeof(double) +
+                  neighbours_.size() * sizeof(std::uint32_t) + tree_.bytes();
   return static_cast<double>(b) / static_cast<double>(n);
 }
 
@@ -653,6 +662,47 @@ std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
   return rho;
 }
 
+// Self-gravity (core/octree): the tree over the particles, spline softening
+// with the kernel support 2h (Newtonian beyond it, so gravity and pressure
+// share one resolution scale) or a fixed support, added to dv/dt; the
+// acceleration criterion is applied again to the total acceleration. With
+// softening tied to h the force is not the gradient of the potential while h
+// changes (the correction terms of Price & Monaghan 2007 are not included),
+// so total energy is conserved only to the extent h stays constant; a fixed
+// softening conserves it to the integrator's accuracy.
+void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, TimestepLimit& limit) {
+  const std::size_t n = p.n;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) positions_[3 * i + d] = y[static_cast<std::size_t>(X + d) * n + i];
+  octree::GravitySettings g = settings_.gravity;
+  g.softening = octree::Softening::spline;
+  if (settings_.gravity_softening > 0) {
+    fixed_softening_.assign(n, settings_.gravity_softening);
+    tree_.build(positions_, p.mass, fixed_softening_);
+  } else {
+    tree_.build(positions_, p.mass, support_);
+  }
+  tree_.gravity(g, gravity_acc_, potential_);
+  double w = 0.0;
+  for (std::size_t i = 0; i < n; ++i) w += 0.5 * p.mass[i] * potential_[i];  // index order: deterministic
+  potential_energy_ = w;
+  const double* h = y + H * n;
+  const double f = settings_.acceleration_factor;
+  for (std::size_t i = 0; i < n; ++i) {
+    double a2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      double& dv = dydt[static_cast<std::size_t>(VX + d) * n + i];
+      dv += gravity_acc_[3 * i + d];
+      a2 += dv * dv;
+    }
+    if (a2 > 0) {
+      const double dt = f * std::sqrt(h[i] / std::sqrt(a2));
+      if (dt < limit.dt) limit = {dt, Criterion::acceleration, i};
+    }
+  }
+}
+
 TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt) {
   const std::size_t n = p.n;
   if (p.layout != effects_.layout())
@@ -698,6 +748,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     if (effects_.balsara) balsara_loop<K>(p, y);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
     if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
+    if (effects_.self_gravity) gravity_pass(p, y, dydt, limit);
     const std::size_t total = static_cast<std::size_t>(p.layout.nvar) * n;
     std::size_t first = total;
 #pragma omp parallel for schedule(static) reduction(min : first)

@@ -73,7 +73,8 @@ struct Totals {
   double angular_momentum[3] = {0, 0, 0};
   double kinetic_energy = 0.0;
   double internal_energy = 0.0;
-  double total_energy() const { return kinetic_energy + internal_energy; }
+  double potential_energy = 0.0;  ///< self-gravity (set by the run from Sph::potential_energy; 0 without)
+  double total_energy() const { return kinetic_energy + internal_energy + potential_energy; }
 };
 Totals totals(const Particles& p, const double* state);
 

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "rubble/core/octree.hpp"
 #include "rubble/hydro/eos.hpp"
 #include "rubble/hydro/kernels.hpp"
 #include "rubble/hydro/neighbours.hpp"
@@ -65,6 +66,9 @@ struct SphSettings {
   double artificial_stress_n = 4.0; ///< exponent n of f_ij
   double eta = 1.3;                 ///< h / particle spacing (the dp of the artificial stress)
   bool gradient_correction = true;  ///< strength: corrected velocity gradient L_raw C^-1 (Randles & Libersky 1996)
+  bool self_gravity = false;        ///< tree gravity in the momentum equation (spline softening, support 2h)
+  double gravity_softening = 0.0;   ///< > 0: a fixed spline support [m] instead of 2h
+  octree::GravitySettings gravity;  ///< θ, multipole order, opening criterion of the self-gravity tree
   PeriodicBox box;
 };
 
@@ -84,6 +88,7 @@ struct Effects {
   bool filling_factor = false;     ///< some material follows the filling-factor model (rho_ref kept)
   bool compaction_damage = false;  ///< some porous material turns compaction into damage
   bool artificial_stress = false;  ///< strength with the Monaghan (2000) correction
+  bool self_gravity = false;       ///< tree gravity (core/octree) with softening tied to h
   std::string describe() const;  ///< "artificial viscosity, XSPH, ..." for the run log
   /// The evolved variables these effects need.
   Layout layout() const;
@@ -148,6 +153,10 @@ class Sph {
   bool wrap_and_clamp(const Particles& p, double* y) const;
 
   const NumericalFault& fault() const { return fault_; }
+  /// Gravitational potential energy 1/2 Σ m φ of the last evaluated state (0
+  /// without self-gravity), and the potentials φ [J/kg] themselves.
+  double potential_energy() const { return potential_energy_; }
+  const std::vector<double>& potential() const { return potential_; }
   const SphSettings& settings() const { return settings_; }
   const Effects& effects() const { return effects_; }
   const std::vector<EquationOfState>& materials() const { return materials_; }
@@ -188,6 +197,7 @@ class Sph {
   void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
   void stress_pass(const Particles& p, const double* y);
   void solid_rates(const Particles& p, const double* y, double* dydt);
+  void gravity_pass(const Particles& p, const double* y, double* dydt, TimestepLimit& limit);
 
   SphSettings settings_;
   Effects effects_;
@@ -199,6 +209,10 @@ class Sph {
   // the artificial stress R (xx yy zz xy xz yz).
   std::vector<double> sigma_, gradv_, astress_;
   std::vector<std::uint32_t> neighbours_;
+  // Self-gravity only: positions N×3 for the tree, accelerations, potentials.
+  octree::Octree tree_;
+  std::vector<double> positions_, gravity_acc_, potential_, fixed_softening_;
+  double potential_energy_ = 0.0;
   const double* density_ = nullptr;
   NumericalFault fault_;
   std::size_t pairs_ = 0;

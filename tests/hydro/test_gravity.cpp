@@ -1,0 +1,133 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Hydro self-gravity (the shared octree in the momentum equation): the
+// acceleration inside a uniform sphere against Newton's shell theorem
+// (a = -4/3 π G ρ r), the energy budget of a self-gravitating gas ball with
+// the potential energy included, and "only what the scene asks for".
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/hydro/lattice.hpp"
+#include "rubble/hydro/leapfrog.hpp"
+
+using namespace rubble;
+using namespace rubble::hydro;
+
+namespace {
+// A uniform sphere of radius R on a cubic lattice, density rho, at rest,
+// nearly cold ideal gas.
+Particles sphere(double R, double rho, int n_side, double u) {
+  const double dx = 2 * R / n_side;
+  auto pts = cubic_lattice({-R, -R, -R}, {R, R, R}, dx);
+  Particles p;
+  std::vector<Point> inside;
+  for (auto& q : pts)
+    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] < R * R) inside.push_back(q);
+  p.resize(inside.size());
+  for (std::size_t k = 0; k < inside.size(); ++k) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[k] = inside[k][static_cast<std::size_t>(d)];
+    p.var(RHO)[k] = rho;
+    p.var(U)[k] = u;
+    p.var(H)[k] = 1.3 * dx;
+    p.mass[k] = rho * dx * dx * dx;
+    p.id[k] = static_cast<std::int64_t>(k);
+  }
+  return p;
+}
+}  // namespace
+
+TEST(SelfGravity, UniformSphereFollowsTheShellTheorem) {
+  // Gravity alone is the difference of two evaluations, with and without
+  // self-gravity. Inside a uniform sphere a = -4/3 π G ρ_eff r, with ρ_eff
+  // the lattice's mass over the sphere's volume; particles within 0.8 R
+  // (beyond the surface layer's discreteness) agree to 2 % each and 0.5 % on
+  // average.
+  const double R = 1000.0, rho = 2000.0;
+  Particles p = sphere(R, rho, 24, 1e-6);
+  double M = 0;
+  for (std::size_t i = 0; i < p.n; ++i) M += p.mass[i];
+  const double rho_eff = M / (4.0 / 3.0 * M_PI * R * R * R);
+  SphSettings s;
+  Sph plain(s, {IdealGas{5.0 / 3.0, 0.0}});
+  s.self_gravity = true;
+  s.gravity.theta = 0.4;
+  Sph grav(s, {IdealGas{5.0 / 3.0, 0.0}});
+  EXPECT_FALSE(plain.effects().self_gravity);
+  EXPECT_TRUE(grav.potential().empty());
+  std::vector<double> d0(p.state.size()), d1(p.state.size());
+  plain.derivatives(p, p.state.data(), d0.data());
+  grav.derivatives(p, p.state.data(), d1.data());
+  ASSERT_EQ(grav.potential().size(), p.n);
+  double worst = 0, mean = 0;
+  int count = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    double r2 = 0, ar = 0;
+    for (int d = 0; d < 3; ++d) r2 += p.var(X + d)[i] * p.var(X + d)[i];
+    const double r = std::sqrt(r2);
+    if (r < 0.2 * R || r > 0.8 * R) continue;
+    for (int d = 0; d < 3; ++d) ar += (d1[(VX + d) * p.n + i] - d0[(VX + d) * p.n + i]) * p.var(X + d)[i] / r;
+    const double exact = -4.0 / 3.0 * M_PI * constants::G * rho_eff * r;
+    const double e = std::abs(ar / exact - 1);
+    worst = std::max(worst, e);
+    mean += e;
+    ++count;
+  }
+  mean /= count;
+  std::printf("%zu particles, %d inside 0.2-0.8 R: mean |a/a_exact - 1| = %.2e, worst %.2e\n", p.n, count, mean, worst);
+  EXPECT_LT(worst, 2e-2);
+  EXPECT_LT(mean, 5e-3);
+  // potential energy against -3/5 G M^2 / R of a uniform sphere (1 % for the lattice)
+  EXPECT_NEAR(grav.potential_energy(), -0.6 * constants::G * M * M / R, 1e-2 * 0.6 * constants::G * M * M / R);
+  EXPECT_EQ(plain.potential_energy(), 0.0);
+}
+
+namespace {
+// Relative energy change (E - E0)/|W0| of a collapsing gas ball followed to
+// 0.8 free-fall times with the given acceleration step factor.
+double collapse_energy_error(double acceleration_factor, double fixed_softening) {
+  const double R = 1000.0, rho = 2000.0;
+  Particles p = sphere(R, rho, 16, 0.0);
+  double M = 0;
+  for (std::size_t i = 0; i < p.n; ++i) M += p.mass[i];
+  const double u = 0.03 * constants::G * M / R;  // a tenth of the virial 0.3 G M / R (gamma 5/3)
+  for (std::size_t i = 0; i < p.n; ++i) p.var(U)[i] = u;
+  SphSettings s;
+  s.self_gravity = true;
+  s.acceleration_factor = acceleration_factor;
+  s.gravity_softening = fixed_softening;
+  Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
+  Leapfrog lf(sph, p);
+  lf.start();
+  Totals t0 = totals(p, p.state.data());
+  t0.potential_energy = sph.potential_energy();
+  const double t_ff = std::sqrt(3 * M_PI / (32 * constants::G * rho)), t_end = 0.8 * t_ff;
+  double t = 0;
+  int steps = 0;
+  while (t < t_end) t += lf.step(t_end - t).dt, ++steps;
+  Totals t1 = totals(p, p.state.data());
+  t1.potential_energy = sph.potential_energy();
+  const double dE = (t1.total_energy() - t0.total_energy()) / std::abs(t0.potential_energy);
+  std::printf("softening %s, acceleration factor %.3f: %d steps to 0.8 t_ff: kinetic %.3e J, potential %.4e -> %.4e J, "
+              "(E - E0)/|W0| = %+.2e\n",
+              fixed_softening > 0 ? "fixed" : "2h", acceleration_factor, steps, t1.kinetic_energy, t0.potential_energy, t1.potential_energy, dE);
+  EXPECT_GT(t1.kinetic_energy, 0.2 * std::abs(t0.potential_energy));  // it does fall
+  return dE;
+}
+}  // namespace
+
+TEST(SelfGravity, CollapsingGasBallConservesTotalEnergyWithThePotential) {
+  // A gas ball with a tenth of the thermal energy of virial equilibrium falls
+  // in: kinetic energy grows at the expense of the potential energy. With a
+  // fixed softening the total (kinetic + internal + potential) is conserved
+  // to the leapfrog's accuracy: the error falls at second order as the step
+  // shrinks (a missing or wrong potential energy would not). With softening
+  // tied to h, the changing softening does work that the force does not see
+  // (no Price & Monaghan 2007 correction): measured -0.7 % of |W0|, bounded.
+  const double soft = 2 * 1.3 * 2000.0 / 16;  // the initial 2h
+  const double coarse = collapse_energy_error(0.1, soft), fine = collapse_energy_error(0.05, soft);
+  EXPECT_LT(std::abs(fine), 5e-4);
+  EXPECT_LT(std::abs(fine), std::abs(coarse) / 3);
+  EXPECT_LT(std::abs(collapse_energy_error(0.05, 0.0)), 1e-2);
+}
