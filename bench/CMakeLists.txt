@@ -12,3 +12,6 @@ set_target_properties(rubble_gravity_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY $
 add_executable(rubble_nbody_bench nbody_bench.cpp)
 target_link_libraries(rubble_nbody_bench PRIVATE rubble_nbody)
 set_target_properties(rubble_nbody_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+add_executable(rubble_nbody_accuracy nbody_accuracy.cpp)
+target_link_libraries(rubble_nbody_accuracy PRIVATE rubble_nbody)
+set_target_properties(rubble_nbody_accuracy PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

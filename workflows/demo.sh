@@ -26,6 +26,13 @@ else
   missing+=(hydro)
 fi
 for s in handoff nbody orbits; do has "$s" || missing+=("$s"); done
+if has nbody && ! has handoff; then
+  # Without the handoff the hydro fragments cannot become N-body bodies yet;
+  # the N-body stage runs on its own, on a generated cloud, and says so.
+  echo "demo: stage 3/4, nbody, on its own (the handoff that would feed it the hydro fragments is not built):"
+  echo "demo: a cold cloud of 1000 spheres collapsing and merging"
+  "$rubble" nbody run "$root/workflows/nbody/cloud_collapse.toml" --out "$run/nbody"
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "demo: not built yet: ${missing[*]}; the campaign stops here, and no fragment, reaccumulation or"
   echo "demo: impacting-mass result is shown."
