@@ -20,19 +20,13 @@
 #include <vector>
 
 #include "rubble/core/octree.hpp"
+#include "bench_args.hpp"
 #include "rubble/core/random.hpp"
 
 using namespace rubble;
 using clk = std::chrono::steady_clock;
 
 namespace {
-std::vector<double> list(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
 
 // Plummer (1911) sphere, scale 1, truncated at 20 scale radii.
 std::vector<double> plummer(std::size_t n, std::uint64_t seed) {
@@ -85,9 +79,9 @@ int main(int argc, char** argv) {
       return argv[++a];
     };
     if (k == "--n") n = static_cast<std::size_t>(std::stod(next()));
-    else if (k == "--theta") thetas = list(next());
-    else if (k == "--order") orders = list(next());
-    else if (k == "--threads") threads = list(next());
+    else if (k == "--theta") thetas = bench::number_list(next());
+    else if (k == "--order") orders = bench::number_list(next());
+    else if (k == "--threads") threads = bench::number_list(next());
     else if (k == "--repeat") repeat = std::stoi(next());
     else if (k == "--csv") csv = next();
     else if (k == "--crossover") crossover = true;
@@ -131,7 +125,7 @@ int main(int argc, char** argv) {
 
   std::FILE* out = csv.empty() ? nullptr : std::fopen(csv.c_str(), "w");
   if (out) std::fprintf(out, "n,theta,order,threads,build_s,walk_s,particle_steps_per_s,cells_per_particle,particles_per_particle,median_error,p99_error\n");
-  std::printf("# tree gravity, Plummer sphere N = %zu, Plummer softening %.0e, leaf 8, group 32; best of %d\n", n, eps, repeat);
+  std::printf("# tree gravity, Plummer sphere N = %zu, Plummer softening %.0e, leaf 8, group 64; best of %d\n", n, eps, repeat);
   std::printf("%6s %5s %7s %9s %9s %12s %12s %9s %9s %10s %10s\n", "theta", "order", "threads", "build s", "walk s",
               "steps/s", "steps/core-s", "cells/p", "parts/p", "median err", "99% err");
   octree::Octree tree;

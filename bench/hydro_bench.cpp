@@ -15,7 +15,6 @@
 // porosity = strength + P-alpha (alpha0 = 1.5); all = strength, fracture and
 // porosity.
 #include <omp.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -24,6 +23,7 @@
 #include <cstring>
 #include <string>
 
+#include "bench_args.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
 #include "rubble/hydro/integrator.hpp"
@@ -129,9 +129,7 @@ int main(int argc, char** argv) {
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t evals = in->evaluations() - e0;
   double mean_ngb = static_cast<double>(sph.pair_count()) / static_cast<double>(p.n);
-  struct rusage ru;
-  getrusage(RUSAGE_SELF, &ru);
-  double rss_bytes = static_cast<double>(ru.ru_maxrss) * 1024.0;
+  double rss_bytes = bench::peak_rss_bytes();
   double updates = static_cast<double>(p.n) * static_cast<double>(evals);
   std::printf("N %zu neighbours %.1f kernel %s effects %s threads %d integrator %s steps %d evaluations %zu wall %.3f s | "
               "updates/s %.3e | updates/core-s %.3e | particle-steps/core-s %.3e | peak RSS/N %.0f B | state+work %.0f B\n",

@@ -12,32 +12,16 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_args.hpp"
 #include "rubble/nbody/nbody.hpp"
 
 using namespace rubble;
 using namespace rubble::nbody;
 
-namespace {
-std::vector<double> list(const std::string& s) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
-  return v;
-}
-double peak_rss_bytes() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));
-  return 0;
-}
-}  // namespace
 
 int main(int argc, char** argv) {
   std::vector<double> ns = {1e4, 1e5}, threads = {1, 2};
@@ -51,8 +35,8 @@ int main(int argc, char** argv) {
       return 2;
     }
     std::string v = argv[++a];
-    if (k == "--n") ns = list(v);
-    else if (k == "--threads") threads = list(v);
+    if (k == "--n") ns = bench::number_list(v);
+    else if (k == "--threads") threads = bench::number_list(v);
     else if (k == "--steps") steps = std::stoi(v);
     else if (k == "--theta") theta = std::stod(v);
     else if (k == "--model") model = v;
@@ -83,7 +67,7 @@ int main(int argc, char** argv) {
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / steps;
       const double rate = static_cast<double>(sys.bodies().size()) / dt;
       std::printf("%10zu %8d %12.4f %14.3e %10.3e %12zu %12.0f\n", n, static_cast<int>(th), dt, rate, rate / th,
-                  collisions, peak_rss_bytes() / static_cast<double>(n));
+                  collisions, bench::peak_rss_bytes() / static_cast<double>(n));
     }
   }
   return 0;

@@ -48,36 +48,42 @@ inline void plummer(double r2, double e, double& g, double& p) {
   g = inv * inv * inv;
 }
 
-// The same spline written without early exits, for vector loops (h > 0).
-[[gnu::always_inline]] inline void spline_vec(double r2, double h, double& g, double& p) {
-  const double r = std::sqrt(r2), hinv = 1.0 / h, u = r * hinv, u2 = u * u, h3 = hinv * hinv * hinv;
-  const double inv = 1.0 / r;
-  const double g_in = h3 * (10.666666666667 + u2 * (32.0 * u - 38.4));
-  const double p_in = -hinv * (-2.8 + u2 * (5.333333333333 + u2 * (6.4 * u - 9.6)));
-  const double g_mid =
-      h3 * (21.333333333333 - 48.0 * u + 38.4 * u2 - 10.666666666667 * u2 * u - 0.066666666667 / (u2 * u));
-  const double p_mid =
-      -hinv * (-3.2 + 0.066666666667 / u + u2 * (10.666666666667 + u * (-16.0 + u * (9.6 - 2.133333333333 * u))));
-  g = u >= 1.0 ? inv * inv * inv : (u < 0.5 ? g_in : g_mid);
-  p = u >= 1.0 ? inv : (u < 0.5 ? p_in : p_mid);
+// The interaction lists are summed in single precision (twice the vector
+// width), in a frame centred on the group and scaled by the root cell's size
+// and the total mass, so that every value is of order one whatever the units:
+// rounding stays near 1e-7 relative, far below the tree's own error.
+using real = float;
+
+// The spline written without early exits, for vector loops (h > 0).
+[[gnu::always_inline]] inline void spline_vec(real r2, real h, real& g, real& p) {
+  const real r = std::sqrt(r2), hinv = real(1) / h, u = r * hinv, u2 = u * u, h3 = hinv * hinv * hinv;
+  const real inv = real(1) / r;
+  const real g_in = h3 * (real(10.666666666667) + u2 * (real(32) * u - real(38.4)));
+  const real p_in = -hinv * (real(-2.8) + u2 * (real(5.333333333333) + u2 * (real(6.4) * u - real(9.6))));
+  const real g_mid = h3 * (real(21.333333333333) - real(48) * u + real(38.4) * u2 - real(10.666666666667) * u2 * u -
+                           real(0.066666666667) / (u2 * u));
+  const real p_mid = -hinv * (real(-3.2) + real(0.066666666667) / u +
+                              u2 * (real(10.666666666667) + u * (real(-16) + u * (real(9.6) - real(2.133333333333) * u))));
+  g = u >= real(1) ? inv * inv * inv : (u < real(0.5) ? g_in : g_mid);
+  p = u >= real(1) ? inv : (u < real(0.5) ? p_in : p_mid);
 }
 
 // Packed interaction lists and the sums over them. The loops are templates
 // over the choices so that each compiles to one branch-free vector loop.
 struct Cells {
-  const double *x, *y, *z, *m, *e, *t;
-  const double* q[6];
+  const real *x, *y, *z, *m, *e, *t;
+  const real* q[6];
   std::size_t n;
 };
 struct Points {
-  const double *x, *y, *z, *m, *e;
+  const real *x, *y, *z, *m, *e;
   std::size_t n;
 };
 struct Target {
-  double x, y, z, e;
+  real x, y, z, e;
 };
 struct Sum {
-  double ax, ay, az, phi;
+  real ax, ay, az, phi;
 };
 
 // Multipoles (r from the cell's centre of mass to the target). With Plummer
@@ -85,27 +91,27 @@ struct Sum {
 // and the trace of the second moment enters with e² (it vanishes for e = 0).
 template <bool Quad, bool Soft>
 [[gnu::always_inline]] inline void sum_cells(const Cells& c, const Target& t, Sum& s) {
-  double ax = 0, ay = 0, az = 0, phi = 0;
-  const double *cx = c.x, *cy = c.y, *cz = c.z, *cm = c.m, *ce = c.e, *ct = c.t;
-  const double *q0 = c.q[0], *q1 = c.q[1], *q2 = c.q[2], *q3 = c.q[3], *q4 = c.q[4], *q5 = c.q[5];
+  real ax = 0, ay = 0, az = 0, phi = 0;
+  const real *cx = c.x, *cy = c.y, *cz = c.z, *cm = c.m, *ce = c.e, *ct = c.t;
+  const real *q0 = c.q[0], *q1 = c.q[1], *q2 = c.q[2], *q3 = c.q[3], *q4 = c.q[4], *q5 = c.q[5];
 #pragma omp simd reduction(+ : ax, ay, az, phi)
   for (std::size_t j = 0; j < c.n; ++j) {
-    const double dx = t.x - cx[j], dy = t.y - cy[j], dz = t.z - cz[j];
-    const double e = Soft ? std::max(t.e, ce[j]) : 0.0;
-    const double r2 = dx * dx + dy * dy + dz * dz + e * e;
-    const double is = 1.0 / std::sqrt(r2);
-    double fr = -cm[j] * is * is * is, ph = -cm[j] * is;
+    const real dx = t.x - cx[j], dy = t.y - cy[j], dz = t.z - cz[j];
+    const real e = Soft ? std::max(t.e, ce[j]) : real(0);
+    const real r2 = dx * dx + dy * dy + dz * dz + e * e;
+    const real is = real(1) / std::sqrt(r2);
+    real fr = -cm[j] * is * is * is, ph = -cm[j] * is;
     if constexpr (Quad) {
-      const double inv2 = is * is, inv5 = inv2 * inv2 * is;
-      const double qrx = q0[j] * dx + q3[j] * dy + q4[j] * dz;
-      const double qry = q3[j] * dx + q1[j] * dy + q5[j] * dz;
-      const double qrz = q4[j] * dx + q5[j] * dy + q2[j] * dz;
-      const double rqr = dx * qrx + dy * qry + dz * qrz - (Soft ? ct[j] * e * e : 0.0);
+      const real inv2 = is * is, inv5 = inv2 * inv2 * is;
+      const real qrx = q0[j] * dx + q3[j] * dy + q4[j] * dz;
+      const real qry = q3[j] * dx + q1[j] * dy + q5[j] * dz;
+      const real qrz = q4[j] * dx + q5[j] * dy + q2[j] * dz;
+      const real rqr = dx * qrx + dy * qry + dz * qrz - (Soft ? ct[j] * e * e : real(0));
       ax += qrx * inv5;
       ay += qry * inv5;
       az += qrz * inv5;
-      fr -= 2.5 * rqr * inv5 * inv2;
-      ph -= 0.5 * rqr * inv5;
+      fr -= real(2.5) * rqr * inv5 * inv2;
+      ph -= real(0.5) * rqr * inv5;
     }
     ax += fr * dx;
     ay += fr * dy;
@@ -119,19 +125,19 @@ template <bool Quad, bool Soft>
 // excluded by r² > 0.
 template <bool Spline>
 [[gnu::always_inline]] inline void sum_points(const Points& p, const Target& t, Sum& s) {
-  double ax = 0, ay = 0, az = 0, phi = 0;
-  const double *qx = p.x, *qy = p.y, *qz = p.z, *qm = p.m, *qe = p.e;
+  real ax = 0, ay = 0, az = 0, phi = 0;
+  const real *qx = p.x, *qy = p.y, *qz = p.z, *qm = p.m, *qe = p.e;
 #pragma omp simd reduction(+ : ax, ay, az, phi)
   for (std::size_t j = 0; j < p.n; ++j) {
-    const double dx = t.x - qx[j], dy = t.y - qy[j], dz = t.z - qz[j];
-    const double r2 = dx * dx + dy * dy + dz * dz;
-    const double w = r2 > 0 ? qm[j] : 0.0;
-    const double e = std::max(t.e, qe[j]);
-    double g, pk;
+    const real dx = t.x - qx[j], dy = t.y - qy[j], dz = t.z - qz[j];
+    const real r2 = dx * dx + dy * dy + dz * dz;
+    const real w = r2 > 0 ? qm[j] : real(0);
+    const real e = std::max(t.e, qe[j]);
+    real g, pk;
     if constexpr (Spline) {
-      spline_vec(r2 > 0 ? r2 : 1.0, e, g, pk);
+      spline_vec(r2 > 0 ? r2 : real(1), e, g, pk);
     } else {
-      const double is = 1.0 / std::sqrt((r2 > 0 ? r2 : 1.0) + e * e);
+      const real is = real(1) / std::sqrt((r2 > 0 ? r2 : real(1)) + e * e);
       pk = is;
       g = is * is * is;
     }
@@ -144,7 +150,7 @@ template <bool Spline>
 }
 
 struct Targets {
-  const double *x, *y, *z, *e;
+  const real *x, *y, *z, *e;
   std::size_t n;
 };
 
@@ -190,37 +196,56 @@ PairKernel pair_kernel(Softening s, double r2, double e) {
 
 // Per-thread interaction lists, packed for unit-stride loops.
 struct Octree::Scratch {
-  std::vector<double> cx, cy, cz, cm, ce, ct, q0, q1, q2, q3, q4, q5;  // accepted cells
-  std::vector<double> px, py, pz, pm, pe;                          // particles of opened leaves
+  std::vector<real> cx, cy, cz, cm, ce, ct, q0, q1, q2, q3, q4, q5;  // accepted cells
+  std::vector<real> px, py, pz, pm, pe;                             // particles of opened leaves
+  std::vector<real> tx, ty, tz, te;                                 // the group's own points
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<Sum> sums;                              // one group's results
   std::vector<std::uint32_t> cell_nodes, leaf_nodes;  // what the walk accepted and opened
 
-  // Copies the accepted cells' moments and the opened leaves' particles into
-  // the packed lists (grown, never shrunk, so a warm walk allocates nothing).
-  void pack(const Octree& t, std::size_t np) {
-    const std::size_t nc = cell_nodes.size();
+  // Copies the accepted cells' moments, the opened leaves' particles and the
+  // group's points [first, last) into the packed lists, in the frame centred
+  // on c and scaled by linv (lengths) and minv (masses). The lists grow and
+  // never shrink, so a warm walk allocates nothing.
+  void pack(const Octree& t, std::size_t np, std::uint32_t first, std::uint32_t last, const double c[3],
+            double linv, double minv) {
+    const std::size_t nc = cell_nodes.size(), nt = last - first;
     if (cx.size() < nc)
       for (auto* v : {&cx, &cy, &cz, &cm, &ce, &ct, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(2 * nc);
     if (px.size() < np)
       for (auto* v : {&px, &py, &pz, &pm, &pe}) v->resize(2 * np);
+    if (tx.size() < nt)
+      for (auto* v : {&tx, &ty, &tz, &te}) v->resize(nt);
+    const double qs = minv * linv * linv;
     for (std::size_t j = 0; j < nc; ++j) {
       const std::uint32_t i = cell_nodes[j];
-      const double* c = &t.node_com_[3 * i];
+      const double* com = &t.node_com_[3 * i];
       const double* q = &t.node_quad_[6 * i];
-      cx[j] = c[0], cy[j] = c[1], cz[j] = c[2];
-      cm[j] = t.node_mass_[i], ce[j] = t.node_eps_[i], ct[j] = t.node_trace_[i];
-      q0[j] = q[0], q1[j] = q[1], q2[j] = q[2], q3[j] = q[3], q4[j] = q[4], q5[j] = q[5];
+      cx[j] = static_cast<real>((com[0] - c[0]) * linv);
+      cy[j] = static_cast<real>((com[1] - c[1]) * linv);
+      cz[j] = static_cast<real>((com[2] - c[2]) * linv);
+      cm[j] = static_cast<real>(t.node_mass_[i] * minv);
+      ce[j] = static_cast<real>(t.node_eps_[i] * linv);
+      ct[j] = static_cast<real>(t.node_trace_[i] * qs);
+      q0[j] = static_cast<real>(q[0] * qs), q1[j] = static_cast<real>(q[1] * qs), q2[j] = static_cast<real>(q[2] * qs);
+      q3[j] = static_cast<real>(q[3] * qs), q4[j] = static_cast<real>(q[4] * qs), q5[j] = static_cast<real>(q[5] * qs);
     }
     std::size_t k = 0;
     for (const std::uint32_t i : leaf_nodes) {
       const std::uint32_t f = t.node_first_[i], cnt = t.node_count_[i];
-      std::copy_n(t.px_.begin() + f, cnt, px.begin() + k);
-      std::copy_n(t.py_.begin() + f, cnt, py.begin() + k);
-      std::copy_n(t.pz_.begin() + f, cnt, pz.begin() + k);
-      std::copy_n(t.pm_.begin() + f, cnt, pm.begin() + k);
-      std::copy_n(t.peps_.begin() + f, cnt, pe.begin() + k);
-      k += cnt;
+      for (std::uint32_t j = f; j < f + cnt; ++j, ++k) {
+        px[k] = static_cast<real>((t.px_[j] - c[0]) * linv);
+        py[k] = static_cast<real>((t.py_[j] - c[1]) * linv);
+        pz[k] = static_cast<real>((t.pz_[j] - c[2]) * linv);
+        pm[k] = static_cast<real>(t.pm_[j] * minv);
+        pe[k] = static_cast<real>(t.peps_[j] * linv);
+      }
+    }
+    for (std::uint32_t j = first; j < last; ++j) {
+      tx[j - first] = static_cast<real>((t.px_[j] - c[0]) * linv);
+      ty[j - first] = static_cast<real>((t.py_[j] - c[1]) * linv);
+      tz[j - first] = static_cast<real>((t.pz_[j] - c[2]) * linv);
+      te[j - first] = static_cast<real>(t.peps_[j] * linv);
     }
   }
 };
@@ -430,6 +455,12 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
   if (!(s.theta > 0)) throw std::invalid_argument("octree: theta must be positive");
   const bool quad = s.order >= 2, spline_soft = s.softening == Softening::spline;
   const double inv_theta = 1.0 / s.theta, G = s.G, alpha = s.relative_tolerance;
+  // the frame of the single-precision sums: lengths in units of the root
+  // cell's size, masses in units of the total mass
+  double L = n_ > 0 ? std::max(node_size_[0], node_eps_[0]) : 1.0;
+  if (!(L > 0)) L = 1.0;  // all points coincident and unsoftened
+  const double M = n_ > 0 && node_mass_[0] > 0 ? node_mass_[0] : 1.0;
+  const double linv = 1.0 / L, minv = 1.0 / M, acc_scale = G * M * linv * linv, pot_scale = G * M * linv;
 
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   double cells_total = 0, parts_total = 0;
@@ -489,7 +520,8 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
           ++i;
         }
       }
-      S.pack(*this, np_total);
+      const double centre[3] = {0.5 * (glo[0] + ghi[0]), 0.5 * (glo[1] + ghi[1]), 0.5 * (glo[2] + ghi[2])};
+      S.pack(*this, np_total, gfirst, glast, centre, linv, minv);
 
       const std::size_t nc = S.cell_nodes.size(), np = np_total;
       cells_total += static_cast<double>(nc) * (glast - gfirst);
@@ -497,16 +529,15 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
       const Cells cells{S.cx.data(), S.cy.data(), S.cz.data(), S.cm.data(), S.ce.data(), S.ct.data(),
                         {S.q0.data(), S.q1.data(), S.q2.data(), S.q3.data(), S.q4.data(), S.q5.data()}, nc};
       const Points points{S.px.data(), S.py.data(), S.pz.data(), S.pm.data(), S.pe.data(), np};
-      const Targets targets{px_.data() + gfirst, py_.data() + gfirst, pz_.data() + gfirst, peps_.data() + gfirst,
-                            glast - gfirst};
+      const Targets targets{S.tx.data(), S.ty.data(), S.tz.data(), S.te.data(), glast - gfirst};
       sum_group(cells, points, targets, quad, spline_soft, S.sums);
       for (std::uint32_t k = gfirst; k < glast; ++k) {
         const std::size_t o = order_[k];
         const Sum& sum = S.sums[k - gfirst];
-        acc[3 * o] = G * sum.ax;
-        acc[3 * o + 1] = G * sum.ay;
-        acc[3 * o + 2] = G * sum.az;
-        if (want_pot) pot[o] = G * sum.phi;
+        acc[3 * o] = acc_scale * sum.ax;
+        acc[3 * o + 1] = acc_scale * sum.ay;
+        acc[3 * o + 2] = acc_scale * sum.az;
+        if (want_pot) pot[o] = pot_scale * sum.phi;
       }
     }
   }
@@ -516,6 +547,32 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
     st.particles_per_particle = parts_total / static_cast<double>(n_);
   }
   return st;
+}
+
+void Octree::set_reach(std::span<const double> reach) {
+  if (reach.size() != n_) throw std::invalid_argument("octree: reach and points differ in count");
+  for (std::size_t k = 0; k < n_; ++k) preach_[k] = reach[order_[k]];
+  // children follow their parent in depth-first order: bottom-up is backwards
+  for (std::size_t ii = node_first_.size(); ii-- > 0;) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    double r = 0;
+    if (node_leaf_[i]) {
+      for (std::uint32_t k = node_first_[i]; k < node_first_[i] + node_count_[i]; ++k) r = std::max(r, preach_[k]);
+    } else {
+      for (std::uint32_t c = i + 1; c < node_next_[i]; c = node_next_[c]) r = std::max(r, node_reach_[c]);
+    }
+    node_reach_[i] = r;
+  }
+  has_reach_ = true;
+}
+
+double Octree::box_distance2(std::uint32_t node, const double p[3]) const {
+  double d2 = 0;
+  for (int d = 0; d < 3; ++d) {
+    const double t = std::max({node_lo_[3 * node + d] - p[d], 0.0, p[d] - node_hi_[3 * node + d]});
+    d2 += t * t;
+  }
+  return d2;
 }
 
 void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const {
@@ -538,12 +595,7 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
           i = node_next_[i];
           continue;
         }
-        double d2 = 0;
-        for (int d = 0; d < 3; ++d) {
-          const double t = std::max({node_lo_[3 * i + d] - x[d], 0.0, x[d] - node_hi_[3 * i + d]});
-          d2 += t * t;
-        }
-        const double lim = rk + node_reach_[i];
+        const double d2 = box_distance2(i, x), lim = rk + node_reach_[i];
         if (d2 > lim * lim) {
           i = node_next_[i];
         } else if (node_leaf_[i]) {
@@ -570,12 +622,7 @@ void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>&
   const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
   std::uint32_t i = 0;
   while (i < nnodes) {
-    double d2 = 0;
-    for (int d = 0; d < 3; ++d) {
-      const double t = std::max({node_lo_[3 * i + d] - p[d], 0.0, p[d] - node_hi_[3 * i + d]});
-      d2 += t * t;
-    }
-    const double lim = radius + node_reach_[i];
+    const double d2 = box_distance2(i, p), lim = radius + node_reach_[i];
     if (d2 > lim * lim) {
       i = node_next_[i];
     } else if (node_leaf_[i]) {
@@ -599,7 +646,7 @@ std::size_t Octree::bytes() const {
                   b(groups_);
   for (const auto& s : scratch_)
     for (const auto* v : {&s.cx, &s.cy, &s.cz, &s.cm, &s.ce, &s.ct, &s.q0, &s.q1, &s.q2, &s.q3, &s.q4, &s.q5, &s.px, &s.py,
-                          &s.pz, &s.pm, &s.pe})
+                          &s.pz, &s.pm, &s.pe, &s.tx, &s.ty, &s.tz, &s.te})
       t += b(*v);
   return t;
 }

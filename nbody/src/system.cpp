@@ -88,14 +88,15 @@ void System::forces(double contact_dt) {
   const std::size_t n = b_.size();
   a_.assign(3 * n, 0.0);
   pot_.assign(n, 0.0);
-  alpha_.assign(3 * n, 0.0);
-  soft_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) soft_[i] = s_.softening_length >= 0 ? s_.softening_length : b_.r[i];
+  if (s_.collisions.model == CollisionModel::soft) alpha_.assign(3 * n, 0.0);  // only contacts turn spins
+  // softening: each body's radius, or one length for all
+  if (s_.softening_length >= 0) soft_.assign(n, s_.softening_length);
+  const std::vector<double>& soft = s_.softening_length >= 0 ? soft_ : b_.r;
   if (s_.gravity == GravityMethod::tree) {
-    tree_.build(b_.x, b_.m, soft_);
+    tree_.build(b_.x, b_.m, soft);
     tree_.gravity(s_.tree, a_, pot_);
   } else if (s_.gravity == GravityMethod::direct) {
-    octree::direct_gravity(s_.tree, b_.x, b_.m, soft_, a_, pot_);
+    octree::direct_gravity(s_.tree, b_.x, b_.m, soft, a_, pot_);
   }
   if (s_.collisions.model == CollisionModel::soft) contact_forces(contact_dt);
 }
@@ -108,10 +109,10 @@ void System::contact_forces(double dt) {
   Contacts& C = *contacts_;
   const auto& cs = s_.collisions;
   const std::size_t n = b_.size();
-  std::vector<double> reach(b_.r);
-  octree::Octree t;
-  t.build(b_.x, {}, {}, reach);
-  t.close_pairs(C.pairs);
+  // the gravity tree of these positions, or a fresh one without gravity
+  if (s_.gravity != GravityMethod::tree) tree_.build(b_.x, {}, {}, b_.r);
+  else tree_.set_reach(b_.r);
+  tree_.close_pairs(C.pairs);
   std::unordered_map<std::uint64_t, Vec> next;
   next.reserve(C.pairs.size());
   C.elastic = 0;
@@ -184,7 +185,8 @@ double System::next_dt() const {
   for (std::size_t i = 0; i < n; ++i) {
     rho_max = std::max(rho_max, b_.m[i] / (4.0 / 3.0 * M_PI * b_.r[i] * b_.r[i] * b_.r[i]));
     const double a = get(a_, i).norm();
-    if (a > 0) t_acc = std::min(t_acc, std::sqrt(std::max(soft_[i], b_.r[i]) / a));
+    const double len = s_.softening_length >= 0 ? std::max(s_.softening_length, b_.r[i]) : b_.r[i];
+    if (a > 0) t_acc = std::min(t_acc, std::sqrt(len / a));
   }
   double dt = s_.eta * std::min(1.0 / std::sqrt(G * rho_max), t_acc);
   dt = std::min(dt, s_.eta_collision * t_collision_);
@@ -199,21 +201,27 @@ double System::next_dt() const {
   return dt;
 }
 
+void System::kick(double dt) {
+  const std::size_t n3 = 3 * b_.size();
+  for (std::size_t k = 0; k < n3; ++k) b_.v[k] += dt * a_[k];
+  if (!alpha_.empty())
+    for (std::size_t k = 0; k < n3; ++k) b_.w[k] += dt * alpha_[k];
+}
+
 StepReport System::step(double dt_limit) {
   StepReport rep;
   const double dt = std::min(next_dt(), dt_limit);
   if (!(dt > 0) || !std::isfinite(dt))
     throw RunError("nbody: time step " + std::to_string(dt) + " s at t = " + std::to_string(time_) + " s");
   rep.dt = dt;
-  const std::size_t n = b_.size();
-  for (std::size_t k = 0; k < 3 * n; ++k) b_.v[k] += 0.5 * dt * a_[k], b_.w[k] += 0.5 * dt * alpha_[k];
+  kick(0.5 * dt);
   drift(dt, rep);
   time_ += dt;
   const std::size_t broken_before = contacts_->broken;
   forces(dt);  // the contacts' tangential springs advance by this step
   rep.springs_broken = contacts_->broken - broken_before;
   const std::size_t m = b_.size();
-  for (std::size_t k = 0; k < 3 * m; ++k) b_.v[k] += 0.5 * dt * a_[k], b_.w[k] += 0.5 * dt * alpha_[k];
+  kick(0.5 * dt);
   ++steps_;
   for (std::size_t k = 0; k < 3 * m; ++k)
     if (!std::isfinite(b_.x[k]) || !std::isfinite(b_.v[k]))
@@ -238,10 +246,14 @@ void System::drift(double dt, StepReport& rep) {
     return;
   }
   const bool merging = model == CollisionModel::merge;
-  std::vector<double> reach(n), x0(b_.x);
+  // b_.x holds each body's line origin x0 (x(τ) = x0 + v τ) during the drift
+  std::vector<double>& x0 = b_.x;
+  std::vector<double> reach(n);
   for (std::size_t i = 0; i < n; ++i) reach[i] = b_.r[i] + get(b_.v, i).norm() * dt;
-  octree::Octree tree;
-  tree.build(b_.x, {}, {}, reach);
+  // the gravity tree of these positions (built by the last force evaluation), or a fresh one
+  octree::Octree& tree = tree_;
+  if (s_.gravity != GravityMethod::tree) tree.build(b_.x, {}, {}, reach);
+  else tree.set_reach(reach);
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   tree.close_pairs(pairs);
 
@@ -334,7 +346,8 @@ void System::drift(double dt, StepReport& rep) {
     for (std::uint32_t k : {e.i, e.j}) {
       if (dead[k]) continue;
       candidates.clear();
-      const double here[3] = {b_.x[3 * k], b_.x[3 * k + 1], b_.x[3 * k + 2]};
+      const double here[3] = {x0[3 * k] + b_.v[3 * k] * tau, x0[3 * k + 1] + b_.v[3 * k + 1] * tau,
+                              x0[3 * k + 2] + b_.v[3 * k + 2] * tau};
       tree.query(here, b_.r[k] + get(b_.v, k).norm() * (dt - tau), candidates);
       candidates.insert(candidates.end(), changed.begin(), changed.end());
       std::sort(candidates.begin(), candidates.end());

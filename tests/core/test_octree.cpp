@@ -205,8 +205,9 @@ TEST(Octree, DegenerateSetsStayFinite) {
   s.G = 1.0;
   tree.gravity(s, acc, pot);
   for (double a : acc) EXPECT_TRUE(std::isfinite(a));
-  EXPECT_NEAR(acc[0], -99.0 / (0.75 * 0.75), 1e-9);  // the lone point feels 99 masses at 0.75
-  EXPECT_NEAR(acc[3], 1.0 / (0.75 * 0.75), 1e-9);
+  // the lone point feels 99 masses at 0.75 (the sums are single precision: 1e-6)
+  EXPECT_NEAR(acc[0], -99.0 / (0.75 * 0.75), 1e-6 * 99.0 / (0.75 * 0.75));
+  EXPECT_NEAR(acc[3], 1.0 / (0.75 * 0.75), 1e-6 / (0.75 * 0.75));
   std::vector<double> one = {1, 2, 3}, m1 = {1}, a1(3);
   tree.build(one, m1, {});
   tree.gravity(s, a1, {});
@@ -233,6 +234,14 @@ TEST(Octree, ClosePairsMatchBruteForce) {
     }
   EXPECT_GT(brute.size(), 1000u);
   EXPECT_EQ(pairs, brute);
+  // a gravity tree given the reach afterwards answers the same
+  std::vector<double> m(n, 1.0);
+  Octree gtree;
+  gtree.build(x, m, {});
+  gtree.set_reach(reach);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> again;
+  gtree.close_pairs(again);
+  EXPECT_EQ(again, brute);
 
   // point queries against the same brute force
   for (std::uint32_t i = 0; i < n; i += 97) {

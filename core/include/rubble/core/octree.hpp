@@ -65,7 +65,7 @@ class Octree {
  public:
   /// leaf_size: most particles in a leaf; group_size: most particles sharing
   /// one walk.
-  explicit Octree(std::size_t leaf_size = 8, std::size_t group_size = 32);
+  explicit Octree(std::size_t leaf_size = 8, std::size_t group_size = 64);
   ~Octree();
   Octree(Octree&&) noexcept;
   Octree& operator=(Octree&&) noexcept;
@@ -85,6 +85,11 @@ class Octree {
   WalkStats gravity(const GravitySettings& s, std::span<double> acc, std::span<double> potential,
                     std::span<const double> acc_old = {}) const;
 
+  /// Replaces the search reach of the points (N values, original order)
+  /// without rebuilding: O(N), for a tree built for gravity that is then
+  /// used for neighbour queries at the same positions.
+  void set_reach(std::span<const double> reach);
+
   /// All pairs (i < j, original indices) with |x_i - x_j| ≤ reach_i + reach_j,
   /// sorted; the tree must have been built with reach.
   void close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const;
@@ -102,6 +107,8 @@ class Octree {
   struct Scratch;
   std::uint32_t build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
   void add_group(std::uint32_t first_node, std::uint32_t last_node);
+  /// Squared distance from p to a node's box (0 inside).
+  double box_distance2(std::uint32_t node, const double p[3]) const;
 
   std::size_t leaf_size_, group_size_;
   std::size_t n_ = 0;

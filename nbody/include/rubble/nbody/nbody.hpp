@@ -147,6 +147,7 @@ class System {
 
  private:
   void forces(double contact_dt);
+  void kick(double dt);
   void drift(double dt, StepReport& rep);
   void contact_forces(double dt);
   double merger_potential(std::size_t i, std::size_t j, double tau, const std::vector<double>& x0,
@@ -158,9 +159,10 @@ class System {
   std::int64_t steps_ = 0;
   double dissipated_ = 0;
   double t_collision_ = std::numeric_limits<double>::infinity();  ///< collisional time scale from the last drift
-  std::vector<double> a_, pot_, alpha_;  ///< accelerations, potentials, angular accelerations
-  std::vector<double> soft_;             ///< softening lengths
-  octree::Octree tree_;
+  std::vector<double> a_, pot_;  ///< accelerations, potentials
+  std::vector<double> alpha_;    ///< angular accelerations (soft contacts only)
+  std::vector<double> soft_;     ///< softening lengths when one length is set (else the radii serve)
+  octree::Octree tree_;          ///< gravity, then collision and contact queries at the same positions
   struct Contacts;
   std::unique_ptr<Contacts> contacts_;
 };
