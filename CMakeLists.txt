@@ -49,6 +49,7 @@ target_link_libraries(rubble_options INTERFACE OpenMP::OpenMP_CXX)
 add_subdirectory(core)
 add_subdirectory(hydro)
 add_subdirectory(nbody)
+add_subdirectory(handoff)
 add_subdirectory(apps)
 
 if(RUBBLE_TESTS)

@@ -4,6 +4,7 @@
 // own folder's public CLI header.
 #include "commands.hpp"
 
+#include "rubble/handoff/handoff.hpp"
 #include "rubble/hydro/hydro.hpp"
 #include "rubble/nbody/nbody.hpp"
 
@@ -11,6 +12,7 @@ namespace rubble::app {
 
 const std::vector<Command>& builtin_commands() {
   static const std::vector<Command> commands = {
+      {"handoff", [](CLI::App& app, Context& ctx) { handoff::add_handoff_command(app, ctx.exit_code); }},
       {"hydro", [](CLI::App& app, Context& ctx) { hydro::add_hydro_command(app, ctx.exit_code); }},
       {"inspect", add_inspect_command},
       {"nbody", [](CLI::App& app, Context& ctx) { nbody::add_nbody_command(app, ctx.exit_code); }},

@@ -152,3 +152,28 @@ rubble_cli_test(hydro_self_gravity 0 "effects: .*self-gravity \\(tree\\).*fields
 rubble_cli_test(hydro_self_gravity_potential 0 "/PartType0/Potential +\\[[0-9]+\\] +float64 +J/kg +min -[0-9]"
                 ${RUBBLE} inspect ${CMAKE_CURRENT_BINARY_DIR}/gravity_run/state_0001.h5)
 set_tests_properties(cli.hydro_self_gravity_potential PROPERTIES DEPENDS cli.hydro_self_gravity)
+
+add_executable(rubble_handoff_tests handoff/test_handoff.cpp)
+target_link_libraries(rubble_handoff_tests PRIVATE rubble_handoff GTest::gtest_main Eigen3::Eigen HDF5::HDF5)
+gtest_discover_tests(rubble_handoff_tests PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
+
+# handoff from the command line, and the chain hydro -> handoff -> nbody
+set(HANDOFF_OUT ${CMAKE_CURRENT_BINARY_DIR}/handoff_out)
+file(MAKE_DIRECTORY ${HANDOFF_OUT})
+rubble_cli_test(handoff_solid 0 "handoff: [0-9]+ particles .*rubble-state.*fragments: [0-9]+ from [0-9]+ particles; largest remnant.*momentum transfer: target body 1 .*beta = [0-9.]+.*catalogue: .*fragments.h5, bodies: .*bodies.h5"
+                ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/fragments.h5 --bodies ${HANDOFF_OUT}/bodies.h5)
+set_tests_properties(cli.handoff_solid PROPERTIES DEPENDS cli.hydro_solid_log)
+rubble_cli_test(handoff_fragments_valid 0 "valid rubble-fragments" ${RUBBLE} inspect --validate ${HANDOFF_OUT}/fragments.h5)
+set_tests_properties(cli.handoff_fragments_valid PROPERTIES DEPENDS cli.handoff_solid)
+rubble_cli_test(handoff_bodies_valid 0 "valid rubble-bodies" ${RUBBLE} inspect --validate ${HANDOFF_OUT}/bodies.h5)
+set_tests_properties(cli.handoff_bodies_valid PROPERTIES DEPENDS cli.handoff_solid)
+rubble_cli_test(nbody_from_handoff 0 "bodies from .*handoff_out/bodies.h5.*largest remnant"
+                ${RUBBLE} nbody run ${HANDOFF_OUT}/bodies.h5 --out ${HANDOFF_OUT}/nbody --duration 10min --set run.outputs=1)
+set_tests_properties(cli.nbody_from_handoff PROPERTIES DEPENDS cli.handoff_solid)
+rubble_cli_test(handoff_needs_damage 2 "no damage field.*pass --no-damage"
+                ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/dt_collapse/last_good.h5 --out ${HANDOFF_OUT}/fluid.h5)
+set_tests_properties(cli.handoff_needs_damage PROPERTIES DEPENDS cli.hydro_dt_collapse)
+rubble_cli_test(handoff_bad_linking 2 "--linking-length: .*velocity.*expected a length"
+                ${RUBBLE} handoff ${RUBBLE_TEST_FILES}/state.h5 --linking-length "3 km/s")
+rubble_cli_test(handoff_wrong_format 2 "bodies.h5: is a rubble-bodies file, expected rubble-state"
+                ${RUBBLE} handoff ${RUBBLE_TEST_FILES}/bodies.h5)

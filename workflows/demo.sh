@@ -16,24 +16,30 @@ available=$("$rubble" --help | awk '/^Subcommands:/ {on = 1; next} on && !NF {ex
 has() { grep -qx "$1" <<<"$available"; }
 
 missing=()
+last=""
 if has hydro; then
-  echo "demo: stage 1/4, hydro: aluminium sphere into a basalt half-sphere at 5 km/s (fluid only)"
-  "$rubble" hydro run "$root/workflows/scenes/impact_fluid.toml" --out "$run/hydro"
+  echo "demo: stage 1/4, hydro: a 6 km/s impactor into a porous, cohesive basalt half-sphere (seed 001 set-up)"
+  "$rubble" hydro run "$root/workflows/scenes/kinetic_impactor_porous.toml" --out "$run/hydro"
   last=$(ls "$run"/hydro/state_*.h5 | sort | tail -1)
   "$rubble" inspect --validate "$last"
   echo "demo: hydro outputs in $run/hydro (open series.xmf in ParaView; steps.csv has the energy log)"
 else
   missing+=(hydro)
 fi
-for s in handoff nbody orbits; do has "$s" || missing+=("$s"); done
-if has nbody && ! has handoff; then
-  # Without the handoff the hydro fragments cannot become N-body bodies yet;
-  # the N-body stage runs on its own, on a generated cloud, and says so.
-  echo "demo: stage 3/4, nbody, on its own (the handoff that would feed it the hydro fragments is not built):"
-  echo "demo: a cold cloud of 1000 spheres collapsing and merging"
-  "$rubble" nbody run "$root/workflows/nbody/cloud_collapse.toml" --out "$run/nbody"
+if has handoff && [ -n "$last" ]; then
+  echo "demo: stage 2/4, handoff: fragments, statistics, beta and N-body bodies of the last state"
+  mkdir -p "$run/handoff"
+  "$rubble" handoff "$last" --out "$run/handoff/fragments.h5" --bodies "$run/handoff/bodies.h5"
+else
+  has handoff || missing+=(handoff)
 fi
+if has nbody && [ -f "$run/handoff/bodies.h5" ]; then
+  echo "demo: stage 3/4, nbody: the fragments under their own gravity for 2 hours, merging on contact"
+  "$rubble" nbody run "$run/handoff/bodies.h5" --out "$run/nbody" --duration 2h --set run.outputs=4
+else
+  has nbody || missing+=(nbody)
+fi
+has orbits || missing+=(orbits)
 if [ ${#missing[@]} -gt 0 ]; then
-  echo "demo: not built yet: ${missing[*]}; the campaign stops here, and no fragment, reaccumulation or"
-  echo "demo: impacting-mass result is shown."
+  echo "demo: not built yet: ${missing[*]}; the campaign stops there, and no result of those stages is shown."
 fi

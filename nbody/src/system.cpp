@@ -246,6 +246,9 @@ void System::drift(double dt, StepReport& rep) {
     return;
   }
   const bool merging = model == CollisionModel::merge;
+  // contacts count when the pair approaches: overlapping bodies that separate
+  // (fragments handed over from the SPH phase, ejecta leaving a remnant) are
+  // left alone, and merge or bounce once gravity turns them round
   // b_.x holds each body's line origin x0 (x(τ) = x0 + v τ) during the drift
   std::vector<double>& x0 = b_.x;
   std::vector<double> reach(n);
@@ -275,7 +278,7 @@ void System::drift(double dt, StepReport& rep) {
       u[k] = b_.v[3 * j + k] - b_.v[3 * i + k];
       d[k] = (x0[3 * j + k] + b_.v[3 * j + k] * now) - (x0[3 * i + k] + b_.v[3 * i + k] * now);
     }
-    const double tc = contact_time(d, u, b_.r[i] + b_.r[j], dt - now, merging);
+    const double tc = contact_time(d, u, b_.r[i] + b_.r[j], dt - now, false);
     if (tc >= 0) {
       const std::uint32_t a = std::min(i, j), c = std::max(i, j);
       queue.push(Event{now + tc, a, c, version[a], version[c]});
@@ -283,11 +286,17 @@ void System::drift(double dt, StepReport& rep) {
   };
   for (const auto& [i, j] : pairs) predict(i, j, 0.0);
   // collisional time scale for the next step: the time an approaching
-  // candidate pair needs to close the smaller radius
+  // candidate pair needs to close the smaller radius, for pairs whose mutual
+  // gravity matters (closing slower than ten mutual escape speeds); faster
+  // pairs are left to the event-driven detection, their approach is not
+  // shaped by gravity
   t_collision_ = std::numeric_limits<double>::infinity();
   for (const auto& [i, j] : pairs) {
     const Vec u = get(b_.v, j) - get(b_.v, i), d = get(b_.x, j) - get(b_.x, i);
-    if (u.dot(d) < 0) t_collision_ = std::min(t_collision_, std::min(b_.r[i], b_.r[j]) / u.norm());
+    if (u.dot(d) >= 0) continue;
+    const double u2 = u.squaredNorm(), vesc2 = 2 * s_.tree.G * (b_.m[i] + b_.m[j]) / (b_.r[i] + b_.r[j]);
+    if (s_.gravity != GravityMethod::none && u2 < 100 * vesc2)
+      t_collision_ = std::min(t_collision_, std::min(b_.r[i], b_.r[j]) / std::sqrt(u2));
   }
 
   const std::size_t max_events = 100 * n + 100000;

@@ -1,0 +1,242 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `rubble handoff STATE.h5`: clustering, catalogue, statistics, β and bodies,
+// written as rubble-fragments and rubble-bodies files.
+#include <CLI/CLI.hpp>
+#include <Eigen/Dense>
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/core/error.hpp"
+#include "rubble/core/log.hpp"
+#include "rubble/core/provenance.hpp"
+#include "rubble/core/units.hpp"
+#include "rubble/handoff/handoff.hpp"
+
+namespace rubble::handoff {
+namespace fs = std::filesystem;
+
+namespace {
+using formats::Column;
+std::span<const double> d(const std::vector<double>& v) { return v; }
+
+std::string describe(const Options& o) {
+  std::ostringstream s;
+  s << "[handoff]\n";
+  if (o.cluster.linking_length > 0)
+    s << "linking_length_m = " << o.cluster.linking_length << "\n";
+  else
+    s << "linking_length_h = " << o.cluster.linking_factor << "\n";
+  s << "damage_threshold = " << o.cluster.damage_threshold << "\nuse_damage = " << (o.use_damage ? "true" : "false")
+    << "\nbound = " << (o.cluster.bound ? "true" : "false") << "\ntarget_body = " << o.beta.target_body
+    << "\nbodies = \"" << (o.bodies_mode == BodiesMode::fragment ? "fragment" : "particle") << "\"\n";
+  return s.str();
+}
+
+void write_fragments(const fs::path& path, const Particles& p, const std::vector<std::int64_t>& frag,
+                     const std::vector<Fragment>& f, const std::vector<formats::Distribution>& stats, const Beta& b,
+                     const Options& o) {
+  const std::size_t n = f.size();
+  std::vector<double> mass(n), x(3 * n), v(3 * n), r(n), L(3 * n), dmg(n), I(6 * n), pm(3 * n), matf(n);
+  std::vector<std::int64_t> members(n), ids(n);
+  std::vector<std::int32_t> mat(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    mass[k] = f[k].mass, r[k] = f[k].radius, dmg[k] = f[k].mean_damage, members[k] = f[k].members;
+    ids[k] = static_cast<std::int64_t>(k), mat[k] = f[k].material, matf[k] = f[k].material_fraction;
+    for (int c = 0; c < 3; ++c) x[3 * k + c] = f[k].x[c], v[3 * k + c] = f[k].v[c], L[3 * k + c] = f[k].L[c],
+                                pm[3 * k + c] = f[k].principal[c];
+    for (int c = 0; c < 6; ++c) I[6 * k + c] = f[k].inertia[c];
+  }
+  formats::Writer w(path, formats::Format::fragments);
+  w.set_time(p.time, 0);
+  w.set_parameters_text(describe(o));
+  w.add_group("Fragments", n,
+              {Column{"Masses", "kg", 1, d(mass), ""}, Column{"Coordinates", "m", 3, d(x), ""},
+               Column{"Velocities", "m/s", 3, d(v), ""}, Column{"Radii", "m", 1, d(r), ""},
+               Column{"AngularMomenta", "kg m^2/s", 3, d(L), ""},
+               Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
+               Column{"MeanDamage", "1", 1, d(dmg), ""}, Column{"InertiaTensors", "kg m^2", 6, d(I), ""},
+               Column{"FragmentIDs", "1", 1, std::span<const std::int64_t>(ids), ""},
+               Column{"PrincipalMoments", "kg m^2", 3, d(pm), "principal moments of inertia, ascending"},
+               Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(mat), "the material holding most of the mass"},
+               Column{"MaterialFractions", "1", 1, d(matf), "mass fraction of that material"}});
+  w.add_group("Membership", p.size(),
+              {Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(p.id), ""},
+               Column{"FragmentIDs", "1", 1, std::span<const std::int64_t>(frag), ""}});
+  for (const auto& s : stats) w.add_distribution(s);
+  if (!b.lorenz.values.empty()) w.add_distribution(b.lorenz);
+  {
+  auto g = w.file().create_group("MomentumTransfer");
+  g.set_attribute("Beta", b.beta);
+  g.set_attribute("BetaNormal", b.beta_normal);
+  g.set_attribute("ImpactorMomentum", std::span<const double>(b.impactor_momentum, 3));
+  g.set_attribute("EjectaMomentum", std::span<const double>(b.ejecta_momentum, 3));
+  g.set_attribute("EscapingMass", b.escaping_mass);
+  g.set_attribute("TargetMass", b.target_mass);
+  g.set_attribute("TargetRadius", b.target_radius);
+  g.set_attribute("TargetDeltaV", b.delta_v);
+  }
+  w.commit();
+}
+
+void write_bodies(const fs::path& path, const Particles& p, const std::vector<std::int64_t>& frag,
+                  const std::vector<Fragment>& f, BodiesMode mode) {
+  std::vector<double> x, v, m, r, w, dmg;
+  std::vector<std::int64_t> ids, agg;
+  if (mode == BodiesMode::particle) {
+    x = p.x, v = p.v, m = p.m, ids = p.id, agg = frag;
+    w.assign(3 * p.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      r.push_back(std::cbrt(3 * p.m[i] / (p.rho[i] * 4 * M_PI)));
+      dmg.push_back(p.damage.empty() ? 0.0 : p.damage[i]);
+    }
+  } else {
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      x.insert(x.end(), f[k].x, f[k].x + 3);
+      v.insert(v.end(), f[k].v, f[k].v + 3);
+      m.push_back(f[k].mass);
+      r.push_back(f[k].radius);
+      dmg.push_back(f[k].mean_damage);
+      ids.push_back(static_cast<std::int64_t>(k));
+      agg.push_back(static_cast<std::int64_t>(k));
+      w.insert(w.end(), 3, 0.0);
+    }
+    // spin: ω = I⁻¹ L with the members' own inertia (uniform spheres of
+    // their volume) added, so a single particle or a line stays invertible
+    std::vector<double> own(f.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double ri = std::cbrt(3 * p.m[i] / (p.rho[i] * 4 * M_PI));
+      own[static_cast<std::size_t>(frag[i])] += 0.4 * p.m[i] * ri * ri;
+    }
+    for (std::size_t k = 0; k < f.size(); ++k) {
+      Eigen::Matrix3d I;
+      I << f[k].inertia[0] + own[k], f[k].inertia[3], f[k].inertia[4], f[k].inertia[3], f[k].inertia[1] + own[k],
+          f[k].inertia[5], f[k].inertia[4], f[k].inertia[5], f[k].inertia[2] + own[k];
+      const Eigen::Vector3d om = I.ldlt().solve(Eigen::Vector3d(f[k].L[0], f[k].L[1], f[k].L[2]));
+      for (int c = 0; c < 3; ++c) w[3 * k + c] = om[c];
+    }
+  }
+  formats::Writer wr(path, formats::Format::bodies);
+  wr.set_time(p.time, 0);
+  wr.set_parameters_text("[handoff]\nbodies = \"" + std::string(mode == BodiesMode::fragment ? "fragment" : "particle") + "\"\n");
+  wr.add_group("PartType1", m.size(),
+               {Column{"Coordinates", "m", 3, d(x), ""}, Column{"Velocities", "m/s", 3, d(v), ""},
+                Column{"Masses", "kg", 1, d(m), ""}, Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(ids), ""},
+                Column{"Radii", "m", 1, d(r), ""}, Column{"Spins", "rad/s", 3, d(w), ""},
+                Column{"AggregateIDs", "1", 1, std::span<const std::int64_t>(agg), ""},
+                Column{"Damage", "1", 1, d(dmg), ""}});
+  wr.commit();
+}
+}  // namespace
+
+Summary run(const fs::path& state, const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Particles p = read_particles(state);
+  if (p.damage.empty() && o.use_damage)
+    throw InputError(state.string() + ": no damage field (/PartType0/Damage, or damage_total in a miluphcuda file): "
+                     "the run had no fracture; pass --no-damage to cluster every particle as intact");
+  if (!o.use_damage) p.damage.clear();
+  log::info("handoff: ", p.size(), " particles from ", state.string(), " (", p.format, ", t = ", p.time, " s)");
+  std::size_t count = 0;
+  auto frag = cluster(p, o.cluster, count);
+  auto f = catalogue(p, frag, count);
+  double total = 0;
+  for (const auto& g : f) total += g.mass;
+  Summary s;
+  s.particles = p.size();
+  s.fragments = count;
+  s.largest_fraction = f.empty() ? 0 : f[0].mass / total;
+  double axis[3] = {0, 0, 0};
+  try {
+    s.beta = momentum_transfer(p, o.beta, o.cluster.G);
+    for (int c = 0; c < 3; ++c) axis[c] = s.beta.impactor_momentum[c];
+  } catch (const InputError& e) {
+    log::warn("no momentum transfer: ", e.what());
+  }
+  auto stats = statistics(f, axis);
+  write_fragments(o.fragments_out, p, frag, f, stats, s.beta, o);
+  if (!o.bodies_out.empty()) write_bodies(o.bodies_out, p, frag, f, o.bodies_mode);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("fragments: %zu from %zu particles; largest remnant %.4f of the mass (%lld particles)\n", count,
+              p.size(), s.largest_fraction, f.empty() ? 0LL : static_cast<long long>(f[0].members));
+  if (s.beta.target_mass > 0)
+    std::printf("momentum transfer: target body %d (%.4g kg, radius %.4g m): beta = %.4f along the impact direction, "
+                "%.4f along the surface normal; %zu escaping particles (%.4g kg); target dV = %.4g m/s\n",
+                s.beta.target_body, s.beta.target_mass, s.beta.target_radius, s.beta.beta, s.beta.beta_normal,
+                s.beta.escaping, s.beta.escaping_mass, s.beta.delta_v);
+  std::printf("catalogue: %s%s%s (%.2f s)\n", o.fragments_out.string().c_str(), o.bodies_out.empty() ? "" : ", bodies: ",
+              o.bodies_out.string().c_str(), wall);
+  return s;
+}
+
+void add_handoff_command(CLI::App& app, int& exit_code) {
+  struct Cli {
+    std::string state, out = "fragments.h5", bodies, linking = "1.5h", per = "fragment";
+    double threshold = 0.99;
+    bool bound = false, no_damage = false;
+    int target = -1, threads = 0;
+    std::string target_mass, target_radius;
+  };
+  auto c = std::make_shared<Cli>();
+  auto* h = app.add_subcommand("handoff", "From SPH particles to fragments: clustering, catalogue, statistics, beta, "
+                                          "N-body bodies");
+  h->add_option("STATE", c->state, "rubble-state file or miluphcuda HDF5 output")->required();
+  h->add_option("--out", c->out, "Fragment catalogue to write (rubble-fragments)")->capture_default_str();
+  h->add_option("--bodies", c->bodies, "Also write N-body bodies (rubble-bodies) here");
+  h->add_option("--bodies-per", c->per, "One body per 'fragment' or per 'particle'")->capture_default_str();
+  h->add_option("--linking-length", c->linking, "Linking length: '1.5h' (times the smoothing length) or a length "
+                                               "such as '0.02 m'")->capture_default_str();
+  h->add_option("--damage-threshold", c->threshold, "Particles this damaged or more do not link")->capture_default_str();
+  h->add_flag("--bound", c->bound, "Remove members not gravitationally bound to their fragment (iterated)");
+  h->add_flag("--no-damage", c->no_damage, "Cluster every particle as intact (states without a damage field)");
+  h->add_option("--target-body", c->target, "Body id of the target for beta (default: the body with the most mass)");
+  h->add_option("--target-mass", c->target_mass, "Target mass for beta, e.g. '4.6e9 kg' (default: its particles)");
+  h->add_option("--target-radius", c->target_radius, "Target radius for beta, e.g. '75 m' (default: volume-equivalent)");
+  h->add_option("--threads", c->threads, "OpenMP threads");
+  h->callback([c, &exit_code] {
+    if (c->threads > 0) omp_set_num_threads(c->threads);
+    Options o;
+    o.fragments_out = c->out;
+    o.bodies_out = c->bodies;
+    if (c->per != "fragment" && c->per != "particle")
+      throw InputError("--bodies-per: '" + c->per + "' is neither 'fragment' nor 'particle'");
+    o.bodies_mode = c->per == "fragment" ? BodiesMode::fragment : BodiesMode::particle;
+    const std::string& l = c->linking;
+    if (!l.empty() && l.back() == 'h') {
+      try {
+        o.cluster.linking_factor = std::stod(l.substr(0, l.size() - 1));
+      } catch (const std::exception&) {
+        throw InputError("--linking-length: '" + l + "' is not a number of smoothing lengths such as '1.5h'");
+      }
+      if (!(o.cluster.linking_factor > 0)) throw InputError("--linking-length: must be positive");
+    } else {
+      try {
+        o.cluster.linking_length = units::parse_quantity_as(l, units::length);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(std::string("--linking-length: ") + e.what() + " (or give smoothing lengths: '1.5h')");
+      }
+      if (!(o.cluster.linking_length > 0)) throw InputError("--linking-length: must be positive");
+    }
+    if (!(c->threshold > 0 && c->threshold <= 1)) throw InputError("--damage-threshold: must be in (0, 1]");
+    o.cluster.damage_threshold = c->threshold;
+    o.cluster.bound = c->bound;
+    o.cluster.G = constants::G;
+    o.use_damage = !c->no_damage;
+    o.beta.target_body = c->target;
+    try {
+      if (!c->target_mass.empty()) o.beta.target_mass = units::parse_quantity_as(c->target_mass, units::mass);
+      if (!c->target_radius.empty()) o.beta.target_radius = units::parse_quantity_as(c->target_radius, units::length);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--target-mass/--target-radius: ") + e.what());
+    }
+    log::banner(current_provenance());
+    run(c->state, o);
+    exit_code = 0;
+  });
+}
+
+}  // namespace rubble::handoff

@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The handoff: friends-of-friends on synthetic states with known clusters
+// (touching spheres, chains exactly at and just beyond the linking length, a
+// damaged crack), independence of particle order and thread count, catalogue
+// sums (mass, momentum, angular momentum), the boundness pass, β on a
+// configuration computed by hand, sampling of the CDFs (Kolmogorov-Smirnov),
+// the miluphcuda importer, and bad input.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+#include "../support/temp_dir.hpp"
+#include "rubble/core/error.hpp"
+#include "rubble/core/formats.hpp"
+#include "rubble/core/h5.hpp"
+#include "rubble/handoff/handoff.hpp"
+
+using namespace rubble;
+using namespace rubble::handoff;
+using Vec = Eigen::Vector3d;
+
+namespace {
+void add(Particles& p, const Vec& x, const Vec& v, double m, double h, double damage, std::int32_t body = 0) {
+  for (int d = 0; d < 3; ++d) p.x.push_back(x[d]), p.v.push_back(v[d]);
+  p.m.push_back(m);
+  p.rho.push_back(2000);
+  p.h.push_back(h);
+  p.damage.push_back(damage);
+  p.id.push_back(static_cast<std::int64_t>(p.id.size()) * 7 + 3);
+  p.material.push_back(0);
+  p.body.push_back(body);
+}
+
+// particles of a cubic lattice (spacing dx) inside a sphere
+void sphere(Particles& p, const Vec& c, double R, double dx, const Vec& v = Vec::Zero(), std::int32_t body = 0) {
+  const int k = static_cast<int>(R / dx) + 1;
+  for (int i = -k; i <= k; ++i)
+    for (int j = -k; j <= k; ++j)
+      for (int l = -k; l <= k; ++l) {
+        const Vec q(i * dx, j * dx, l * dx);
+        if (q.norm() <= R) add(p, c + q, v, 1.0, dx, 0.0, body);
+      }
+}
+
+// membership as sets of particle ids, in fragment order
+std::vector<std::vector<std::int64_t>> sets(const Particles& p, const std::vector<std::int64_t>& f, std::size_t n) {
+  std::vector<std::vector<std::int64_t>> s(n);
+  for (std::size_t i = 0; i < p.size(); ++i) s[static_cast<std::size_t>(f[i])].push_back(p.id[i]);
+  for (auto& v : s) std::sort(v.begin(), v.end());
+  return s;
+}
+
+Particles permuted(const Particles& p, std::uint64_t seed) {
+  std::vector<std::size_t> o(p.size());
+  std::iota(o.begin(), o.end(), 0);
+  std::uint64_t s = seed;
+  for (std::size_t i = o.size(); i > 1; --i) {
+    s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+    std::swap(o[i - 1], o[(s >> 33) % i]);
+  }
+  Particles q;
+  for (std::size_t i : o) {
+    add(q, Vec(p.x[3 * i], p.x[3 * i + 1], p.x[3 * i + 2]), Vec(p.v[3 * i], p.v[3 * i + 1], p.v[3 * i + 2]), p.m[i],
+        p.h[i], p.damage[i], p.body[i]);
+    q.id.back() = p.id[i];
+  }
+  return q;
+}
+}  // namespace
+
+TEST(Handoff, TouchingSpheresAreOneFragmentSeparatedSpheresTwo) {
+  // two lattice spheres (dx = 1, h = 1); linking length 1.5 h = 1.5: the
+  // lattice links (1 <= 1.5); a gap of 1.4 between surfaces links them, one
+  // of 1.6 does not.
+  for (double gap : {1.4, 1.6}) {
+    Particles p;
+    sphere(p, Vec(0, 0, 0), 4, 1.0);
+    const std::size_t first = p.size();
+    sphere(p, Vec(8 + gap, 0, 0), 4, 1.0);
+    std::size_t n = 0;
+    auto f = cluster(p, ClusterSettings{}, n);
+    EXPECT_EQ(n, gap < 1.5 ? 1u : 2u) << "gap " << gap;
+    if (n == 2) {
+      for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(f[i], i < first ? f[0] : f[first]);
+      EXPECT_NE(f[0], f[first]);
+    }
+  }
+}
+
+TEST(Handoff, ChainsLinkExactlyAtTheLinkingLength) {
+  // a chain of 20 particles 0.5 m apart: linking length 0.5 m links all of
+  // it (<=), 0.5 (1 - 1e-9) m links nothing.
+  for (double L : {0.5, 0.5 * (1 - 1e-9)}) {
+    Particles p;
+    for (int i = 0; i < 20; ++i) add(p, Vec(0.5 * i, 0.1, -0.2), Vec::Zero(), 1.0, 0.3, 0.0);
+    ClusterSettings s;
+    s.linking_length = L;
+    std::size_t n = 0;
+    cluster(p, s, n);
+    EXPECT_EQ(n, L == 0.5 ? 1u : 20u);
+  }
+}
+
+TEST(Handoff, ADamagedCrackSplitsABody) {
+  // a 21 x 7 x 7 block with a fully damaged plane at x = 10: two fragments of
+  // 10 x 7 x 7, and 49 damaged particles each on their own.
+  Particles p;
+  for (int i = 0; i <= 20; ++i)
+    for (int j = 0; j < 7; ++j)
+      for (int k = 0; k < 7; ++k) add(p, Vec(i, j, k), Vec::Zero(), 1.0, 1.0, i == 10 ? 1.0 : 0.2);
+  std::size_t n = 0;
+  auto f = cluster(p, ClusterSettings{}, n);
+  EXPECT_EQ(n, 2u + 49u);
+  auto s = sets(p, f, n);
+  EXPECT_EQ(s[0].size(), 490u);
+  EXPECT_EQ(s[1].size(), 490u);
+  for (std::size_t k = 2; k < n; ++k) EXPECT_EQ(s[k].size(), 1u);
+  // with the threshold above 1 the crack holds
+  ClusterSettings all;
+  all.damage_threshold = 1.01;
+  cluster(p, all, n);
+  EXPECT_EQ(n, 1u);
+}
+
+TEST(Handoff, ResultDoesNotDependOnParticleOrderOrThreads) {
+  Particles p;
+  sphere(p, Vec(0, 0, 0), 5, 1.0);
+  sphere(p, Vec(14, 0, 0), 3, 1.0);
+  sphere(p, Vec(0, 12, 0), 4, 1.0);
+  for (std::size_t i = 0; i < p.size(); i += 17) p.damage[i] = 1.0;
+  std::size_t n1 = 0, n2 = 0, n3 = 0;
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  auto f1 = cluster(p, ClusterSettings{}, n1);
+  omp_set_num_threads(2);
+  auto f2 = cluster(p, ClusterSettings{}, n2);
+  omp_set_num_threads(threads);
+  Particles q = permuted(p, 99);
+  auto f3 = cluster(q, ClusterSettings{}, n3);
+  EXPECT_EQ(f1, f2);
+  ASSERT_EQ(n1, n3);
+  EXPECT_EQ(sets(p, f1, n1), sets(q, f3, n3));  // the same fragments, numbered the same
+}
+
+TEST(Handoff, CatalogueSumsEqualTheParticles) {
+  // mass, momentum and angular momentum (orbital of the fragments plus their
+  // spin) of the catalogue equal the particles' to round-off
+  Particles p;
+  sphere(p, Vec(0, 0, 0), 4, 1.0, Vec(1, 0, 0));
+  sphere(p, Vec(20, 3, 0), 3, 1.0, Vec(-2, 1, 0.5));
+  for (std::size_t i = 0; i < p.size(); ++i) {  // add a spin to the first sphere
+    const Vec r(p.x[3 * i], p.x[3 * i + 1], p.x[3 * i + 2]);
+    if (r.x() < 10) p.v[3 * i + 1] -= 0.1 * r.z(), p.v[3 * i + 2] += 0.1 * r.y();  // ω = 0.1 x̂
+    p.m[i] = 1.0 + 0.01 * static_cast<double>(i % 13);
+  }
+  std::size_t n = 0;
+  auto f = cluster(p, ClusterSettings{}, n);
+  auto c = catalogue(p, f, n);
+  ASSERT_EQ(n, 2u);
+  double M = 0, Mc = 0;
+  Vec P = Vec::Zero(), Pc = Vec::Zero(), L = Vec::Zero(), Lc = Vec::Zero();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec x(p.x[3 * i], p.x[3 * i + 1], p.x[3 * i + 2]), v(p.v[3 * i], p.v[3 * i + 1], p.v[3 * i + 2]);
+    M += p.m[i], P += p.m[i] * v, L += p.m[i] * x.cross(v);
+  }
+  for (const auto& g : c) {
+    const Vec x(g.x[0], g.x[1], g.x[2]), v(g.v[0], g.v[1], g.v[2]);
+    Mc += g.mass, Pc += g.mass * v, Lc += g.mass * x.cross(v) + Vec(g.L[0], g.L[1], g.L[2]);
+  }
+  EXPECT_NEAR(Mc, M, 1e-13 * M);
+  EXPECT_LT((Pc - P).norm(), 1e-12 * P.norm());
+  EXPECT_LT((Lc - L).norm(), 1e-12 * L.norm());
+  EXPECT_GT(c[0].L[0], 0);  // the spinning sphere spins about +x
+  EXPECT_NEAR(c[0].radius, std::cbrt(3 * c[0].volume / (4 * M_PI)), 1e-12);
+}
+
+TEST(Handoff, UnboundParticleLeavesItsFragment) {
+  // a self-gravitating ball (escape speed ~ 1.3 m/s for these masses) with one
+  // surface particle flying off at 50 m/s: without --bound it belongs to the
+  // ball (it touches it), with --bound it is its own fragment.
+  Particles p;
+  sphere(p, Vec(0, 0, 0), 5, 1.0);
+  for (double& m : p.m) m = 1e9;
+  add(p, Vec(6, 0, 0), Vec(50, 0, 0), 1e9, 1.0, 0.0);
+  ClusterSettings s;
+  std::size_t n = 0;
+  cluster(p, s, n);
+  EXPECT_EQ(n, 1u);
+  s.bound = true;
+  auto f = cluster(p, s, n);
+  EXPECT_EQ(n, 2u);
+  EXPECT_EQ(f.back(), 1);
+}
+
+TEST(Handoff, BetaMatchesAHandComputation) {
+  // target: body 1, 1000 kg moving at -0.1 m/s (momentum -100 along x), radius
+  // 10 m given, centred at the origin. Ejecta outside it: A moves back fast
+  // (+30 along x), B too (+20, +10), C moves away too slowly to escape, D
+  // moves inwards. G is tiny, so escape speeds are ~1e-6 m/s. The impactor's
+  // momentum is the total: (-100 + 30 + 20 + 40, 10 - 1e-6, 0).
+  Particles p;
+  add(p, Vec(0, 0, 0), Vec(-0.1, 0, 0), 1000, 1, 0, 1);
+  add(p, Vec(20, 0, 0), Vec(30, 0, 0), 1.0, 1, 0, 0);      // A
+  add(p, Vec(0, 20, 0), Vec(10, 5, 0), 2.0, 1, 0, 0);      // B
+  add(p, Vec(0, -20, 0), Vec(0, -1e-6, 0), 1.0, 1, 0, 0);  // C
+  add(p, Vec(-20, 0, 0), Vec(40, 0, 0), 1.0, 1, 0, 0);     // D
+  BetaInput in;
+  in.target_body = 1;
+  in.target_radius = 10;
+  in.has_centre = true;
+  const double G = 1e-12;
+  Beta b = momentum_transfer(p, in, G);
+  const Vec P(-10, 10 - 1e-6, 0), pe(30 + 20, 10, 0), e = P.normalized();
+  EXPECT_EQ(b.escaping, 2u);
+  EXPECT_NEAR(b.escaping_mass, 3.0, 1e-12);
+  EXPECT_NEAR(b.beta, (P - pe).dot(e) / P.norm(), 1e-12);
+  EXPECT_GT(b.beta, 1.0);  // ejecta thrown back add to the push
+  EXPECT_NEAR(b.delta_v, (P - pe).dot(e) / 1000, 1e-12);
+  // Lorenz curve of the two, by increasing momentum: 2 sqrt(10^2 + 5^2) = 22.4, then 30
+  ASSERT_EQ(b.lorenz.values.size(), 2u);
+  EXPECT_NEAR(b.lorenz.cdf[0], 2 * std::sqrt(125.0) / (30 + 2 * std::sqrt(125.0)), 1e-12);
+  EXPECT_EQ(b.lorenz.cdf[1], 1.0);
+}
+
+TEST(Handoff, SamplingReproducesTheSourceDistribution) {
+  // inverse-transform sampling of a tabulated CDF of 5000 log-normal values;
+  // the two-sample Kolmogorov-Smirnov statistic of 20000 draws against the
+  // source stays below the 1 % critical value 1.63 sqrt((n + m)/(n m)).
+  RandomStreams rs(5);
+  auto r = rs.stream("ks");
+  std::vector<Fragment> f(5000);
+  for (auto& g : f) g.radius = std::exp(r.normal(0.0, 1.0)), g.mass = 1;
+  const double axis[3] = {1, 0, 0};
+  auto stats = statistics(f, axis);
+  const auto& size = stats[0];
+  ASSERT_EQ(size.name, "size");
+  std::vector<double> src, draw;
+  for (const auto& g : f) src.push_back(g.radius);
+  auto u = rs.stream("draw");
+  for (int k = 0; k < 20000; ++k) draw.push_back(sample(size, u.uniform()));
+  std::sort(src.begin(), src.end());
+  std::sort(draw.begin(), draw.end());
+  double D = 0;
+  std::size_t i = 0, j = 0;
+  while (i < src.size() && j < draw.size()) {
+    const double x = std::min(src[i], draw[j]);
+    while (i < src.size() && src[i] <= x) ++i;
+    while (j < draw.size() && draw[j] <= x) ++j;
+    D = std::max(D, std::abs(double(i) / src.size() - double(j) / draw.size()));
+  }
+  const double crit = 1.63 * std::sqrt((5000.0 + 20000.0) / (5000.0 * 20000.0));
+  std::printf("KS D = %.4f (1 %% critical value %.4f)\n", D, crit);
+  EXPECT_LT(D, crit);
+  EXPECT_EQ(sample(size, 0.0), size.values.front());
+  EXPECT_EQ(sample(size, 1.0), size.values.back());
+}
+
+TEST(Handoff, ReadsMiluphcudaOutput) {
+  // a file built to miluphcuda's layout: flat datasets at the root
+  const auto dir = samples::temp_dir("handoff_milu");
+  const auto path = dir / "impact.0100.h5";
+  {
+    auto f = h5::File::create(path);
+    std::vector<double> x = {0, 0, 0, 1, 0, 0, 5, 0, 0}, v = {1, 0, 0, 1, 0, 0, 2, 0, 0}, m = {1, 1, 2},
+                        rho = {2800, 2800, 2700}, sml = {1, 1, 1}, root = {0.5, 0.0, 1.0}, t = {0.01};
+    std::vector<std::int32_t> mt = {0, 0, 1};
+    f.write<double>("x", x, 3);
+    f.write<double>("v", v, 3);
+    f.write<double>("m", m);
+    f.write<double>("rho", rho);
+    f.write<double>("sml", sml);
+    f.write<double>("time", t);
+    f.write<std::int32_t>("material_type", mt);
+    f.write<double>("DIM_root_of_damage_tensile", root);
+  }
+  Particles p = read_particles(path);
+  EXPECT_EQ(p.format, "miluphcuda");
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_EQ(p.time, 0.01);
+  EXPECT_NEAR(p.damage[0], 0.125, 1e-15);  // the third root, cubed
+  EXPECT_EQ(p.body[2], 1);                 // material_type stands in for the body
+  std::size_t n = 0;
+  cluster(p, ClusterSettings{}, n);
+  EXPECT_EQ(n, 2u);
+  // a file that is neither: a clear error naming the missing dataset
+  const auto bad = dir / "other.h5";
+  {
+    auto f = h5::File::create(bad);
+    std::vector<double> x = {0, 0, 0};
+    f.write<double>("x", x, 3);
+  }
+  try {
+    read_particles(bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("dataset /v is missing"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Handoff, BadInputGivesClearErrors) {
+  const auto dir = samples::temp_dir("handoff_bad");
+  // a state without damage: the run says how to go on
+  const auto state = dir / "fluid.h5";
+  {
+    std::vector<double> x = {0, 0, 0, 1, 0, 0}, v(6, 0.0), one(2, 1.0), rho(2, 2000.0);
+    std::vector<std::int64_t> id = {0, 1};
+    std::vector<std::int32_t> zero(2, 0);
+    using formats::Column;
+    formats::Writer w(state, formats::Format::state);
+    w.set_time(1.0, 1);
+    w.set_parameters_text("");
+    w.add_group("PartType0", 2,
+                {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
+                 Column{"Masses", "kg", 1, std::span<const double>(one), ""},
+                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
+                 Column{"Density", "kg/m^3", 1, std::span<const double>(rho), ""},
+                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(one), ""},
+                 Column{"SmoothingLength", "m", 1, std::span<const double>(one), ""},
+                 Column{"Pressure", "Pa", 1, std::span<const double>(one), ""},
+                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(one), ""},
+                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(zero), ""},
+                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(zero), ""}});
+    w.add_material({"rock", 0, {}, {}});
+    w.commit();
+  }
+  Options o;
+  o.fragments_out = dir / "f.h5";
+  try {
+    run(state, o);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--no-damage"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.fragments_out));
+  o.use_damage = false;
+  auto s = run(state, o);  // every particle intact: the two link (1 m <= 1.5 h)
+  EXPECT_EQ(s.fragments, 1u);
+  EXPECT_TRUE(formats::validate(h5::File::open(o.fragments_out)).ok());
+  // a file of another format
+  const auto bodies = dir / "bodies.h5";
+  {
+    std::vector<double> x = {0, 0, 0}, one = {1.0};
+    std::vector<std::int64_t> id = {0};
+    using formats::Column;
+    formats::Writer w(bodies, formats::Format::bodies);
+    w.set_time(0, 0);
+    w.set_parameters_text("");
+    w.add_group("PartType1", 1,
+                {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(x), ""},
+                 Column{"Masses", "kg", 1, std::span<const double>(one), ""},
+                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
+                 Column{"Radii", "m", 1, std::span<const double>(one), ""},
+                 Column{"Spins", "rad/s", 3, std::span<const double>(x), ""}});
+    w.commit();
+  }
+  EXPECT_THROW(read_particles(bodies), InputError);
+}
