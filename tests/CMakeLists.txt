@@ -177,3 +177,9 @@ rubble_cli_test(handoff_bad_linking 2 "--linking-length: .*velocity.*expected a 
                 ${RUBBLE} handoff ${RUBBLE_TEST_FILES}/state.h5 --linking-length "3 km/s")
 rubble_cli_test(handoff_wrong_format 2 "bodies.h5: is a rubble-bodies file, expected rubble-state"
                 ${RUBBLE} handoff ${RUBBLE_TEST_FILES}/bodies.h5)
+rubble_cli_test(handoff_label 0 "labelled state: .*labelled.h5"
+                ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/fragments2.h5 --label ${HANDOFF_OUT}/labelled.h5)
+set_tests_properties(cli.handoff_label PROPERTIES DEPENDS cli.hydro_solid_log)
+rubble_cli_test(handoff_label_field 0 "valid rubble-state.*/PartType0/FragmentIDs +\\[[0-9]+\\] +int64"
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_both.sh ${RUBBLE} ${HANDOFF_OUT}/labelled.h5)
+set_tests_properties(cli.handoff_label_field PROPERTIES DEPENDS cli.handoff_label)

@@ -14,7 +14,9 @@
 #include "rubble/core/error.hpp"
 #include "rubble/core/log.hpp"
 #include "rubble/core/provenance.hpp"
+#include "rubble/core/h5.hpp"
 #include "rubble/core/units.hpp"
+#include "rubble/core/xdmf.hpp"
 #include "rubble/handoff/handoff.hpp"
 
 namespace rubble::handoff {
@@ -131,6 +133,34 @@ void write_bodies(const fs::path& path, const Particles& p, const std::vector<st
                 Column{"Damage", "1", 1, d(dmg), ""}});
   wr.commit();
 }
+// A copy of the state with the FragmentIDs field added (for ParaView),
+// written under a temporary name and renamed, with its XDMF sidecar.
+void write_labelled_state(const fs::path& state, const fs::path& out, const std::vector<std::int64_t>& frag) {
+  const fs::path temp = out.string() + ".tmp-handoff";
+  struct Cleanup {
+    const fs::path& p;
+    bool done = false;
+    ~Cleanup() {
+      if (!done) {
+        std::error_code ec;
+        fs::remove(p, ec);
+      }
+    }
+  } cleanup{temp};
+  fs::copy_file(state, temp, fs::copy_options::overwrite_existing);
+  {
+    auto f = h5::File::open_rw(temp);
+    auto g = f.group("PartType0");
+    if (g.has_dataset("FragmentIDs"))
+      throw InputError(state.string() + ": already has /PartType0/FragmentIDs (a labelled state): label the "
+                       "original state instead");
+    auto d = g.write<std::int64_t>("FragmentIDs", frag);
+    formats::write_unit_attributes(d, "1", "fragment of the particle (written by the handoff)");
+  }
+  fs::rename(temp, out);
+  cleanup.done = true;
+  xdmf::write_sidecar(out);
+}
 }  // namespace
 
 Summary run(const fs::path& state, const Options& o) {
@@ -160,6 +190,11 @@ Summary run(const fs::path& state, const Options& o) {
   auto stats = statistics(f, axis);
   write_fragments(o.fragments_out, p, frag, f, stats, s.beta, o);
   if (!o.bodies_out.empty()) write_bodies(o.bodies_out, p, frag, f, o.bodies_mode);
+  if (!o.labelled_out.empty()) {
+    if (p.format != "rubble-state")
+      throw InputError("--label: " + state.string() + " is a " + p.format + " file; only rubble-state files are labelled");
+    write_labelled_state(state, o.labelled_out, frag);
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("fragments: %zu from %zu particles; largest remnant %.4f of the mass (%lld particles)\n", count,
               p.size(), s.largest_fraction, f.empty() ? 0LL : static_cast<long long>(f[0].members));
@@ -168,14 +203,15 @@ Summary run(const fs::path& state, const Options& o) {
                 "%.4f along the surface normal; %zu escaping particles (%.4g kg); target dV = %.4g m/s\n",
                 s.beta.target_body, s.beta.target_mass, s.beta.target_radius, s.beta.beta, s.beta.beta_normal,
                 s.beta.escaping, s.beta.escaping_mass, s.beta.delta_v);
-  std::printf("catalogue: %s%s%s (%.2f s)\n", o.fragments_out.string().c_str(), o.bodies_out.empty() ? "" : ", bodies: ",
-              o.bodies_out.string().c_str(), wall);
+  std::printf("catalogue: %s%s%s%s%s (%.2f s)\n", o.fragments_out.string().c_str(),
+              o.bodies_out.empty() ? "" : ", bodies: ", o.bodies_out.string().c_str(),
+              o.labelled_out.empty() ? "" : ", labelled state: ", o.labelled_out.string().c_str(), wall);
   return s;
 }
 
 void add_handoff_command(CLI::App& app, int& exit_code) {
   struct Cli {
-    std::string state, out = "fragments.h5", bodies, linking = "1.5h", per = "fragment";
+    std::string state, out = "fragments.h5", bodies, label, linking = "1.5h", per = "fragment";
     double threshold = 0.99;
     bool bound = false, no_damage = false;
     int target = -1, threads = 0;
@@ -187,6 +223,7 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
   h->add_option("STATE", c->state, "rubble-state file or miluphcuda HDF5 output")->required();
   h->add_option("--out", c->out, "Fragment catalogue to write (rubble-fragments)")->capture_default_str();
   h->add_option("--bodies", c->bodies, "Also write N-body bodies (rubble-bodies) here");
+  h->add_option("--label", c->label, "Also write a copy of the state with the FragmentIDs field (ParaView colours by fragment)");
   h->add_option("--bodies-per", c->per, "One body per 'fragment' or per 'particle'")->capture_default_str();
   h->add_option("--linking-length", c->linking, "Linking length: '1.5h' (times the smoothing length) or a length "
                                                "such as '0.02 m'")->capture_default_str();
@@ -202,6 +239,7 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
     Options o;
     o.fragments_out = c->out;
     o.bodies_out = c->bodies;
+    o.labelled_out = c->label;
     if (c->per != "fragment" && c->per != "particle")
       throw InputError("--bodies-per: '" + c->per + "' is neither 'fragment' nor 'particle'");
     o.bodies_mode = c->per == "fragment" ? BodiesMode::fragment : BodiesMode::particle;

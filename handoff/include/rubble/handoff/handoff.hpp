@@ -113,6 +113,7 @@ struct Options {
   bool use_damage = true;  ///< false: all particles count as intact (states without damage)
   BodiesMode bodies_mode = BodiesMode::fragment;
   std::filesystem::path fragments_out, bodies_out;
+  std::filesystem::path labelled_out;  ///< a copy of the state with FragmentIDs (empty: none)
 };
 
 struct Summary {
