@@ -183,3 +183,14 @@ set_tests_properties(cli.handoff_label PROPERTIES DEPENDS cli.hydro_solid_log)
 rubble_cli_test(handoff_label_field 0 "valid rubble-state.*/PartType0/FragmentIDs +\\[[0-9]+\\] +int64"
                 ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_both.sh ${RUBBLE} ${HANDOFF_OUT}/labelled.h5)
 set_tests_properties(cli.handoff_label_field PROPERTIES DEPENDS cli.handoff_label)
+# output.fields: only the chosen optional fields are written; a bad name lists the optional ones
+rubble_cli_test(hydro_output_fields 0 "run finished"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fields_run
+                --set "bodies.target.spacing=2 m" --set "bodies.impactor.spacing=0.7 m" --set "run.end_time=0.1 ms"
+                --set "output.every=0.1 ms" --set "output.fields=[\"Damage\"]")
+rubble_cli_test(hydro_output_fields_written 0 "valid rubble-state.*/PartType0/Damage.*/PartType0/Velocities"
+                ${CMAKE_CURRENT_SOURCE_DIR}/cli/inspect_both.sh ${RUBBLE} ${CMAKE_CURRENT_BINARY_DIR}/fields_run/state_0001.h5)
+set_tests_properties(cli.hydro_output_fields_written PROPERTIES DEPENDS cli.hydro_output_fields)
+rubble_cli_test(hydro_output_fields_bad 2 "'Damag' is not an optional state field.*the optional ones: DeviatoricStress, Damage"
+                ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fields_bad
+                --set "output.fields=[\"Damag\"]")

@@ -402,6 +402,30 @@ std::vector<double> Table::quantity_array_or(std::string_view key, const units::
   return quantity_array(key, dimension);
 }
 
+std::vector<std::string> Table::string_array_or(std::string_view key, const std::vector<std::string>& fallback) const {
+  auto& impl = *doc_->impl_;
+  impl.known.insert(join(path_, key));
+  std::vector<std::string> out = fallback;
+  if (const toml::node* n = as_table(node_).get(key)) {
+    out.clear();
+    if (auto s1 = n->value_exact<std::string>()) {
+      out.push_back(*s1);
+    } else if (const toml::array* arr = n->as_array()) {
+      for (const auto& e : *arr) {
+        auto s2 = e.value_exact<std::string>();
+        if (!s2) fail(key, "expected an array of strings");
+        out.push_back(*s2);
+      }
+    } else {
+      fail(key, "expected an array of strings");
+    }
+  }
+  toml::array rec;
+  for (const auto& x : out) rec.push_back(x);
+  resolved_table(impl.resolved, path_).insert_or_assign(key, std::move(rec));
+  return out;
+}
+
 std::string Table::choice(std::string_view key, std::initializer_list<std::string_view> choices) const {
   std::string v = get<std::string>(key);
   for (auto c : choices)

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "rubble/core/constants.hpp"
+#include "rubble/core/formats.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
 #include "rubble/hydro/materials.hpp"
@@ -321,6 +322,20 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
       for (double t = every; t < sc.end_time * (1 - 1e-12); t += every) times.push_back(t);
     sc.compression = out->get_or<int>("compression", 0);
     if (sc.compression < 0 || sc.compression > 9) out->fail("compression", "gzip level must be 0..9");
+    // optional fields to write; the fields the rubble-state format requires are always written
+    sc.output_fields = out->string_array_or("fields", {"all"});
+    if (sc.output_fields.size() == 1 && sc.output_fields[0] == "all") sc.output_fields.clear();
+    const auto& state = formats::spec(formats::Format::state).groups[0];
+    for (const auto& f : sc.output_fields) {
+      const auto* spec = formats::find_field(state, f);
+      if (!spec || spec->required) {
+        std::string optional;
+        for (const auto& fs : state.fields)
+          if (!fs.required) optional += (optional.empty() ? "" : ", ") + std::string(fs.name);
+        out->fail("fields", "'" + f + "' is not an optional state field (required fields are always written; " +
+                               "the optional ones: " + optional + ", or \"all\")");
+      }
+    }
   }
   for (double t : times)
     if (!(t > 0) || t > sc.end_time) root.section("output").fail("times", "output times must lie in (0, end_time]");

@@ -116,6 +116,14 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
   // a leapfrog step; the initial state once the integrator has started)
   if (sph.effects().self_gravity && sph.potential().size() == p.n)
     columns.push_back(Column{"Potential", "J/kg", 1, d(sph.potential()), ""});
+  if (!scene.output_fields.empty()) {  // output.fields: keep the required fields and the chosen optional ones
+    const auto& spec = formats::spec(formats::Format::state).groups[0];
+    std::erase_if(columns, [&](const Column& c) {
+      const auto* f = formats::find_field(spec, c.name);
+      return f && !f->required &&
+             std::find(scene.output_fields.begin(), scene.output_fields.end(), c.name) == scene.output_fields.end();
+    });
+  }
   formats::Writer w(path, formats::Format::state, formats::WriterOptions{scene.compression, true});
   w.set_time(time, step);
   w.set_parameters(resolved);
@@ -141,6 +149,7 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     if (p.has_flaws()) {  // the Weibull flaws, so that a restart sees the same ones
       r.write<std::uint32_t>("FlawStart", p.flaw_start, 1);
       r.write<double>("FlawStrains", p.flaw_strain, 1);
+      r.write<std::int32_t>("ActiveFlaws", p.active_flaws, 1);
     }
     if (lf) {
       r.write<double>("Derivatives", lf->derivatives(), p.n);
@@ -184,7 +193,9 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
                          "has fracture; restart with the scene that wrote the file");
       p.flaw_start = r.dataset("FlawStart").read<std::uint32_t>();
       p.flaw_strain = r.dataset("FlawStrains").read<double>();
-      p.active_flaws = formats::read_field<std::int32_t>(f, "PartType0", "ActiveFlaws", 1);
+      // the active-flaw counts: in /Restart (written whatever output.fields says), or in older files the field
+      p.active_flaws = r.has_dataset("ActiveFlaws") ? r.dataset("ActiveFlaws").read<std::int32_t>()
+                                                    : formats::read_field<std::int32_t>(f, "PartType0", "ActiveFlaws", 1);
       if (p.flaw_start.size() != n + 1 || p.flaw_start.back() != p.flaw_strain.size())
         throw InputError(path.string() + ": /Restart/FlawStart does not match /Restart/FlawStrains");
     }

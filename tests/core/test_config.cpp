@@ -76,6 +76,18 @@ TEST(Config, WrongType) {
             "scene.toml:3:9: key 'bodies.target.count': expected an integer, got a floating-point number");
 }
 
+TEST(Config, StringArrays) {
+  auto doc = Document::from_string("[output]\nfields = [\"Damage\", \"Distention\"]\none = \"Damage\"\nbad = [1, 2]\n",
+                                   "scene.toml");
+  auto t = doc.root().table("output");
+  EXPECT_EQ(t.string_array_or("fields", {}), (std::vector<std::string>{"Damage", "Distention"}));
+  EXPECT_EQ(t.string_array_or("one", {}), std::vector<std::string>{"Damage"});
+  EXPECT_EQ(t.string_array_or("absent", {"all"}), std::vector<std::string>{"all"});
+  EXPECT_NE(error_of([&] { t.string_array_or("bad", {}); }).find("key 'output.bad': expected an array of strings"),
+            std::string::npos);
+  EXPECT_NE(doc.resolved_toml().find("fields = [ 'Damage', 'Distention' ]"), std::string::npos) << doc.resolved_toml();
+}
+
 TEST(Config, MissingKey) {
   auto doc = Document::from_string("[bodies.target]\nradius = 1\n", "scene.toml");
   auto t = doc.root().table("bodies").table("target");

@@ -60,6 +60,8 @@ class Table {
   std::vector<double> quantity_array_or(std::string_view key, const units::Dimension& dimension,
                                         const std::vector<double>& fallback_si) const;
 
+  /// An array of strings (a single string is an array of one).
+  std::vector<std::string> string_array_or(std::string_view key, const std::vector<std::string>& fallback) const;
   /// A string that must be one of `choices`; an unknown value is an error
   /// with a "did you mean" suggestion.
   std::string choice(std::string_view key, std::initializer_list<std::string_view> choices) const;

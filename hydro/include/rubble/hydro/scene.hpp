@@ -68,6 +68,7 @@ struct Scene {
   double max_wall_time = 0.0;           ///< s, 0: no limit
   std::vector<double> output_times;     ///< increasing, the end time last
   int compression = 0;
+  std::vector<std::string> output_fields;  ///< optional state fields to write (empty: all the effects give)
   std::int64_t sort_every = 50;         ///< steps between space-filling-curve sorts
   double eta = 1.3;                     ///< h = eta (m/rho)^(1/3)
   double dt_min = 0.0;                  ///< s: a smaller step stops the run
