@@ -42,9 +42,7 @@ Settings read_settings(config::Table root) {
   s.tree.softening = g.choice_or("softening", {"spline", "plummer"}, "spline") == "spline" ? octree::Softening::spline
                                                                                           : octree::Softening::plummer;
   s.softening_length = g.quantity_or("softening_length", units::length, -1.0);
-  if (s.tree.opening == octree::Opening::relative && s.gravity == GravityMethod::tree)
-    g.fail("opening", "the relative criterion needs the previous step's accelerations, which the N-body stage "
-                      "does not keep yet; use \"angle\"");
+  if (!(s.tree.relative_tolerance > 0)) g.fail("relative_tolerance", "must be positive");
 
   auto in = root.section("integrator");
   s.dt = in.quantity_or("dt", units::time, 0.0);

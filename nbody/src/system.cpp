@@ -86,6 +86,11 @@ std::size_t System::springs() const { return contacts_->springs.size(); }
 
 void System::forces(double contact_dt) {
   const std::size_t n = b_.size();
+  // the relative opening criterion compares with the last accelerations; the
+  // first evaluation, and the one after bodies merged away, use the angle
+  const bool relative = s_.tree.opening == octree::Opening::relative;
+  const bool have_old = relative && a_.size() == 3 * n;
+  if (have_old) a_old_.swap(a_);
   a_.assign(3 * n, 0.0);
   pot_.assign(n, 0.0);
   if (s_.collisions.model == CollisionModel::soft) alpha_.assign(3 * n, 0.0);  // only contacts turn spins
@@ -94,7 +99,13 @@ void System::forces(double contact_dt) {
   const std::vector<double>& soft = s_.softening_length >= 0 ? soft_ : b_.r;
   if (s_.gravity == GravityMethod::tree) {
     tree_.build(b_.x, b_.m, soft);
-    tree_.gravity(s_.tree, a_, pot_);
+    if (relative && !have_old) {
+      octree::GravitySettings first = s_.tree;
+      first.opening = octree::Opening::angle;
+      tree_.gravity(first, a_, pot_);
+    } else {
+      tree_.gravity(s_.tree, a_, pot_, relative ? std::span<const double>(a_old_) : std::span<const double>());
+    }
   } else if (s_.gravity == GravityMethod::direct) {
     octree::direct_gravity(s_.tree, b_.x, b_.m, soft, a_, pot_);
   }

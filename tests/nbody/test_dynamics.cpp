@@ -185,3 +185,31 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
   aggregates(sys.bodies(), -0.01, count);
   EXPECT_EQ(count, sys.bodies().size());
 }
+
+TEST(Dynamics, RelativeOpeningCriterionTracksDirectSummation) {
+  // The GADGET-2 criterion against the last step's accelerations (the first
+  // evaluation uses the angle): a Plummer sphere (N = 2000) over one crossing
+  // time ends with the energy and virial ratio of the direct-summation run.
+  const double G = 1.0, rv = 16.0 / (3 * M_PI), t_cr = std::sqrt(rv * rv * rv / G);
+  const Bodies ic = plummer_sphere(2000, 1.0, 1.0, 1e12, G, 7);
+  auto follow = [&](GravityMethod method, octree::Opening opening) {
+    Settings s;
+    s.gravity = method;
+    s.tree.G = G;
+    s.tree.opening = opening;
+    s.tree.relative_tolerance = 1e-3;
+    s.tree.softening = octree::Softening::plummer;
+    s.softening_length = 0.01;
+    s.collisions.model = CollisionModel::none;
+    s.dt = t_cr / 50;
+    System sys(Bodies(ic), s);
+    for (int k = 0; k < 50; ++k) sys.step(1e30);
+    return sys.totals();
+  };
+  const Totals d = follow(GravityMethod::direct, octree::Opening::angle);
+  const Totals r = follow(GravityMethod::tree, octree::Opening::relative);
+  std::printf("after one crossing time: E direct %.6f, tree (relative, alpha 1e-3) %.6f; 2T/|W| %.4f and %.4f\n",
+              d.energy(), r.energy(), 2 * d.kinetic / std::abs(d.potential), 2 * r.kinetic / std::abs(r.potential));
+  EXPECT_NEAR(r.energy(), d.energy(), 1e-3 * std::abs(d.energy()));
+  EXPECT_NEAR(2 * r.kinetic / std::abs(r.potential), 2 * d.kinetic / std::abs(d.potential), 5e-3);
+}

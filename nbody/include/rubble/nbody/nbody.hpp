@@ -160,6 +160,7 @@ class System {
   double dissipated_ = 0;
   double t_collision_ = std::numeric_limits<double>::infinity();  ///< collisional time scale from the last drift
   std::vector<double> a_, pot_;  ///< accelerations, potentials
+  std::vector<double> a_old_;    ///< the previous accelerations (relative opening criterion only)
   std::vector<double> alpha_;    ///< angular accelerations (soft contacts only)
   std::vector<double> soft_;     ///< softening lengths when one length is set (else the radii serve)
   octree::Octree tree_;          ///< gravity, then collision and contact queries at the same positions
