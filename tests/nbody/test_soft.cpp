@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 
 #include "rubble/nbody/nbody.hpp"
 
@@ -151,4 +152,35 @@ TEST(Soft, SelfGravitatingRubblePileSettles) {
   EXPECT_LT(sys.totals().kinetic, 0.05 * peak_ke);
   EXPECT_LT(rmax, 50.0);
   EXPECT_EQ(count, n);
+}
+
+TEST(NbodyValidation, ColdCloudCollapsesIntoOneRubblePile) {
+  // Reaccumulation without merging: a cold cloud of 300 spheres (5 m, filling
+  // 2 % of a 110 m sphere) collapses under its gravity and, with soft contacts
+  // and friction, settles into one rubble pile: one aggregate of bodies in
+  // contact holding all the mass (within 1 %), at rest.
+  Bodies b = uniform_cloud(300, 300 * 2000 * 4.0 / 3.0 * M_PI * 125, 110, 2000, 0.0, 0.0, 11);
+  const double M = std::accumulate(b.m.begin(), b.m.end(), 0.0);
+  Settings s;
+  s.collisions.model = CollisionModel::soft;
+  s.collisions.youngs_modulus = 1e5;
+  s.collisions.restitution_normal = 0.2;
+  s.collisions.friction = 0.6;
+  System sys(std::move(b), s);
+  const double rho_mean = M / (4.0 / 3.0 * M_PI * 110 * 110 * 110);
+  const double t_ff = std::sqrt(3 * M_PI / (32 * 6.6743e-11 * rho_mean)), t_end = 4 * t_ff;
+  double peak = 0;
+  while (sys.time() < t_end) {
+    sys.step(t_end - sys.time());
+    peak = std::max(peak, sys.totals().kinetic);
+  }
+  std::size_t count = 0;
+  auto agg = aggregates(sys.bodies(), 0.05, count);
+  double largest = 0;
+  for (std::size_t i = 0; i < sys.bodies().size(); ++i)
+    if (agg[i] == 0) largest += sys.bodies().m[i];
+  std::printf("%lld steps to 4 t_ff (%.0f s): %zu aggregates, the largest %.4f of the mass; kinetic %.2e of its peak\n",
+              static_cast<long long>(sys.steps()), t_end, count, largest / M, sys.totals().kinetic / peak);
+  EXPECT_GT(largest / M, 0.99);
+  EXPECT_LT(sys.totals().kinetic, 0.01 * peak);
 }
