@@ -8,6 +8,9 @@
 #include <stdexcept>
 
 #include <omp.h>
+#if defined(__GLIBCXX__) && defined(_OPENMP)
+#include <parallel/algorithm>
+#endif
 
 #include "rubble/core/sfc.hpp"
 
@@ -270,9 +273,17 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
   keys_ = sfc::morton_keys(x);
   order_.resize(n_);
   std::iota(order_.begin(), order_.end(), 0u);
-  std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {
+  // a total order (ties by index), so the parallel sort of libstdc++'s
+  // parallel mode (OpenMP) gives the same result on any thread count
+  const auto before = [&](std::uint32_t a, std::uint32_t b) {
     return keys_[a] < keys_[b] || (keys_[a] == keys_[b] && a < b);
-  });
+  };
+#if defined(__GLIBCXX__) && defined(_OPENMP)
+  if (n_ > 65536)
+    __gnu_parallel::sort(order_.begin(), order_.end(), before);
+  else
+#endif
+    std::sort(order_.begin(), order_.end(), before);
   std::vector<std::uint64_t> sorted(n_);
   for (std::size_t k = 0; k < n_; ++k) sorted[k] = keys_[order_[k]];
   keys_.swap(sorted);
@@ -575,11 +586,38 @@ double Octree::box_distance2(std::uint32_t node, const double p[3]) const {
   return d2;
 }
 
+// The partners j of point k (tree order) later in tree order with
+// |x_k - x_j| <= reach_k + reach_j.
+template <class F>
+void Octree::partners_of(std::uint32_t k, F&& found) const {
+  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+  const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach_[k];
+  std::uint32_t i = 0;
+  while (i < nnodes) {
+    const std::uint32_t f = node_first_[i], cnt = node_count_[i];
+    if (f + cnt <= k + 1) {  // only partners later in tree order
+      i = node_next_[i];
+      continue;
+    }
+    const double d2 = box_distance2(i, x), lim = rk + node_reach_[i];
+    if (d2 > lim * lim) {
+      i = node_next_[i];
+    } else if (node_leaf_[i]) {
+      for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
+        const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach_[j];
+        if (dx * dx + dy * dy + dz * dz <= l * l) found(j);
+      }
+      i = node_next_[i];
+    } else {
+      ++i;
+    }
+  }
+}
+
 void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const {
   if (!has_reach_) throw std::logic_error("octree: built without reach");
   out.clear();
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
 #pragma omp parallel if (n_ > parallel_threshold)
   {
     auto& pairs = scratch_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
@@ -587,34 +625,23 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
       const auto k = static_cast<std::uint32_t>(kk);
-      const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach_[k];
-      std::uint32_t i = 0;
-      while (i < nnodes) {
-        const std::uint32_t f = node_first_[i], cnt = node_count_[i];
-        if (f + cnt <= k + 1) {  // only partners later in tree order
-          i = node_next_[i];
-          continue;
-        }
-        const double d2 = box_distance2(i, x), lim = rk + node_reach_[i];
-        if (d2 > lim * lim) {
-          i = node_next_[i];
-        } else if (node_leaf_[i]) {
-          for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
-            const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach_[j];
-            if (dx * dx + dy * dy + dz * dz <= l * l) {
-              const std::uint32_t a = order_[k], b = order_[j];
-              pairs.emplace_back(std::min(a, b), std::max(a, b));
-            }
-          }
-          i = node_next_[i];
-        } else {
-          ++i;
-        }
-      }
+      partners_of(k, [&](std::uint32_t j) {
+        const std::uint32_t a = order_[k], b = order_[j];
+        pairs.emplace_back(std::min(a, b), std::max(a, b));
+      });
     }
   }
   for (const auto& s : scratch_) out.insert(out.end(), s.pairs.begin(), s.pairs.end());
   std::sort(out.begin(), out.end());
+}
+
+void Octree::visit_close_pairs(const std::function<void(std::uint32_t, std::uint32_t)>& visit) const {
+  if (!has_reach_) throw std::logic_error("octree: built without reach");
+#pragma omp parallel for schedule(dynamic, 256) if (n_ > parallel_threshold)
+  for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
+    const auto k = static_cast<std::uint32_t>(kk);
+    partners_of(k, [&](std::uint32_t j) { visit(order_[k], order_[j]); });
+  }
 }
 
 void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>& out) const {

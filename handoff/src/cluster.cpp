@@ -2,6 +2,7 @@
 // Friends-of-friends on intact material through the shared octree's close-pair
 // query, and the gravitational-boundness pass.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -11,16 +12,31 @@
 namespace rubble::handoff {
 namespace {
 
+// Union-find that several threads may join into at once (links by CAS, the
+// larger root under the smaller, path halving); the partition it ends with
+// does not depend on the order of the joins.
 struct UnionFind {
-  std::vector<std::uint32_t> parent;
-  explicit UnionFind(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
+  std::vector<std::atomic<std::uint32_t>> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
+  }
   std::uint32_t find(std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
+    while (true) {
+      std::uint32_t p = parent[i].load(std::memory_order_relaxed);
+      if (p == i) return i;
+      const std::uint32_t g = parent[p].load(std::memory_order_relaxed);
+      if (g != p) parent[i].compare_exchange_weak(p, g, std::memory_order_relaxed);  // halve the path
+      i = g;
+    }
   }
   void join(std::uint32_t a, std::uint32_t b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    while (true) {
+      a = find(a), b = find(b);
+      if (a == b) return;
+      if (a > b) std::swap(a, b);
+      std::uint32_t expected = b;  // b must still be a root
+      if (parent[b].compare_exchange_strong(expected, a, std::memory_order_relaxed)) return;
+    }
   }
 };
 
@@ -119,10 +135,8 @@ std::vector<std::int64_t> cluster(const Particles& p, const ClusterSettings& s, 
   }
   octree::Octree tree;
   tree.build(x, {}, {}, reach);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  tree.close_pairs(pairs);
   UnionFind uf(n);
-  for (const auto& [a, b] : pairs) uf.join(intact[a], intact[b]);
+  tree.visit_close_pairs([&](std::uint32_t a, std::uint32_t b) { uf.join(intact[a], intact[b]); });
   std::vector<std::uint32_t> label(n);
   for (std::uint32_t i = 0; i < n; ++i) label[i] = uf.find(i);
   if (s.bound) unbind(p, s, label);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <vector>
 
 #include "rubble/core/octree.hpp"
@@ -242,6 +243,15 @@ TEST(Octree, ClosePairsMatchBruteForce) {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> again;
   gtree.close_pairs(again);
   EXPECT_EQ(again, brute);
+  // and visited one by one (from several threads)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> visited;
+  std::mutex lock;
+  gtree.visit_close_pairs([&](std::uint32_t a, std::uint32_t b) {
+    std::lock_guard<std::mutex> g(lock);
+    visited.emplace_back(std::min(a, b), std::max(a, b));
+  });
+  std::sort(visited.begin(), visited.end());
+  EXPECT_EQ(visited, brute);
 
   // point queries against the same brute force
   for (std::uint32_t i = 0; i < n; i += 97) {

@@ -28,6 +28,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -93,6 +94,10 @@ class Octree {
   /// All pairs (i < j, original indices) with |x_i - x_j| ≤ reach_i + reach_j,
   /// sorted; the tree must have been built with reach.
   void close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& out) const;
+  /// The same pairs handed to `visit` one by one (original indices, in no
+  /// particular order) without storing them; `visit` is called from several
+  /// threads at once and must be safe for that.
+  void visit_close_pairs(const std::function<void(std::uint32_t, std::uint32_t)>& visit) const;
 
   /// Appends to `out` the original indices j with |x_j - p| ≤ radius + reach_j
   /// (unsorted); the tree must have been built with reach.
@@ -109,6 +114,8 @@ class Octree {
   void add_group(std::uint32_t first_node, std::uint32_t last_node);
   /// Squared distance from p to a node's box (0 inside).
   double box_distance2(std::uint32_t node, const double p[3]) const;
+  template <class F>
+  void partners_of(std::uint32_t k, F&& found) const;
 
   std::size_t leaf_size_, group_size_;
   std::size_t n_ = 0;
