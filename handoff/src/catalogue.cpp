@@ -114,6 +114,7 @@ Beta momentum_transfer(const Particles& p, const BetaInput& in, double G) {
   n_in.normalize();
   Vec pe = Vec::Zero();
   std::vector<double> momenta;
+  std::vector<std::pair<double, double>> by_speed;  // (speed, momentum) of each escaping particle
   for (std::size_t i = 0; i < p.size(); ++i) {
     const Vec r = at(p.x, i) - centre, v = at(p.v, i);
     const double dist = r.norm();
@@ -125,6 +126,7 @@ Beta momentum_transfer(const Particles& p, const BetaInput& in, double G) {
     b.escaping_mass += p.m[i];
     ++b.escaping;
     momenta.push_back(p.m[i] * v.norm());
+    by_speed.emplace_back(v.norm(), p.m[i] * v.norm());
   }
   for (int d = 0; d < 3; ++d) b.impactor_momentum[d] = P[d], b.ejecta_momentum[d] = pe[d];
   const Vec dp = P - pe;  // what the target keeps
@@ -145,6 +147,22 @@ Beta momentum_transfer(const Particles& p, const BetaInput& in, double G) {
     b.lorenz.cdf.push_back(total > 0 ? run / total : 0.0);
   }
   if (!b.lorenz.cdf.empty()) b.lorenz.cdf.back() = 1.0;
+  // cumulative momentum distribution: the share of the ejecta momentum
+  // carried by particles up to each speed
+  std::sort(by_speed.begin(), by_speed.end());
+  b.momentum_by_speed = {"ejecta_momentum_speed", "m/s", {}, {},
+                         "cumulative ejecta momentum: value = speed, cdf = share of the escaping momentum carried by "
+                         "particles at or below that speed"};
+  run = 0;
+  for (const auto& [speed, q] : by_speed) {
+    run += q;
+    const double c = total > 0 ? run / total : 0.0;
+    if (!b.momentum_by_speed.values.empty() && speed == b.momentum_by_speed.values.back())
+      b.momentum_by_speed.cdf.back() = c;
+    else
+      b.momentum_by_speed.values.push_back(speed), b.momentum_by_speed.cdf.push_back(c);
+  }
+  if (!b.momentum_by_speed.cdf.empty()) b.momentum_by_speed.cdf.back() = 1.0;
   return b;
 }
 

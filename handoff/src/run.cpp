@@ -71,6 +71,7 @@ void write_fragments(const fs::path& path, const Particles& p, const std::vector
                Column{"FragmentIDs", "1", 1, std::span<const std::int64_t>(frag), ""}});
   for (const auto& s : stats) w.add_distribution(s);
   if (!b.lorenz.values.empty()) w.add_distribution(b.lorenz);
+  if (!b.momentum_by_speed.values.empty()) w.add_distribution(b.momentum_by_speed);
   {
   auto g = w.file().create_group("MomentumTransfer");
   g.set_attribute("Beta", b.beta);

@@ -225,6 +225,11 @@ TEST(Handoff, BetaMatchesAHandComputation) {
   ASSERT_EQ(b.lorenz.values.size(), 2u);
   EXPECT_NEAR(b.lorenz.cdf[0], 2 * std::sqrt(125.0) / (30 + 2 * std::sqrt(125.0)), 1e-12);
   EXPECT_EQ(b.lorenz.cdf[1], 1.0);
+  // cumulative momentum by speed: B (11.2 m/s, 22.4) then A (30 m/s, 30)
+  ASSERT_EQ(b.momentum_by_speed.values.size(), 2u);
+  EXPECT_NEAR(b.momentum_by_speed.values[0], std::sqrt(125.0), 1e-12);
+  EXPECT_NEAR(b.momentum_by_speed.cdf[0], b.lorenz.cdf[0], 1e-12);
+  EXPECT_EQ(b.momentum_by_speed.values[1], 30.0);
 }
 
 TEST(Handoff, SamplingReproducesTheSourceDistribution) {

@@ -90,6 +90,7 @@ struct Beta {
   double target_mass = 0, target_radius = 0, delta_v = 0;  ///< the target, and its speed change along the impact direction
   std::size_t escaping = 0;
   formats::Distribution lorenz;        ///< cumulative share of the ejecta momentum against the share of particles
+  formats::Distribution momentum_by_speed;  ///< cumulative share of the ejecta momentum against speed
 };
 Beta momentum_transfer(const Particles& p, const BetaInput& in, double G);
 
