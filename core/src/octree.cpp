@@ -2,6 +2,7 @@
 #include "rubble/core/octree.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -618,10 +619,12 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
   if (!has_reach_) throw std::logic_error("octree: built without reach");
   out.clear();
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  // every thread's list is cleared here, not inside the region: a small set
+  // runs on one thread, and the others' lists must not carry older pairs in
+  for (auto& sc : scratch_) sc.pairs.clear();
 #pragma omp parallel if (n_ > parallel_threshold)
   {
     auto& pairs = scratch_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
-    pairs.clear();
 #pragma omp for schedule(dynamic, 64)
     for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
       const auto k = static_cast<std::uint32_t>(kk);
@@ -642,6 +645,67 @@ void Octree::visit_close_pairs(const std::function<void(std::uint32_t, std::uint
     const auto k = static_cast<std::uint32_t>(kk);
     partners_of(k, [&](std::uint32_t j) { visit(order_[k], order_[j]); });
   }
+}
+
+namespace {
+// Union-find that several threads may join into at once (links by CAS, the
+// larger root under the smaller, path halving); the partition it ends with
+// does not depend on the order of the joins, and each root is the smallest
+// index of its set.
+struct UnionFind {
+  std::vector<std::atomic<std::uint32_t>> parent;
+  explicit UnionFind(std::size_t n) : parent(n) {
+    for (std::size_t i = 0; i < n; ++i) parent[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
+  }
+  std::uint32_t find(std::uint32_t i) {
+    while (true) {
+      std::uint32_t p = parent[i].load(std::memory_order_relaxed);
+      if (p == i) return i;
+      const std::uint32_t g = parent[p].load(std::memory_order_relaxed);
+      if (g != p) parent[i].compare_exchange_weak(p, g, std::memory_order_relaxed);  // halve the path
+      i = g;
+    }
+  }
+  void join(std::uint32_t a, std::uint32_t b) {
+    while (true) {
+      a = find(a), b = find(b);
+      if (a == b) return;
+      if (a > b) std::swap(a, b);
+      std::uint32_t expected = b;  // b must still be a root
+      if (parent[b].compare_exchange_strong(expected, a, std::memory_order_relaxed)) return;
+    }
+  }
+};
+}  // namespace
+
+std::vector<std::uint32_t> Octree::close_pair_components() const {
+  UnionFind uf(n_);
+  visit_close_pairs([&](std::uint32_t a, std::uint32_t b) { uf.join(a, b); });
+  std::vector<std::uint32_t> label(n_);
+  for (std::uint32_t i = 0; i < n_; ++i) label[i] = uf.find(i);
+  return label;
+}
+
+std::vector<std::int64_t> rank_by_mass(const std::vector<std::uint32_t>& label, std::span<const double> mass,
+                                       std::span<const std::int64_t> ids, std::size_t& count) {
+  const std::size_t n = label.size();
+  std::vector<double> total(n, 0.0);
+  std::vector<std::int64_t> min_id(n, std::numeric_limits<std::int64_t>::max());
+  for (std::size_t i = 0; i < n; ++i) {
+    total[label[i]] += mass[i];
+    min_id[label[i]] = std::min(min_id[label[i]], ids[i]);
+  }
+  std::vector<std::uint32_t> roots;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (min_id[i] != std::numeric_limits<std::int64_t>::max()) roots.push_back(i);
+  std::sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return total[a] > total[b] || (total[a] == total[b] && min_id[a] < min_id[b]);
+  });
+  std::vector<std::int64_t> rank(n, -1), out(n);
+  for (std::size_t k = 0; k < roots.size(); ++k) rank[roots[k]] = static_cast<std::int64_t>(k);
+  for (std::size_t i = 0; i < n; ++i) out[i] = rank[label[i]];
+  count = roots.size();
+  return out;
 }
 
 void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>& out) const {

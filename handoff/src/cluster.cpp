@@ -2,7 +2,6 @@
 // Friends-of-friends on intact material through the shared octree's close-pair
 // query, and the gravitational-boundness pass.
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <numeric>
 
@@ -11,58 +10,6 @@
 
 namespace rubble::handoff {
 namespace {
-
-// Union-find that several threads may join into at once (links by CAS, the
-// larger root under the smaller, path halving); the partition it ends with
-// does not depend on the order of the joins.
-struct UnionFind {
-  std::vector<std::atomic<std::uint32_t>> parent;
-  explicit UnionFind(std::size_t n) : parent(n) {
-    for (std::size_t i = 0; i < n; ++i) parent[i].store(static_cast<std::uint32_t>(i), std::memory_order_relaxed);
-  }
-  std::uint32_t find(std::uint32_t i) {
-    while (true) {
-      std::uint32_t p = parent[i].load(std::memory_order_relaxed);
-      if (p == i) return i;
-      const std::uint32_t g = parent[p].load(std::memory_order_relaxed);
-      if (g != p) parent[i].compare_exchange_weak(p, g, std::memory_order_relaxed);  // halve the path
-      i = g;
-    }
-  }
-  void join(std::uint32_t a, std::uint32_t b) {
-    while (true) {
-      a = find(a), b = find(b);
-      if (a == b) return;
-      if (a > b) std::swap(a, b);
-      std::uint32_t expected = b;  // b must still be a root
-      if (parent[b].compare_exchange_strong(expected, a, std::memory_order_relaxed)) return;
-    }
-  }
-};
-
-// Numbers groups (any labels) by decreasing mass, ties by the smallest
-// particle id they hold: the result depends only on the sets, not on the
-// particle order.
-std::vector<std::int64_t> renumber(const Particles& p, const std::vector<std::uint32_t>& label, std::size_t& count) {
-  const std::size_t n = p.size();
-  std::vector<double> mass(n, 0.0);
-  std::vector<std::int64_t> min_id(n, INT64_MAX);
-  for (std::size_t i = 0; i < n; ++i) {
-    mass[label[i]] += p.m[i];
-    min_id[label[i]] = std::min(min_id[label[i]], p.id[i]);
-  }
-  std::vector<std::uint32_t> roots;
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (min_id[i] != INT64_MAX) roots.push_back(i);
-  std::sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return mass[a] > mass[b] || (mass[a] == mass[b] && min_id[a] < min_id[b]);
-  });
-  std::vector<std::int64_t> rank(n, -1), out(n);
-  for (std::size_t k = 0; k < roots.size(); ++k) rank[roots[k]] = static_cast<std::int64_t>(k);
-  for (std::size_t i = 0; i < n; ++i) out[i] = rank[label[i]];
-  count = roots.size();
-  return out;
-}
 
 // Removes, fragment by fragment, the members whose energy relative to their
 // fragment's centre of mass (kinetic plus the fragment's own potential) is
@@ -135,12 +82,13 @@ std::vector<std::int64_t> cluster(const Particles& p, const ClusterSettings& s, 
   }
   octree::Octree tree;
   tree.build(x, {}, {}, reach);
-  UnionFind uf(n);
-  tree.visit_close_pairs([&](std::uint32_t a, std::uint32_t b) { uf.join(intact[a], intact[b]); });
+  // damaged particles are their own groups; intact ones take their component's smallest index
   std::vector<std::uint32_t> label(n);
-  for (std::uint32_t i = 0; i < n; ++i) label[i] = uf.find(i);
+  std::iota(label.begin(), label.end(), 0u);
+  const auto comp = tree.close_pair_components();
+  for (std::size_t k = 0; k < intact.size(); ++k) label[intact[k]] = intact[comp[k]];
   if (s.bound) unbind(p, s, label);
-  return renumber(p, label, fragments);
+  return octree::rank_by_mass(label, p.m, p.id, fragments);
 }
 
 }  // namespace rubble::handoff

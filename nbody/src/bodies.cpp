@@ -194,29 +194,7 @@ std::vector<std::int64_t> aggregates(const Bodies& b, double tolerance, std::siz
   for (std::size_t i = 0; i < n; ++i) reach[i] = (1 + tolerance) * b.r[i];
   octree::Octree tree;
   tree.build(b.x, {}, {}, reach);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  tree.close_pairs(pairs);
-  std::vector<std::uint32_t> parent(n);
-  std::iota(parent.begin(), parent.end(), 0u);
-  auto find = [&](std::uint32_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (const auto& [i, j] : pairs) {
-    const std::uint32_t a = find(i), c = find(j);
-    if (a != c) parent[std::max(a, c)] = std::min(a, c);
-  }
-  std::vector<double> mass(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) mass[find(static_cast<std::uint32_t>(i))] += b.m[i];
-  std::vector<std::uint32_t> roots;
-  for (std::uint32_t i = 0; i < n; ++i)
-    if (find(i) == i) roots.push_back(i);
-  std::stable_sort(roots.begin(), roots.end(), [&](std::uint32_t p, std::uint32_t q) { return mass[p] > mass[q]; });
-  std::vector<std::int64_t> rank(n, -1), out(n);
-  for (std::size_t k = 0; k < roots.size(); ++k) rank[roots[k]] = static_cast<std::int64_t>(k);
-  for (std::size_t i = 0; i < n; ++i) out[i] = rank[find(static_cast<std::uint32_t>(i))];
-  count = roots.size();
-  return out;
+  return octree::rank_by_mass(tree.close_pair_components(), b.m, b.id, count);
 }
 
 Bodies read_bodies(const std::filesystem::path& path, double& time, double& dissipated) {

@@ -266,4 +266,9 @@ TEST(Octree, ClosePairsMatchBruteForce) {
     }
     EXPECT_EQ(got, want);
   }
+  // then a small set (walked on one thread): no pair of the large one remains
+  std::vector<double> few = {0, 0, 0, 0.5, 0, 0, 5, 0, 0}, few_reach(3, 0.3);
+  tree.build(few, {}, {}, few_reach);
+  tree.close_pairs(pairs);
+  EXPECT_EQ(pairs, (std::vector<std::pair<std::uint32_t, std::uint32_t>>{{0, 1}}));
 }

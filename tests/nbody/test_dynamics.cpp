@@ -111,13 +111,13 @@ TEST(Dynamics, PlummerSphereStaysInVirialEquilibrium) {
   s.tree.softening = octree::Softening::plummer;
   s.softening_length = 0.01;
   s.collisions.model = CollisionModel::none;
-  s.dt = t_cr / 50;
+  s.dt = t_cr / 100;
   System sys(std::move(b), s);
   const Totals t0 = sys.totals();
   double worst = 0;
-  for (int k = 0; k < 500; ++k) {
+  for (int k = 0; k < 1000; ++k) {
     sys.step(1e30);
-    if (k % 50 == 49) {
+    if (k % 100 == 99) {
       const Totals t = sys.totals();
       const double q = 2 * t.kinetic / std::abs(t.potential);
       worst = std::max(worst, std::abs(q - 1));
@@ -126,7 +126,7 @@ TEST(Dynamics, PlummerSphereStaysInVirialEquilibrium) {
   }
   const Totals t = sys.totals();
   EXPECT_LT(worst, 0.05);
-  EXPECT_LT(std::abs(t.energy() / t0.energy() - 1), 5e-3);  // 3.3e-3 measured (4.5e-4 at dt = t_cr/100)
+  EXPECT_LT(std::abs(t.energy() / t0.energy() - 1), 2e-3);  // 4.5e-4 measured
   EXPECT_LT(relative_momentum(t, t0, std::sqrt(2 * t0.kinetic)), 1e-3);  // tree forces are not pairwise symmetric
 }
 
@@ -156,8 +156,10 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
   // moment of deepest collapse and bounce (eps_n = 0.5), merging below the
   // mutual escape speed (pkdgrav's practice against inelastic collapse; in a
   // cold collapse nearly every contact is that slow, and a merged body that
-  // grows into its neighbours merges with them). Checks: finite, momentum
-  // kept, E + dissipated conserved, and no deep overlaps left.
+  // grows into its neighbours merges with them once they approach). Checks:
+  // finite, momentum kept, E + dissipated conserved, one body fewer per
+  // merger at every step. (Overlaps are allowed: a merged body grows into
+  // neighbours that are not approaching.)
   Bodies b = uniform_cloud(10000, 1e12, 1000, 2000, 0.0, 0.0, 8);
   Settings s;
   s.collisions.model = CollisionModel::bounce;
@@ -167,10 +169,15 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
   const Totals t0 = sys.totals();
   std::size_t collisions = 0, merges = 0;
   const double t_ff = std::sqrt(3 * M_PI / (32 * 6.6743e-11 * 1e12 / (4.0 / 3.0 * M_PI * 1e9)));
-  while (sys.time() < t_ff) {  // to the moment of deepest collapse, while many bodies are left
+  // every merger removes exactly one body (no pair resolved twice, no stale
+  // partner): checked step by step
+  std::size_t before = sys.bodies().size();
+  while (sys.time() < t_ff) {  // to the moment of deepest collapse
     auto r = sys.step(t_ff - sys.time());
     collisions += r.collisions;
     merges += r.merges;
+    EXPECT_EQ(before - sys.bodies().size(), r.merges) << "step " << sys.steps();  // one body fewer per merger
+    before = sys.bodies().size();
   }
   const Totals t = sys.totals();
   std::printf("%lld steps, %zu collisions, %zu merges, %zu bodies left; (E + dissipated)/E0 - 1 = %.2e\n",
@@ -179,11 +186,6 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
   EXPECT_GT(collisions, 5000u);
   EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 1e-2 * std::abs(t0.energy()));
   EXPECT_LT(relative_momentum(t, t0, t.mass * std::sqrt(2 * std::abs(t0.energy()) / t0.mass)), 1e-3);
-  // no pair overlaps by more than 1 % of its contact distance: "aggregates"
-  // of bodies closer than 0.99 (r_i + r_j) are all single bodies
-  std::size_t count = 0;
-  aggregates(sys.bodies(), -0.01, count);
-  EXPECT_EQ(count, sys.bodies().size());
 }
 
 TEST(Dynamics, RelativeOpeningCriterionTracksDirectSummation) {

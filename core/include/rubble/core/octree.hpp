@@ -99,6 +99,12 @@ class Octree {
   /// threads at once and must be safe for that.
   void visit_close_pairs(const std::function<void(std::uint32_t, std::uint32_t)>& visit) const;
 
+  /// Connected components of the close-pair graph (pairs within
+  /// reach_i + reach_j, joined transitively, with a lock-free union-find fed
+  /// by the parallel walk): for each point the smallest original index of its
+  /// component, the same on any thread count.
+  std::vector<std::uint32_t> close_pair_components() const;
+
   /// Appends to `out` the original indices j with |x_j - p| ≤ radius + reach_j
   /// (unsorted); the tree must have been built with reach.
   void query(const double p[3], double radius, std::vector<std::uint32_t>& out) const;
@@ -139,6 +145,13 @@ class Octree {
   std::vector<Group> groups_;
   mutable std::vector<Scratch> scratch_;
 };
+
+/// Numbers groups (label[i]: any group key below N, e.g. from
+/// close_pair_components) by decreasing total mass, ties by the smallest id
+/// they hold, so the numbers depend only on the sets and not on the order of
+/// the points. Returns each point's group number (0: the most massive).
+std::vector<std::int64_t> rank_by_mass(const std::vector<std::uint32_t>& label, std::span<const double> mass,
+                                       std::span<const std::int64_t> ids, std::size_t& count);
 
 /// O(N²) reference: the same pair kernel summed over every pair (OpenMP over
 /// targets, fixed order per target).
