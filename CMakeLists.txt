@@ -50,6 +50,7 @@ add_subdirectory(core)
 add_subdirectory(hydro)
 add_subdirectory(nbody)
 add_subdirectory(handoff)
+add_subdirectory(orbits)
 add_subdirectory(apps)
 
 if(RUBBLE_TESTS)

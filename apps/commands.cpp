@@ -7,6 +7,7 @@
 #include "rubble/handoff/handoff.hpp"
 #include "rubble/hydro/hydro.hpp"
 #include "rubble/nbody/nbody.hpp"
+#include "rubble/orbits/orbits.hpp"
 
 namespace rubble::app {
 
@@ -16,6 +17,7 @@ const std::vector<Command>& builtin_commands() {
       {"hydro", [](CLI::App& app, Context& ctx) { hydro::add_hydro_command(app, ctx.exit_code); }},
       {"inspect", add_inspect_command},
       {"nbody", [](CLI::App& app, Context& ctx) { nbody::add_nbody_command(app, ctx.exit_code); }},
+      {"orbits", [](CLI::App& app, Context& ctx) { orbits::add_orbits_command(app, ctx.exit_code); }},
       {"formats", add_formats_command},
   };
   return commands;

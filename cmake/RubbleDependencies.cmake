@@ -21,6 +21,17 @@ rubble_require(Boost       libboost-dev 1.74 CONFIG)
 rubble_require(tomlplusplus libtomlplusplus-dev 3 CONFIG)
 rubble_require(CLI11       libcli11-dev 2 CONFIG)
 
+# ERFA (the IAU SOFA routines under a BSD licence) ships no CMake package.
+find_path(ERFA_INCLUDE_DIR erfa.h)
+find_library(ERFA_LIBRARY erfa)
+if(NOT ERFA_INCLUDE_DIR OR NOT ERFA_LIBRARY)
+  message(FATAL_ERROR "rubble needs ERFA, which was not found. Install the Debian package 'liberfa-dev' "
+                      "(apt-get install liberfa-dev) or run ./workflows/setup.sh.")
+endif()
+add_library(rubble::erfa INTERFACE IMPORTED)
+target_include_directories(rubble::erfa INTERFACE ${ERFA_INCLUDE_DIR})
+target_link_libraries(rubble::erfa INTERFACE ${ERFA_LIBRARY})
+
 if(HDF5_IS_PARALLEL)
   message(STATUS "rubble: HDF5 is the parallel (MPI) build")
 endif()

@@ -194,3 +194,15 @@ set_tests_properties(cli.hydro_output_fields_written PROPERTIES DEPENDS cli.hydr
 rubble_cli_test(hydro_output_fields_bad 2 "'Damag' is not an optional state field.*the optional ones: DeviatoricStress, Damage"
                 ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --out ${CMAKE_CURRENT_BINARY_DIR}/fields_bad
                 --set "output.fields=[\"Damag\"]")
+
+# orbits stage
+add_executable(rubble_orbits_tests orbits/test_kepler.cpp orbits/test_population.cpp orbits/test_solver.cpp)
+target_link_libraries(rubble_orbits_tests PRIVATE rubble_orbits GTest::gtest_main)
+gtest_discover_tests(rubble_orbits_tests TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
+rubble_cli_test(orbits_solve_json 0 "\"epoch_jd\": 2462504.5, \"earth\": \\{\"position_m\": \\[.*\"node\": \"descending\", \"branch\": \"inbound\".*\"node\": \"ascending\", \"branch\": \"outbound\"\\}\\]\\}"
+                ${RUBBLE} orbits solve --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --json)
+rubble_cli_test(orbits_solve_no_solution 2 "rubble: error: .*Earth's distance from the Sun at the epoch, 1.0[0-9]+ au, is outside the orbit's range"
+                ${RUBBLE} orbits solve --a 0.968 --e 0.0242 --i 7.309 --epoch 2029-07-01)
+rubble_cli_test(orbits_solve_bad_epoch 2 "epoch 'tomorrow': write an ISO date" ${RUBBLE} orbits solve --a 1 --e 0.1 --i 3 --epoch tomorrow)
+rubble_cli_test(orbits_sample 0 "index,a_au,e,i_deg,solutions.*\n4,.*orbits sample: 5 impacting orbits from [0-9]+ draws; rejected [0-9]+ \\(Earth's distance"
+                ${RUBBLE} orbits sample --epoch 2030-01-03 --count 5 --population pha --mode joint)

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# rubble_orbits: impacting orbits, debris dispersion, impacting mass, asymptote optimisation.
+set(_pop_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(_pop_cpp ${CMAKE_CURRENT_BINARY_DIR}/population_data.cpp)
+set(_pop_csv ${_pop_data}/neo_marginal.csv ${_pop_data}/neo_joint.csv ${_pop_data}/pha_marginal.csv ${_pop_data}/pha_joint.csv)
+add_custom_command(
+  OUTPUT ${_pop_cpp}
+  COMMAND ${CMAKE_COMMAND} -DDATA_DIR=${_pop_data} -DOUT=${_pop_cpp} -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${_pop_csv} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding the NEO population tables")
+
+add_library(rubble_orbits
+  src/ephemeris.cpp
+  src/kepler.cpp
+  src/population.cpp
+  src/run.cpp
+  src/solver.cpp
+  ${_pop_cpp})
+target_include_directories(rubble_orbits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(rubble_orbits PUBLIC rubble_core Eigen3::Eigen PRIVATE rubble::erfa GSL::gsl CLI11::CLI11)
