@@ -10,11 +10,16 @@ add_custom_command(
   COMMENT "Embedding the NEO population tables")
 
 add_library(rubble_orbits
+  src/cloud.cpp
   src/ephemeris.cpp
   src/kepler.cpp
   src/population.cpp
+  src/propagate.cpp
   src/run.cpp
   src/solver.cpp
   ${_pop_cpp})
 target_include_directories(rubble_orbits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(rubble_orbits PUBLIC rubble_core Eigen3::Eigen PRIVATE rubble::erfa GSL::gsl CLI11::CLI11)
+target_link_libraries(rubble_orbits PUBLIC rubble_core Eigen3::Eigen PRIVATE rubble_handoff OpenMP::OpenMP_CXX rubble::erfa GSL::gsl CLI11::CLI11 Boost::headers)
+# Boost.Odeint's steppers hold std::array members that GCC 12 reports as
+# "may be used uninitialized" when instantiated (a false positive inside Boost).
+set_source_files_properties(src/propagate.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

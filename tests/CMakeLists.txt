@@ -196,7 +196,8 @@ rubble_cli_test(hydro_output_fields_bad 2 "'Damag' is not an optional state fiel
                 --set "output.fields=[\"Damag\"]")
 
 # orbits stage
-add_executable(rubble_orbits_tests orbits/test_kepler.cpp orbits/test_population.cpp orbits/test_solver.cpp)
+add_executable(rubble_orbits_tests orbits/test_kepler.cpp orbits/test_population.cpp orbits/test_propagate.cpp
+  orbits/test_solver.cpp)
 target_link_libraries(rubble_orbits_tests PRIVATE rubble_orbits GTest::gtest_main)
 gtest_discover_tests(rubble_orbits_tests TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)
 rubble_cli_test(orbits_solve_json 0 "\"epoch_jd\": 2462504.5, \"earth\": \\{\"position_m\": \\[.*\"node\": \"descending\", \"branch\": \"inbound\".*\"node\": \"ascending\", \"branch\": \"outbound\"\\}\\]\\}"
@@ -206,3 +207,13 @@ rubble_cli_test(orbits_solve_no_solution 2 "rubble: error: .*Earth's distance fr
 rubble_cli_test(orbits_solve_bad_epoch 2 "epoch 'tomorrow': write an ISO date" ${RUBBLE} orbits solve --a 1 --e 0.1 --i 3 --epoch tomorrow)
 rubble_cli_test(orbits_sample 0 "index,a_au,e,i_deg,solutions.*\n4,.*orbits sample: 5 impacting orbits from [0-9]+ draws; rejected [0-9]+ \\(Earth's distance"
                 ${RUBBLE} orbits sample --epoch 2030-01-03 --count 5 --population pha --mode joint)
+set(ORBITS_OUT ${CMAKE_CURRENT_BINARY_DIR}/orbits_out)
+file(MAKE_DIRECTORY ${ORBITS_OUT})
+rubble_cli_test(orbits_disperse_cloud 0 "orbits disperse: 3000 fragments, .* orbit a = 0.968 au.*model patched-conics.*impacting mass fraction [0-9.e-]+, number fraction.*wrote .*dispersion.h5.*wrote .*summary.csv"
+                ${RUBBLE} orbits disperse --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --lead-time 15d
+                --cloud "count=3000,speed=5 m/s,sigma=0.5" --out ${ORBITS_OUT}/dispersion.h5 --summary ${ORBITS_OUT}/summary.csv)
+rubble_cli_test(orbits_disperse_no_statistics 2 "fragments.h5: /Statistics/speed_centre_of_mass is missing"
+                ${RUBBLE} orbits disperse --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --fragments ${RUBBLE_TEST_FILES}/fragments.h5
+                --out ${ORBITS_OUT}/never.h5)
+rubble_cli_test(orbits_disperse_bad_model 2 "model 'kepler': choose two-body, patched-conics, numerical or lvlh"
+                ${RUBBLE} orbits disperse --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --cloud count=10 --model kepler)

@@ -118,7 +118,30 @@ FormatSpec make_fragments() {
       true};
 }
 
-FormatSpec make_dispersion() { return FormatSpec{Format::dispersion, {}, false, false}; }
+FormatSpec make_dispersion() {
+  return FormatSpec{
+      Format::dispersion,
+      {GroupSpec{"Debris",
+                 true,
+                 CountFrom::count_attribute,
+                 {
+                     {"Masses", 1, EK::real, "kg", true, "fragment masses"},
+                     {"Radii", 1, EK::real, "m", true, "fragment radii"},
+                     {"DeltaVelocities", 3, EK::real, "m/s", true,
+                      "velocity relative to the nominal orbit at the disruption, LVLH axes (radial, along-track, normal)"},
+                     {"Coordinates", 3, EK::real, "m", true, "heliocentric position at the disruption (ecliptic J2000)"},
+                     {"Velocities", 3, EK::real, "m/s", true, "heliocentric velocity at the disruption (ecliptic J2000)"},
+                     {"ClosestApproachDistances", 1, EK::real, "m", true, "closest approach to Earth's centre"},
+                     {"ClosestApproachTimes", 1, EK::real, "s", true, "time of the closest approach relative to the impact epoch"},
+                     {"ImpactParameters", 1, EK::real, "m", true,
+                      "B-plane impact parameter (patched conics; the closest approach otherwise)"},
+                     {"ImpactFlags", 1, EK::integer, "1", true, "1 if the fragment hits Earth"},
+                 },
+                 "debris cloud and each fragment's passage by Earth; the group's attributes hold the scenario and the "
+                 "impacting fractions"}},
+      false,
+      false};
+}
 }  // namespace
 
 const FormatSpec& spec(Format f) {
@@ -343,6 +366,21 @@ Report validate(const h5::File& f) {
     }
   }
   return r;
+}
+
+std::optional<Distribution> read_distribution(const h5::File& f, std::string_view name) {
+  if (!f.has_group("Statistics")) return std::nullopt;
+  auto st = f.group("Statistics");
+  if (!st.has_group(name)) return std::nullopt;
+  auto g = st.group(name);
+  Distribution d;
+  d.name = std::string(name);
+  auto x = g.dataset("Values");
+  d.values = x.read<double>();
+  d.cdf = g.dataset("CDF").read<double>();
+  if (x.has_attribute("units")) d.units = x.attribute_string("units");
+  if (g.has_attribute("Description")) d.description = g.attribute_string("Description");
+  return d;
 }
 
 h5::File open(const std::filesystem::path& path, Format expected) {

@@ -1,14 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The `rubble orbits` subcommands.
 #include <CLI/CLI.hpp>
+#include <omp.h>
 
 #include <cmath>
+#include <fstream>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
+#include "rubble/core/atomic_write.hpp"
 #include "rubble/core/constants.hpp"
 #include "rubble/core/log.hpp"
+#include "rubble/core/provenance.hpp"
+#include "rubble/core/units.hpp"
 #include "rubble/orbits/orbits.hpp"
 
 namespace rubble::orbits {
@@ -56,6 +61,41 @@ void print_solutions(double jd, const State& earth, const std::vector<ImpactingO
   }
 }
 
+/// The options that pick one impacting orbit: (a, e, i), the epoch, the
+/// ephemeris and which of the solutions.
+struct OrbitOptions {
+  double a = 0, e = 0, i = 0;
+  std::string epoch, ephemeris = "erfa", branch, node;
+  void add(CLI::App* app, bool pick) {
+    app->add_option("--a", a, "Semi-major axis [au]")->required();
+    app->add_option("--e", e, "Eccentricity")->required();
+    app->add_option("--i", i, "Inclination to the ecliptic [deg]")->required();
+    app->add_option("--epoch", epoch, "Impact epoch: ISO date (TDB) or Julian date")->required();
+    app->add_option("--ephemeris", ephemeris, "Earth ephemeris: erfa or standish")->capture_default_str();
+    if (pick) {
+      app->add_option("--branch", branch, "Which solution: inbound or outbound (default: the first found)");
+      app->add_option("--node", node, "Which solution: ascending or descending (default: the first found)");
+    }
+  }
+  /// The chosen solution (the first that matches --branch and --node).
+  ImpactingOrbit pick(const std::vector<ImpactingOrbit>& sol) const {
+    for (const auto& o : sol)
+      if ((branch.empty() || branch == branch_name(o.branch)) && (node.empty() || node == node_name(o.node))) return o;
+    throw InputError("--branch/--node: no solution is " + (branch.empty() ? std::string() : branch + " ") +
+                     (node.empty() ? std::string() : node) + "; rubble orbits solve lists them");
+  }
+};
+
+double parse_duration(const std::string& text, const char* option) {
+  try {
+    const double t = units::parse_quantity_as(text, units::time);
+    if (!(t > 0)) throw InputError(std::string(option) + ": must be positive");
+    return t;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(std::string(option) + ": " + e.what() + " (write e.g. 15d or \"36 h\")");
+  }
+}
+
 }  // namespace
 
 void add_orbits_command(CLI::App& parent, int& exit_code) {
@@ -64,23 +104,18 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
   orb->require_subcommand(1);
 
   struct SolveOpts {
-    double a = 0, e = 0, i = 0;
-    std::string epoch, ephemeris = "erfa";
+    OrbitOptions orbit;
     bool json = false;
   };
   auto so = std::make_shared<SolveOpts>();
   auto* solve = orb->add_subcommand("solve", "Every orbit with the given (a, e, i) that meets Earth's centre at the "
                                              "epoch (seed 002 eqs 6-8)");
-  solve->add_option("--a", so->a, "Semi-major axis [au]")->required();
-  solve->add_option("--e", so->e, "Eccentricity")->required();
-  solve->add_option("--i", so->i, "Inclination to the ecliptic [deg]")->required();
-  solve->add_option("--epoch", so->epoch, "Impact epoch: ISO date (TDB) or Julian date")->required();
-  solve->add_option("--ephemeris", so->ephemeris, "Earth ephemeris: erfa or standish")->capture_default_str();
+  so->orbit.add(solve, false);
   solve->add_flag("--json", so->json, "Print one JSON object (for scripts)");
   solve->callback([so, &exit_code] {
-    const double jd = parse_epoch(so->epoch);
-    const State earth = earth_state(jd, parse_ephemeris(so->ephemeris));
-    const auto sol = solve_impacting_orbits({so->a, so->e, so->i}, earth.r, constants::GM_sun);
+    const double jd = parse_epoch(so->orbit.epoch);
+    const State earth = earth_state(jd, parse_ephemeris(so->orbit.ephemeris));
+    const auto sol = solve_impacting_orbits({so->orbit.a, so->orbit.e, so->orbit.i}, earth.r, constants::GM_sun);
     if (so->json)
       std::cout << solutions_json(jd, earth, sol) << "\n";
     else
@@ -136,6 +171,96 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     log::info("orbits sample: ", sa->count, " impacting orbits from ", total, " draws; rejected ", rejected[1],
               " (Earth's distance outside [q, Q]), ", rejected[2], " (inclination below Earth's latitude), ",
               rejected[3], " (not bound)");
+    exit_code = 0;
+  });
+
+  struct DisperseOpts {
+    OrbitOptions orbit;
+    std::string lead = "15d", model = "patched-conics", stepper = "dopri5", fragments, cloud, out = "dispersion.h5",
+                summary, window = "2d";
+    double tolerance = 1e-10, azimuth = 90, elevation = 0;
+    std::size_t count = 10000;
+    std::uint64_t seed = 1;
+    bool moon = false, keep_drift = false;
+    int threads = 0;
+  };
+  auto dp = std::make_shared<DisperseOpts>();
+  auto* dis = orb->add_subcommand("disperse", "Disperse a debris cloud from the disruption a lead time before impact "
+                                              "and score the mass that still hits Earth");
+  dp->orbit.add(dis, true);
+  dis->add_option("--lead-time", dp->lead, "Time from the disruption to the impact epoch")->capture_default_str();
+  dis->add_option("--model", dp->model, "two-body, patched-conics, numerical or lvlh")->capture_default_str();
+  dis->add_option("--stepper", dp->stepper, "numerical/lvlh: dopri5, fehlberg78 or bulirsch-stoer")
+      ->capture_default_str();
+  dis->add_option("--tolerance", dp->tolerance, "numerical/lvlh: relative tolerance per step")->capture_default_str();
+  dis->add_flag("--moon", dp->moon, "numerical: include the Moon");
+  dis->add_option("--window", dp->window, "Follow encounters this long after the epoch")->capture_default_str();
+  auto* frag = dis->add_option("--fragments", dp->fragments, "Draw the cloud from this catalogue's /Statistics "
+                                                             "(rubble-fragments, from rubble handoff)");
+  auto* cl = dis->add_option("--cloud", dp->cloud, "Parametric cloud: count=1e4,speed=5 m/s,sigma=0.5,cone=30,"
+                                                   "rmin=1 m,rmax=50 m,slope=2.5,density=2000");
+  frag->excludes(cl);
+  dis->add_option("--count", dp->count, "Fragments drawn from --fragments")->capture_default_str();
+  dis->add_option("--azimuth", dp->azimuth, "Approach asymptote azimuth in the orbit plane from radial [deg]")
+      ->capture_default_str();
+  dis->add_option("--elevation", dp->elevation, "Approach asymptote elevation towards the orbit normal [deg]")
+      ->capture_default_str();
+  dis->add_option("--seed", dp->seed, "Random seed of the cloud")->capture_default_str();
+  dis->add_flag("--keep-drift", dp->keep_drift, "Keep the cloud's mean velocity (default: the centre of mass "
+                                                "stays on the nominal orbit)");
+  dis->add_option("--out", dp->out, "rubble-dispersion file to write")->capture_default_str();
+  dis->add_option("--summary", dp->summary, "Also write a one-row CSV summary here");
+  dis->add_option("--threads", dp->threads, "OpenMP threads");
+  dis->callback([dp, &exit_code] {
+    if (dp->threads > 0) omp_set_num_threads(dp->threads);
+    if (dp->fragments.empty() && dp->cloud.empty()) throw InputError("disperse: give --fragments F.h5 or --cloud PARAMS");
+    log::banner(current_provenance());
+    const double jd = parse_epoch(dp->orbit.epoch);
+    const EphemerisModel eph = parse_ephemeris(dp->orbit.ephemeris);
+    const State earth = earth_state(jd, eph);
+    const auto sol = solve_impacting_orbits({dp->orbit.a, dp->orbit.e, dp->orbit.i}, earth.r, constants::GM_sun);
+    const ImpactingOrbit orbit = dp->orbit.pick(sol);
+    PropagationSettings ps;
+    ps.model = parse_model(dp->model);
+    ps.stepper = parse_stepper(dp->stepper);
+    ps.tolerance = dp->tolerance;
+    ps.moon = dp->moon;
+    ps.window = parse_duration(dp->window, "--window");
+    const Scenario sc = make_scenario(orbit, jd, parse_duration(dp->lead, "--lead-time"), ps.moon, eph);
+    const auto prop = Propagator::make(sc, ps);
+    const Vec3 axis = asymptote_direction(dp->azimuth, dp->elevation);
+    const RandomStreams streams(dp->seed);
+    Debris d = dp->fragments.empty() ? parametric_cloud(CloudParameters::parse(dp->cloud), axis, streams)
+                                     : cloud_from_fragments(dp->fragments, dp->count, axis, streams);
+    if (!dp->keep_drift) recentre(d);
+    log::info("orbits disperse: ", d.size(), " fragments, ", branch_name(orbit.branch), " ", node_name(orbit.node),
+              " orbit a = ", orbit.elements.a / constants::au, " au, e = ", orbit.elements.e, ", i = ",
+              orbit.elements.i / deg, " deg, impact ", format_epoch(jd), ", lead time ",
+              sc.lead_time / constants::day, " d, model ", model_name(ps.model),
+              (ps.model == Model::numerical || ps.model == Model::lvlh
+                   ? std::string(" (") + stepper_name(ps.stepper) + ", tolerance " + std::to_string(ps.tolerance) +
+                         (ps.moon ? ", Moon" : "") + ")"
+                   : std::string()),
+              ", asymptote (", dp->azimuth, ", ", dp->elevation, ") deg, threads ", omp_get_max_threads());
+    const Dispersion r = disperse(*prop, d);
+    DispersionRecord rec{&sc, &orbit, &ps, dp->azimuth, dp->elevation,
+                         dp->fragments.empty() ? "parametric: " + dp->cloud : dp->fragments};
+    write_dispersion(dp->out, *prop, d, r, rec);
+    std::printf("impacting mass fraction %.6g, number fraction %.6g (%zu fragments, %.3g s, %.3g propagations/s)\n",
+                r.impacting_mass_fraction, r.impacting_number_fraction, d.size(), r.wall_seconds,
+                d.size() / std::max(r.wall_seconds, 1e-9));
+    std::printf("wrote %s\n", dp->out.c_str());
+    if (!dp->summary.empty()) {
+      std::ostringstream os;
+      os.precision(10);
+      os << "model,lead_time_d,azimuth_deg,elevation_deg,fragments,impacting_mass_fraction,"
+            "impacting_number_fraction,wall_s\n"
+         << model_name(ps.model) << "," << sc.lead_time / constants::day << "," << dp->azimuth << ","
+         << dp->elevation << "," << d.size() << "," << r.impacting_mass_fraction << ","
+         << r.impacting_number_fraction << "," << r.wall_seconds << "\n";
+      write_text_atomically(dp->summary, os.str());
+      std::printf("wrote %s\n", dp->summary.c_str());
+    }
     exit_code = 0;
   });
 }

@@ -80,15 +80,35 @@ TEST(Formats, BodiesAndFragmentsRoundTrip) {
   fs::remove_all(dir);
 }
 
-TEST(Formats, DispersionNameIsReservedAndValid) {
+TEST(Formats, DispersionFilesNeedTheirDebrisGroup) {
   auto dir = temp_dir();
   {
     formats::Writer w(dir / "d.h5", Format::dispersion);
     w.set_parameters_text("[orbits]\nlead_time = 10.0\n");
+    const std::vector<double> one{1, 2}, three(6, 0.5);
+    const std::vector<std::int64_t> flags{1, 0};
+    using formats::Column;
+    std::vector<Column> cols;
+    for (const char* n : {"Masses", "Radii", "ClosestApproachDistances", "ClosestApproachTimes", "ImpactParameters"}) {
+      const auto* spec = formats::find_field(formats::spec(Format::dispersion).groups[0], n);
+      ASSERT_NE(spec, nullptr) << n;
+      cols.push_back(Column{n, std::string(spec->units), 1, std::span<const double>(one), {}});
+    }
+    for (const char* n : {"DeltaVelocities", "Coordinates", "Velocities"})
+      cols.push_back(Column{n, n == std::string("Coordinates") ? "m" : "m/s", 3, std::span<const double>(three), {}});
+    cols.push_back(Column{"ImpactFlags", "1", 1, std::span<const std::int64_t>(flags), {}});
+    w.add_group("Debris", 2, cols);
     w.commit();
   }
   auto f = formats::open(dir / "d.h5", Format::dispersion);
   EXPECT_EQ(f.group("Header").attribute_string("Format"), "rubble-dispersion");
+  EXPECT_EQ(formats::read_field<std::int64_t>(f, "Debris", "ImpactFlags", 1), (std::vector<std::int64_t>{1, 0}));
+  // Without the Debris group the writer refuses to commit.
+  {
+    formats::Writer w(dir / "empty.h5", Format::dispersion);
+    EXPECT_THROW(w.commit(), Error);
+  }
+  EXPECT_FALSE(fs::exists(dir / "empty.h5"));
   fs::remove_all(dir);
 }
 

@@ -166,6 +166,9 @@ std::string file_parameters(const h5::File& f);
 template <class T>
 std::vector<T> read_field(const h5::File& f, std::string_view group, std::string_view name, std::size_t cols);
 
+/// A /Statistics/<name> distribution of a rubble-fragments file (nullopt if absent).
+std::optional<Distribution> read_distribution(const h5::File& f, std::string_view name);
+
 /// Number of rows of a group (from the header or the Count attribute).
 std::size_t group_count(const h5::File& f, const GroupSpec& g);
 

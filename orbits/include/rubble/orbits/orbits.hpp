@@ -195,6 +195,177 @@ std::array<double, 3> velocity_system(const Vec3& v, const Vec3& r, double h, do
 const char* branch_name(Branch b);
 const char* node_name(Node n);
 
+// ------------------------------------------------------------------ propagation
+
+/// The debris propagation models (docs/orbits.md, "Which model for which
+/// question"):
+///  two_body        heliocentric Kepler for the fragment and for Earth, closest
+///                  approach from the relative motion near the epoch; Earth
+///                  has no gravity, so a hit is a pass within R_E;
+///  patched_conics  the same to Earth's sphere of influence, then the
+///                  geocentric hyperbola: a hit when the B-plane impact
+///                  parameter is below R_E sqrt(1 + v_esc²/v_∞²);
+///  numerical       Sun + Earth (+ Moon) integrated with Boost.Odeint, closest
+///                  approach found by interpolation inside the step;
+///  lvlh            nonlinear relative motion in the LVLH frame of the nominal
+///                  (Keplerian, elliptic) orbit, with Earth's attraction as a
+///                  perturbation, integrated with Boost.Odeint.
+enum class Model { two_body, patched_conics, numerical, lvlh };
+const char* model_name(Model m);
+Model parse_model(const std::string& name);
+
+/// Boost.Odeint steppers: Dormand-Prince 5(4), Fehlberg 7(8), Bulirsch-Stoer.
+enum class Stepper { dopri5, fehlberg78, bulirsch_stoer };
+const char* stepper_name(Stepper s);
+Stepper parse_stepper(const std::string& name);
+
+struct PropagationSettings {
+  Model model = Model::patched_conics;
+  Stepper stepper = Stepper::dopri5;
+  double tolerance = 1e-10;     ///< relative error per step (numerical, lvlh)
+  bool moon = false;            ///< numerical: add the Moon (ERFA) as a third body
+  double earth_gm;              ///< Earth's GM [m^3/s^2]; 0 makes Earth massless (tests)
+  double window;                ///< how long after the epoch encounters are followed [s]
+  PropagationSettings();
+};
+
+/// One fragment's passage by Earth.
+struct Encounter {
+  double distance = 0;          ///< closest approach to Earth's centre [m]
+  double time = 0;              ///< of the closest approach, relative to the epoch [s]
+  double impact_parameter = 0;  ///< B-plane impact parameter (patched conics; otherwise the distance) [m]
+  double v_infinity = 0;        ///< speed relative to Earth far from it [m/s] (0 when not computed)
+  bool impact = false;
+  std::int64_t steps = 0;       ///< integrator steps (numerical, lvlh)
+};
+
+/// The nominal impacting orbit, the epoch and the lead time: what every
+/// fragment of a study shares.
+struct Scenario {
+  double epoch_jd = 0;
+  double lead_time = 0;         ///< disruption at t = -lead_time before the epoch [s]
+  State nominal;                ///< the impacting orbit at the epoch (at Earth's centre)
+  State earth;                  ///< Earth at the epoch
+  State moon_geocentric;        ///< the Moon at the epoch (used when settings.moon)
+};
+
+/// Builds the scenario for an impacting orbit from the ephemeris.
+Scenario make_scenario(const ImpactingOrbit& orbit, double epoch_jd, double lead_time, bool with_moon,
+                       EphemerisModel ephemeris = EphemerisModel::erfa);
+
+/// One interface for the four models. A propagator is built once per
+/// scenario (the numerical model integrates Earth and Moon back to the
+/// disruption there) and is then safe to call from many threads.
+class Propagator {
+ public:
+  static std::unique_ptr<Propagator> make(const Scenario& scenario, const PropagationSettings& settings);
+  virtual ~Propagator();
+  /// The nominal body at the disruption, on its two-body orbit.
+  const State& disruption_state() const { return disruption_; }
+  /// Columns: the LVLH axes of the nominal orbit at the disruption (x radial
+  /// out, y along-track in the orbit plane, z along the orbit normal).
+  const Eigen::Matrix3d& lvlh_axes() const { return lvlh_; }
+  /// Follows a fragment given by its heliocentric state at the disruption.
+  virtual Encounter propagate(const State& fragment) const = 0;
+  const Scenario& scenario() const { return scenario_; }
+  const PropagationSettings& settings() const { return settings_; }
+
+ protected:
+  Propagator(const Scenario& scenario, const PropagationSettings& settings);
+  Scenario scenario_;
+  PropagationSettings settings_;
+  State disruption_;
+  Eigen::Matrix3d lvlh_;
+};
+
+/// The LVLH axes of an orbit at a state (columns x, y, z as above).
+Eigen::Matrix3d lvlh_frame(const State& chief);
+
+/// Nonlinear relative motion (Schaub & Junkins 2018, eq 14.15; elliptic
+/// chief on a Kepler orbit, no perturbation): the deputy's LVLH position and
+/// velocity (rotating-frame derivative) after dt, integrated with
+/// Dormand-Prince 5(4) at the relative tolerance. For tests and studies.
+State lvlh_relative_propagate(const State& chief, const State& relative, double dt, double mu, double tolerance);
+
+/// Sphere-of-influence radius of Earth, a_E (m_E / m_S)^(2/5) [m].
+double earth_sphere_of_influence();
+/// The gravitational-focusing capture radius R_E sqrt(1 + v_esc²/v_∞²).
+double capture_radius(double v_infinity, double earth_gm, double earth_radius);
+
+// ------------------------------------------------------------------ debris clouds
+
+/// Fragments relative to the nominal body at the disruption, in its LVLH
+/// frame (structure of arrays; vectors N×3).
+struct Debris {
+  std::vector<double> mass;      ///< [kg]
+  std::vector<double> radius;    ///< [m]
+  std::vector<double> dv;        ///< velocity relative to the nominal orbit, LVLH [m/s]
+  std::size_t size() const { return mass.size(); }
+};
+
+/// The approach asymptote, the direction the impactor (or the blast) pushes
+/// the debris, in the LVLH frame: azimuth in the orbit plane from the radial
+/// direction towards the along-track one, elevation towards the orbit
+/// normal. (90°, 0°) is along the velocity.
+Vec3 asymptote_direction(double azimuth_deg, double elevation_deg);
+
+/// A parametric cloud for studies without a hydro run: log-normal speeds
+/// (median, σ of ln v), directions uniform inside a cone about the
+/// asymptote, radii from a cumulative power law N(>r) ∝ r^-q between two
+/// bounds, one bulk density.
+struct CloudParameters {
+  std::size_t count = 10000;
+  double speed_median = 5.0;      ///< [m/s]
+  double speed_sigma = 0.5;       ///< σ of ln(speed)
+  double cone_half_angle_deg = 180;  ///< 180: isotropic
+  double radius_min = 1.0, radius_max = 50.0;  ///< [m]
+  double size_slope = 2.5;        ///< q of N(>r) ∝ r^-q
+  double density = 2000;          ///< [kg/m^3]
+  /// Parses "count=1e4,speed=5 m/s,sigma=0.5,cone=30,rmin=1 m,rmax=50 m,slope=2.5,density=2000"
+  /// (any subset, units optional); errors name the key.
+  static CloudParameters parse(const std::string& text);
+};
+
+/// Draws the parametric cloud; reproducible from the streams.
+Debris parametric_cloud(const CloudParameters& p, const Vec3& asymptote, const RandomStreams& streams);
+
+/// Draws a cloud from a handoff catalogue's /Statistics (rubble-fragments):
+/// radius from "size", speed from "speed_centre_of_mass" and the cosine to
+/// the impact axis from "direction_cosine" (isotropic if absent), each by the
+/// handoff library's inverse-transform sampler, azimuth uniform; masses from
+/// the radii at the catalogue's bulk density. The statistics are sampled
+/// independently (as seed 002 does), so correlations between size and speed
+/// are not kept.
+Debris cloud_from_fragments(const std::filesystem::path& fragments, std::size_t count, const Vec3& asymptote,
+                            const RandomStreams& streams);
+
+/// Removes the mass-weighted mean velocity, so that the cloud's centre of
+/// mass stays on the nominal (impacting) orbit.
+void recentre(Debris& d);
+
+// ------------------------------------------------------------------ scoring
+
+struct Dispersion {
+  std::vector<Encounter> encounters;  ///< one per fragment
+  double impacting_mass_fraction = 0, impacting_number_fraction = 0;
+  double wall_seconds = 0;
+};
+
+/// Follows every fragment (OpenMP over fragments) and scores the impacting
+/// mass: fragment i starts at the disruption state plus R dv_i.
+Dispersion disperse(const Propagator& p, const Debris& d);
+
+/// Writes a rubble-dispersion file (docs/formats.md) atomically.
+struct DispersionRecord {
+  const Scenario* scenario = nullptr;
+  const ImpactingOrbit* orbit = nullptr;
+  const PropagationSettings* settings = nullptr;
+  double azimuth_deg = 0, elevation_deg = 0;
+  std::string cloud;  ///< where the cloud came from
+};
+void write_dispersion(const std::filesystem::path& path, const Propagator& p, const Debris& d, const Dispersion& r,
+                      const DispersionRecord& rec);
+
 /// Registers `rubble orbits` (solve, sample, disperse, sweep).
 void add_orbits_command(CLI::App& app, int& exit_code);
 

@@ -1,0 +1,227 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Verification of the debris propagation models and the impacting-mass score.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/core/formats.hpp"
+#include "rubble/orbits/orbits.hpp"
+
+using namespace rubble;
+using namespace rubble::orbits;
+
+namespace {
+
+/// Seed 002's sample mission (a = 0.968 au, e = 0.0242, i = 7.309 deg) at an
+/// epoch where Earth is inside its aphelion, with a lead time.
+Scenario seed_scenario(double lead_days, bool moon = false) {
+  const double jd = parse_epoch("2030-01-03");
+  const auto sol = solve_impacting_orbits({0.968, 0.0242, 7.309}, earth_state(jd).r, constants::GM_sun);
+  return make_scenario(sol.front(), jd, lead_days * constants::day, moon);
+}
+
+PropagationSettings settings(Model m, double tol = 1e-10) {
+  PropagationSettings s;
+  s.model = m;
+  s.tolerance = tol;
+  return s;
+}
+
+State with_dv(const Propagator& p, const Vec3& dv_lvlh) {
+  return State{p.disruption_state().r, p.disruption_state().v + p.lvlh_axes() * dv_lvlh};
+}
+
+}  // namespace
+
+TEST(Propagation, ZeroRelativeVelocityHitsEarthInEveryModel) {
+  const Scenario sc = seed_scenario(15);
+  for (Model m : {Model::two_body, Model::patched_conics, Model::numerical, Model::lvlh}) {
+    const auto p = Propagator::make(sc, settings(m));
+    const Encounter e = p->propagate(p->disruption_state());
+    EXPECT_TRUE(e.impact) << model_name(m);
+    // At the epoch, or earlier where Earth's pull acts: the fragment gains
+    // about (GM/v_inf³) ln(r_0/R_E) ≈ 12 h on the way in (3.9 km/s, from
+    // 5e9 m), and the surface comes 1,600 s before the centre.
+    EXPECT_LE(e.time, 0.0) << model_name(m);
+    EXPECT_GT(e.time, -constants::day) << model_name(m);
+    // A cloud of zero spread scores 100 %.
+    Debris d;
+    d.mass = {1, 2, 3};
+    d.radius = {1, 1, 1};
+    d.dv.assign(9, 0.0);
+    const Dispersion r = disperse(*p, d);
+    EXPECT_DOUBLE_EQ(r.impacting_mass_fraction, 1.0) << model_name(m);
+    EXPECT_DOUBLE_EQ(r.impacting_number_fraction, 1.0) << model_name(m);
+  }
+}
+
+TEST(Propagation, KeplerAgreesWithTheNumericalModelWithoutEarthsMass) {
+  // Earth's GM = 0: the numerical model integrates pure two-body motion of
+  // fragment and Earth, which the analytic model solves exactly; the
+  // analytic closest approach adds the straight-line relative motion over
+  // less than an hour (solar tides: below a metre here).
+  const Scenario sc = seed_scenario(15);
+  auto s2 = settings(Model::two_body), sn = settings(Model::numerical, 1e-12);
+  s2.earth_gm = sn.earth_gm = 0;
+  sn.stepper = Stepper::fehlberg78;
+  const auto two = Propagator::make(sc, s2), num = Propagator::make(sc, sn);
+  // Velocity changes that make the fragments miss (a pass inside Earth ends
+  // the integration at the surface).
+  for (const Vec3& dv : {Vec3(0, 10, 0), Vec3(20, 0, 0), Vec3(0, 0, 80), Vec3(-30, 5, 60), Vec3(0, -8, 40)}) {
+    const Encounter a = two->propagate(with_dv(*two, dv)), b = num->propagate(with_dv(*num, dv));
+    ASSERT_FALSE(a.impact);
+    EXPECT_NEAR(a.distance, b.distance, 1e-6 * a.distance + 5.0) << dv.transpose();
+    EXPECT_NEAR(a.time, b.time, 1e-3 * std::fabs(a.time) + 1.0) << dv.transpose();
+  }
+}
+
+TEST(Propagation, LvlhRelativeMotionMatchesTwoInertialPropagations) {
+  // Issue 7: nonlinear relative motion against the difference of two
+  // Kepler propagations rotated into the chief's LVLH frame, 1e-6 relative
+  // over 30 days, for an eccentric chief and a deputy 100 km away.
+  const double mu = constants::GM_sun;
+  const State chief = state_from_elements({1.2 * constants::au, 0.3, 0.2, 0.4, 1.0, 0.5}, mu);
+  const Eigen::Matrix3d R0 = lvlh_frame(chief);
+  const double w0 = chief.r.cross(chief.v).norm() / chief.r.squaredNorm();
+  const Vec3 rho0(1e5, -4e4, 2e4), rhod0(0.3, -0.2, 0.5);
+  const State deputy{chief.r + R0 * rho0, chief.v + R0 * (rhod0 + Vec3(0, 0, w0).cross(rho0))};
+  for (double days : {1.0, 10.0, 30.0}) {
+    const double dt = days * constants::day;
+    const State rel = lvlh_relative_propagate(chief, State{rho0, rhod0}, dt, mu, 1e-12);
+    const State c = kepler_propagate(chief, dt, mu), d = kepler_propagate(deputy, dt, mu);
+    const Eigen::Matrix3d R = lvlh_frame(c);
+    const double w = c.r.cross(c.v).norm() / c.r.squaredNorm();
+    const Vec3 rho = R.transpose() * (d.r - c.r);
+    const Vec3 rhod = R.transpose() * (d.v - c.v) - Vec3(0, 0, w).cross(rho);
+    EXPECT_LT((rel.r - rho).norm() / rho.norm(), 1e-6) << days << " d";
+    EXPECT_LT((rel.v - rhod).norm() / rhod.norm(), 1e-6) << days << " d";
+  }
+}
+
+TEST(Propagation, GravitationalFocusingMatchesTheNumericalModel) {
+  // Fragments pushed across the orbit plane arrive at Earth with impact
+  // parameters of 0 to 4 R_E. Patched conics capture those within
+  // R_E sqrt(1 + v_esc²/v_∞²) (≈ 3 R_E here); the full Sun + Earth model must
+  // agree on the perigee to 2 % and on every hit or miss away from the
+  // boundary, and so must LVLH relative motion; two-body (no Earth gravity)
+  // only hits within R_E.
+  const Scenario sc = seed_scenario(15);
+  const auto pc = Propagator::make(sc, settings(Model::patched_conics));
+  const auto num = Propagator::make(sc, settings(Model::numerical, 1e-11));
+  const auto two = Propagator::make(sc, settings(Model::two_body));
+  const auto rel = Propagator::make(sc, settings(Model::lvlh, 1e-11));
+  int focused = 0;
+  for (double dvz = 2; dvz <= 130; dvz += 8) {  // 2e5 m of miss distance per m/s
+    const Vec3 dv(0, 0, dvz);
+    const Encounter a = pc->propagate(with_dv(*pc, dv)), b = num->propagate(with_dv(*num, dv)),
+                    c = two->propagate(with_dv(*two, dv));
+    const double cap = capture_radius(a.v_infinity, constants::GM_earth, constants::R_earth);
+    const Encounter l = rel->propagate(with_dv(*rel, dv));
+    EXPECT_EQ(l.impact, b.impact) << "dv_z = " << dvz;
+    if (!b.impact) {
+      EXPECT_NEAR(a.distance / b.distance, 1.0, 0.02) << "dv_z = " << dvz;
+      // LVLH relative motion with Earth as a perturbation is the same physics
+      // as the inertial Sun + Earth integration.
+      EXPECT_NEAR(l.distance / b.distance, 1.0, 1e-4) << "dv_z = " << dvz;
+    }
+    if (std::fabs(a.impact_parameter / cap - 1) > 0.02) {
+      EXPECT_EQ(a.impact, b.impact) << "dv_z = " << dvz << ", b/b_cap = " << a.impact_parameter / cap;
+    }
+    EXPECT_EQ(c.impact, c.distance < constants::R_earth);
+    focused += a.impact && !c.impact;
+  }
+  EXPECT_GT(focused, 2);  // focusing captures fragments that two-body lets pass
+  // The capture radius is where the hyperbola's perigee touches the surface.
+  const double v = 5000, gm = constants::GM_earth, b = capture_radius(v, gm, constants::R_earth);
+  const double k = gm / (v * v);
+  EXPECT_NEAR(k * (std::sqrt(1 + (b / k) * (b / k)) - 1), constants::R_earth, 1e-6);
+}
+
+TEST(Propagation, HyperbolicAndNearParabolicFragmentsStayFinite) {
+  // A fragment given 20 km/s leaves the Sun on a hyperbola; one given just
+  // the local escape speed is parabolic. No model may return NaN or hang.
+  const Scenario sc = seed_scenario(15);
+  for (Model m : {Model::two_body, Model::patched_conics, Model::numerical, Model::lvlh}) {
+    const auto p = Propagator::make(sc, settings(m, 1e-9));
+    const State s0 = p->disruption_state();
+    const double v_esc = std::sqrt(2 * constants::GM_sun / s0.r.norm());
+    for (const State& f : {State{s0.r, s0.v + p->lvlh_axes() * Vec3(0, 20000, 0)},
+                           State{s0.r, s0.v.normalized() * v_esc}, State{s0.r, s0.v.normalized() * v_esc * (1 + 1e-9)}}) {
+      const Encounter e = p->propagate(f);
+      EXPECT_TRUE(std::isfinite(e.distance) && std::isfinite(e.time)) << model_name(m);
+      EXPECT_FALSE(e.impact) << model_name(m);
+      EXPECT_GT(e.distance, 1e8) << model_name(m);
+    }
+  }
+}
+
+TEST(Propagation, ParametricCloudIsReproducibleAndRecentred) {
+  CloudParameters c = CloudParameters::parse("count=500,speed=3 m/s,sigma=0.2,cone=20,rmin=2 m,rmax=20 m");
+  EXPECT_EQ(c.count, 500u);
+  EXPECT_DOUBLE_EQ(c.speed_median, 3.0);
+  const Vec3 axis = asymptote_direction(90, 0);
+  EXPECT_NEAR((axis - Vec3(0, 1, 0)).norm(), 0.0, 1e-15);
+  const Debris a = parametric_cloud(c, axis, RandomStreams(5)), b = parametric_cloud(c, axis, RandomStreams(5));
+  EXPECT_EQ(a.dv, b.dv);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const Vec3 dv(a.dv[3 * k], a.dv[3 * k + 1], a.dv[3 * k + 2]);
+    EXPECT_GE(dv.normalized().dot(axis), std::cos(20 * constants::pi / 180) - 1e-12);
+    EXPECT_GE(a.radius[k], 2.0);
+    EXPECT_LE(a.radius[k], 20.0);
+  }
+  Debris r = a;
+  recentre(r);
+  Vec3 p = Vec3::Zero();
+  double m = 0;
+  for (std::size_t k = 0; k < r.size(); ++k) p += r.mass[k] * Vec3(r.dv[3 * k], r.dv[3 * k + 1], r.dv[3 * k + 2]), m += r.mass[k];
+  EXPECT_LT((p / m).norm(), 1e-12);
+  EXPECT_THROW(CloudParameters::parse("count=0"), InputError);
+  EXPECT_THROW(CloudParameters::parse("speed=3 kg"), InputError);
+  EXPECT_THROW(CloudParameters::parse("colour=red"), InputError);
+}
+
+TEST(Propagation, CloudFromHandoffStatisticsFollowsTheCdfs) {
+  // A catalogue with tabulated CDFs as the handoff writes them: radii 1-10 m,
+  // speeds 1-3 m/s, direction cosines to the impact axis in [0.5, 1]. The
+  // drawn cloud must follow them (inverse transform, linear between points).
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / "rubble_orbits_stats_test.h5";
+  {
+    formats::Writer w(path, formats::Format::fragments);
+    const std::vector<double> m{8e6, 1e6}, x(6, 0.0), r{10.0, 5.0}, L(6, 0.0), dmg{0.5, 0.5};
+    const std::vector<std::int64_t> members{8, 1};
+    using formats::Column;
+    w.add_group("Fragments", 2,
+                {Column{"Masses", "kg", 1, std::span<const double>(m), ""},
+                 Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(x), ""},
+                 Column{"Radii", "m", 1, std::span<const double>(r), ""},
+                 Column{"AngularMomenta", "kg m^2/s", 3, std::span<const double>(L), ""},
+                 Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
+                 Column{"MeanDamage", "1", 1, std::span<const double>(dmg), ""}});
+    w.add_distribution({"size", "m", {1.0, 10.0}, {0.0, 1.0}, ""});
+    w.add_distribution({"speed_centre_of_mass", "m/s", {1.0, 3.0}, {0.0, 1.0}, ""});
+    w.add_distribution({"direction_cosine", "1", {0.5, 1.0}, {0.0, 1.0}, ""});
+    w.commit();
+  }
+  const Vec3 axis = asymptote_direction(30, 20);
+  const Debris d = cloud_from_fragments(path, 20000, axis, RandomStreams(9));
+  ASSERT_EQ(d.size(), 20000u);
+  double mean_speed = 0, mean_cos = 0, mean_r = 0;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Vec3 dv(d.dv[3 * k], d.dv[3 * k + 1], d.dv[3 * k + 2]);
+    ASSERT_GE(dv.norm(), 1.0 - 1e-12);
+    ASSERT_LE(dv.norm(), 3.0 + 1e-12);
+    ASSERT_GE(dv.normalized().dot(axis), 0.5 - 1e-12);
+    mean_speed += dv.norm(), mean_cos += dv.normalized().dot(axis), mean_r += d.radius[k];
+    // Masses at the catalogue's bulk density, 9e6 kg / (4/3 π (10³ + 5³) m³).
+    ASSERT_NEAR(d.mass[k] / (4.0 / 3 * constants::pi * std::pow(d.radius[k], 3)), 9e6 / (4.0 / 3 * constants::pi * 1125), 1e-6);
+  }
+  // Uniform CDFs: means 2 m/s, 0.75 and 5.5 m; 20,000 draws give 0.01 m/s.
+  EXPECT_NEAR(mean_speed / d.size(), 2.0, 0.02);
+  EXPECT_NEAR(mean_cos / d.size(), 0.75, 0.005);
+  EXPECT_NEAR(mean_r / d.size(), 5.5, 0.1);
+  fs::remove(path);
+}
