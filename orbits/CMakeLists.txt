@@ -13,10 +13,12 @@ add_library(rubble_orbits
   src/cloud.cpp
   src/ephemeris.cpp
   src/kepler.cpp
+  src/optimise.cpp
   src/population.cpp
   src/propagate.cpp
   src/run.cpp
   src/solver.cpp
+  src/sweep.cpp
   ${_pop_cpp})
 target_include_directories(rubble_orbits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(rubble_orbits PUBLIC rubble_core Eigen3::Eigen PRIVATE rubble_handoff OpenMP::OpenMP_CXX rubble::erfa GSL::gsl CLI11::CLI11 Boost::headers)

@@ -217,3 +217,15 @@ rubble_cli_test(orbits_disperse_no_statistics 2 "fragments.h5: /Statistics/speed
                 --out ${ORBITS_OUT}/never.h5)
 rubble_cli_test(orbits_disperse_bad_model 2 "model 'kepler': choose two-body, patched-conics, numerical or lvlh"
                 ${RUBBLE} orbits disperse --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --cloud count=10 --model kepler)
+if(MPIRUN)
+  add_test(NAME cli.orbits_sweep_ranks_and_resume
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/orbits_sweep.sh ${RUBBLE} ${MPIRUN}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/orbits/sweep_small.toml ${ORBITS_OUT}/sweep)
+  set_tests_properties(cli.orbits_sweep_ranks_and_resume PROPERTIES LABELS "cli")
+endif()
+rubble_cli_test(orbits_sweep_example 0 "task 1/1 \\(a = 0.968 au, e = 0.0242, i = 7.309 deg, lead 15 d\\): least [0-9.e-]+ at .*1 tasks \\(1 run on this rank"
+                ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/seed002_example.toml --out ${ORBITS_OUT}/seed002
+                --set search.azimuth_step_deg=45 --set search.elevation_step_deg=45)
+rubble_cli_test(orbits_sweep_unknown_key 2 "search.azimut_step_deg.*did you mean.*azimuth_step_deg"
+                ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/seed002_example.toml --out ${ORBITS_OUT}/never
+                --set search.azimut_step_deg=45)

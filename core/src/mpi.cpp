@@ -29,6 +29,10 @@ int size() {
   return s;
 }
 
+void barrier() {
+  if (active()) MPI_Barrier(MPI_COMM_WORLD);
+}
+
 Session::Session(int& argc, char**& argv) {
   int init = 0;
   MPI_Initialized(&init);

@@ -263,6 +263,27 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     }
     exit_code = 0;
   });
+
+  struct SweepOpts {
+    std::string config, out = "sweep";
+    std::vector<std::string> sets;
+    int threads = 0;
+  };
+  auto sw = std::make_shared<SweepOpts>();
+  auto* swc = orb->add_subcommand("sweep", "Orbits × lead times × approach-asymptote searches (MPI across ranks, "
+                                           "OpenMP inside; resumable)");
+  swc->add_option("CONFIG", sw->config, "Sweep configuration (TOML, docs/orbits.md)")->required();
+  swc->add_option("--out", sw->out, "Output folder (tasks/, maps/, sweep.csv)")->capture_default_str();
+  swc->add_option("--set", sw->sets, "Override a key: --set search.azimuth_step_deg=30 (repeatable)");
+  swc->add_option("--threads", sw->threads, "OpenMP threads per rank");
+  swc->callback([sw, &exit_code] {
+    if (sw->threads > 0) omp_set_num_threads(sw->threads);
+    log::banner(current_provenance());
+    const SweepSummary s = run_sweep(sw->config, sw->sets, sw->out);
+    std::printf("%zu tasks (%zu run on this rank, %zu already done); table %s\n", s.tasks, s.done_here, s.skipped,
+                s.table.string().c_str());
+    exit_code = 0;
+  });
 }
 
 }  // namespace rubble::orbits

@@ -26,5 +26,7 @@ int rank();
 int size();
 /// True when MPI has been initialised and not finalised.
 bool active();
+/// Waits for every rank (nothing without an MPI session).
+void barrier();
 
 }  // namespace rubble::mpi

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Approach-asymptote optimisation (seed 002 III.B): cost map over the sphere
+// and GSL Nelder-Mead refinement from the best cells.
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multimin.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "rubble/core/constants.hpp"
+#include "rubble/orbits/orbits.hpp"
+
+namespace rubble::orbits {
+namespace {
+
+constexpr double deg = constants::pi / 180.0;
+
+struct Objective {
+  const Propagator* p;
+  const Debris* reference;
+  int* evaluations;
+  double operator()(double az, double el) const {
+    ++*evaluations;
+    return disperse(*p, rotate_cloud(*reference, asymptote_direction(az, el))).impacting_mass_fraction;
+  }
+};
+
+double gsl_objective(const gsl_vector* x, void* params) {
+  const auto& f = *static_cast<const Objective*>(params);
+  return f(gsl_vector_get(x, 0), gsl_vector_get(x, 1));
+}
+
+/// Azimuth in [0, 360) and elevation in [-90, 90] of a direction.
+void normalise(double& az, double& el) {
+  const Vec3 d = asymptote_direction(az, el);
+  el = std::asin(std::clamp(d.z(), -1.0, 1.0)) / deg;
+  az = std::atan2(d.y(), d.x()) / deg;
+  if (az < 0) az += 360;
+}
+
+}  // namespace
+
+Debris rotate_cloud(const Debris& reference, const Vec3& axis) {
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), axis.normalized()).toRotationMatrix();
+  Debris d = reference;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Vec3 v = R * Vec3(reference.dv[3 * k], reference.dv[3 * k + 1], reference.dv[3 * k + 2]);
+    for (int j = 0; j < 3; ++j) d.dv[3 * k + j] = v[j];
+  }
+  return d;
+}
+
+AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, const SearchSettings& s) {
+  if (!(s.azimuth_step_deg > 0 && s.azimuth_step_deg <= 180 && s.elevation_step_deg > 0 && s.elevation_step_deg <= 90))
+    throw InputError("search: azimuth_step_deg must be in (0, 180] and elevation_step_deg in (0, 90]");
+  AsymptoteSearch out;
+  const int naz = std::max(1, static_cast<int>(std::lround(360.0 / s.azimuth_step_deg)));
+  const int nel = std::max(1, static_cast<int>(std::lround(180.0 / s.elevation_step_deg)));
+  for (int a = 0; a < naz; ++a) out.azimuth_deg.push_back((a + 0.5) * 360.0 / naz);
+  for (int e = 0; e < nel; ++e) out.elevation_deg.push_back(-90 + (e + 0.5) * 180.0 / nel);
+  Objective f{&p, &reference, &out.evaluations};
+  out.fraction.resize(static_cast<std::size_t>(naz) * nel);
+  for (int e = 0; e < nel; ++e)
+    for (int a = 0; a < naz; ++a) out.fraction[e * naz + a] = f(out.azimuth_deg[a], out.elevation_deg[e]);
+  std::vector<std::size_t> order(out.fraction.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) { return out.fraction[x] < out.fraction[y]; });
+  const std::size_t worst = static_cast<std::size_t>(std::max_element(out.fraction.begin(), out.fraction.end()) -
+                                                     out.fraction.begin());
+  out.worst_azimuth_deg = out.azimuth_deg[worst % naz];
+  out.worst_elevation_deg = out.elevation_deg[worst / naz];
+  out.worst_fraction = out.fraction[worst];
+  out.best_azimuth_deg = out.azimuth_deg[order[0] % naz];
+  out.best_elevation_deg = out.elevation_deg[order[0] / naz];
+  out.best_fraction = out.fraction[order[0]];
+  if (!s.refine || out.best_fraction == 0) return out;  // nothing left to lower
+  gsl_set_error_handler_off();
+  const gsl_multimin_fminimizer_type* T = gsl_multimin_fminimizer_nmsimplex2;
+  gsl_multimin_function F{&gsl_objective, 2, &f};
+  for (int k = 0; k < std::min<int>(s.starts, static_cast<int>(order.size())); ++k) {
+    gsl_vector* x = gsl_vector_alloc(2);
+    gsl_vector* step = gsl_vector_alloc(2);
+    gsl_vector_set(x, 0, out.azimuth_deg[order[k] % naz]);
+    gsl_vector_set(x, 1, out.elevation_deg[order[k] / naz]);
+    gsl_vector_set(step, 0, 0.5 * 360.0 / naz);
+    gsl_vector_set(step, 1, 0.5 * 180.0 / nel);
+    gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(T, 2);
+    gsl_multimin_fminimizer_set(m, &F, x, step);
+    for (int it = 0; it < s.max_iterations; ++it) {
+      if (gsl_multimin_fminimizer_iterate(m) != GSL_SUCCESS) break;
+      // Converged when the simplex is smaller than 0.1 deg.
+      if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m), 0.1) == GSL_SUCCESS) break;
+    }
+    if (m->fval < out.best_fraction) {
+      out.best_fraction = m->fval;
+      out.best_azimuth_deg = gsl_vector_get(m->x, 0);
+      out.best_elevation_deg = gsl_vector_get(m->x, 1);
+    }
+    gsl_multimin_fminimizer_free(m);
+    gsl_vector_free(step);
+    gsl_vector_free(x);
+  }
+  normalise(out.best_azimuth_deg, out.best_elevation_deg);
+  return out;
+}
+
+}  // namespace rubble::orbits
