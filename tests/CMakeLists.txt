@@ -225,7 +225,7 @@ if(MPIRUN)
 endif()
 rubble_cli_test(orbits_sweep_example 0 "task 1/1 \\(a = 0.968 au, e = 0.0242, i = 7.309 deg, lead 15 d\\): least [0-9.e-]+ at .*1 tasks \\(1 run on this rank"
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/seed002_example.toml --out ${ORBITS_OUT}/seed002
-                --set search.azimuth_step_deg=45 --set search.elevation_step_deg=45)
+                --set search.azimuth_step_deg=45 --set search.elevation_step_deg=45 --fresh)
 rubble_cli_test(orbits_sweep_unknown_key 2 "search.azimut_step_deg.*did you mean.*azimuth_step_deg"
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/seed002_example.toml --out ${ORBITS_OUT}/never
                 --set search.azimut_step_deg=45)

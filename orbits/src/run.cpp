@@ -268,6 +268,7 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     std::string config, out = "sweep";
     std::vector<std::string> sets;
     int threads = 0;
+    bool fresh = false;
   };
   auto sw = std::make_shared<SweepOpts>();
   auto* swc = orb->add_subcommand("sweep", "Orbits × lead times × approach-asymptote searches (MPI across ranks, "
@@ -276,10 +277,11 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
   swc->add_option("--out", sw->out, "Output folder (tasks/, maps/, sweep.csv)")->capture_default_str();
   swc->add_option("--set", sw->sets, "Override a key: --set search.azimuth_step_deg=30 (repeatable)");
   swc->add_option("--threads", sw->threads, "OpenMP threads per rank");
+  swc->add_flag("--fresh", sw->fresh, "Discard finished tasks in --out and start over");
   swc->callback([sw, &exit_code] {
     if (sw->threads > 0) omp_set_num_threads(sw->threads);
     log::banner(current_provenance());
-    const SweepSummary s = run_sweep(sw->config, sw->sets, sw->out);
+    const SweepSummary s = run_sweep(sw->config, sw->sets, sw->out, sw->fresh);
     std::printf("%zu tasks (%zu run on this rank, %zu already done); table %s\n", s.tasks, s.done_here, s.skipped,
                 s.table.string().c_str());
     exit_code = 0;

@@ -119,7 +119,8 @@ std::string read_text(const fs::path& p) {
 
 }  // namespace
 
-SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::string>& overrides, const fs::path& out) {
+SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::string>& overrides, const fs::path& out,
+                       bool fresh) {
   auto doc = config::Document::from_file(config_path);
   for (const auto& s : overrides) doc.apply_override(s);
   const SweepConfig c = read_config(doc);
@@ -128,9 +129,22 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
   const std::size_t nlead = c.lead_times.size();
   SweepSummary summary;
   summary.tasks = norbits * nlead;
+  // Finished tasks are reused only for the same configuration.
+  const std::string resolved = doc.resolved_toml();
+  const fs::path stamp = out / "config.resolved.toml";
+  if (fresh && rank == 0) {
+    fs::remove_all(out / "tasks");
+    fs::remove_all(out / "maps");
+    fs::remove(stamp);
+  }
+  mpi::barrier();
+  if (fs::exists(stamp) && read_text(stamp) != resolved)
+    throw InputError(out.string() + " holds a sweep with another configuration (" + stamp.string() +
+                     "); choose another --out, or pass --fresh to discard it");
+  mpi::barrier();
   fs::create_directories(out / "tasks");
   fs::create_directories(out / "maps");
-  if (rank == 0) write_text_atomically(out / "config.resolved.toml", doc.resolved_toml());
+  if (rank == 0) write_text_atomically(stamp, resolved);
   const State earth = earth_state(c.epoch_jd, c.ephemeris);
   std::optional<Population> pop;
   std::optional<PopulationSampler> sampler;

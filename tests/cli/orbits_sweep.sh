@@ -20,4 +20,9 @@ rm "$work/one/tasks/task_000003.csv"
 "$rubble" orbits sweep "$config" --out "$work/one" > "$work/resume.log" 2>&1
 grep -q "6 tasks (1 run on this rank, 5 already done)" "$work/resume.log" || { cat "$work/resume.log"; exit 1; }
 diff <(strip "$work/one/sweep.csv") <(strip "$work/two/sweep.csv") || { echo "orbits_sweep: resumed table differs"; exit 1; }
-echo "orbits_sweep: 1 and 2 ranks agree; resume redid 1 task"
+# Another configuration in the same folder is refused.
+if "$rubble" orbits sweep "$config" --out "$work/one" --set seed=8 > "$work/other.log" 2>&1; then
+  echo "orbits_sweep: a changed configuration reused the old tasks"; exit 1
+fi
+grep -q "holds a sweep with another configuration" "$work/other.log" || { cat "$work/other.log"; exit 1; }
+echo "orbits_sweep: 1 and 2 ranks agree; resume redid 1 task; a changed configuration is refused"

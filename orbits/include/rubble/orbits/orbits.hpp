@@ -398,13 +398,14 @@ AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, c
 /// searches; tasks are spread over MPI ranks (round robin) and use OpenMP
 /// inside; each task's numbers come from its own random stream, so results do
 /// not depend on the rank or thread count; finished tasks (files under
-/// OUT/tasks) are not redone.
+/// OUT/tasks) are not redone, unless `fresh`; a folder that holds a sweep
+/// of another configuration is an error.
 struct SweepSummary {
   std::size_t tasks = 0, done_here = 0, skipped = 0;
   std::filesystem::path table;
 };
 SweepSummary run_sweep(const std::filesystem::path& config, const std::vector<std::string>& overrides,
-                       const std::filesystem::path& out_dir);
+                       const std::filesystem::path& out_dir, bool fresh = false);
 
 /// Registers `rubble orbits` (solve, sample, disperse, sweep).
 void add_orbits_command(CLI::App& app, int& exit_code);
