@@ -39,7 +39,17 @@ if has nbody && [ -f "$run/handoff/bodies.h5" ]; then
 else
   has nbody || missing+=(nbody)
 fi
-has orbits || missing+=(orbits)
+if has orbits && [ -f "$run/handoff/fragments.h5" ]; then
+  echo "demo: stage 4/4, orbits: 20,000 fragments drawn from the handoff statistics, disrupted 15 days before"
+  echo "      impact on seed 002's sample orbit (a = 0.968 au, e = 0.0242, i = 7.309 deg), patched conics"
+  mkdir -p "$run/orbits"
+  "$rubble" orbits disperse --fragments "$run/handoff/fragments.h5" --count 20000 \
+    --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --lead-time 15d --model patched-conics \
+    --out "$run/orbits/dispersion.h5" --summary "$run/orbits/summary.csv"
+  echo "demo: the cost map over approach directions: rubble orbits sweep workflows/orbits/seed002_example.toml"
+else
+  has orbits || missing+=(orbits)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "demo: not built yet: ${missing[*]}; the campaign stops there, and no result of those stages is shown."
 fi

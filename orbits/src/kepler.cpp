@@ -19,13 +19,29 @@ double wrap_angle(double x) {
   return x < 0 ? x + two_pi : x;
 }
 
-/// Stumpff functions C(z) = (1 - cos √z)/z and S(z) = (√z - sin √z)/√z³,
-/// with their series near z = 0 and the hyperbolic forms for z < 0.
+/// Stumpff functions C(z) = (1 - cos √z)/z and S(z) = (√z - sin √z)/√z³.
+/// For |z| < 0.3 (short arcs: days on a yearly orbit) their series to z⁸,
+/// whose truncation (0.3⁹/18! < 1e-20) is below round-off, so no
+/// transcendental function is needed; otherwise the trigonometric or
+/// hyperbolic forms.
 void stumpff(double z, double& C, double& S) {
-  if (std::fabs(z) < 1e-3) {
-    // Series to z^4: truncation below 1e-17 for |z| < 1e-3.
-    C = 0.5 - z / 24.0 + z * z / 720.0 - z * z * z / 40320.0 + z * z * z * z / 3628800.0;
-    S = 1.0 / 6.0 - z / 120.0 + z * z / 5040.0 - z * z * z / 362880.0 + z * z * z * z / 39916800.0;
+  if (std::fabs(z) < 0.3) {
+    // Horner in z: C = Σ (-z)^k / (2k+2)!, S = Σ (-z)^k / (2k+3)!, k = 0..8.
+    double c = 0, sv = 0;
+    double fc[9], fs[9];
+    double f = 2;  // (2k+2)!
+    for (int k = 0; k < 9; ++k) {
+      fc[k] = 1 / f;
+      f *= (2 * k + 3);
+      fs[k] = 1 / f;
+      f *= (2 * k + 4);
+    }
+    for (int k = 8; k >= 0; --k) {
+      c = fc[k] - z * c;
+      sv = fs[k] - z * sv;
+    }
+    C = c;
+    S = sv;
   } else if (z > 0) {
     const double s = std::sqrt(z);
     C = (1 - std::cos(s)) / z;
@@ -94,7 +110,7 @@ State kepler_propagate(const State& s0, double dt, double mu) {
   // iteration well started over many revolutions).
   double t = dt;
   if (alpha > 0) {
-    const double period = two_pi / (sqmu * std::pow(alpha, 1.5));
+    const double period = two_pi / (sqmu * alpha * std::sqrt(alpha));
     t = std::remainder(dt, period);
   }
   if (t == 0) return s0;
@@ -129,10 +145,12 @@ State kepler_propagate(const State& s0, double dt, double mu) {
     const double delta = n_lag * F / denom;
     chi -= delta;
     if (!std::isfinite(chi)) break;
-    // Converged at round-off: the correction is tiny, or has stopped
+    // Laguerre's iteration converges cubically: after a correction below
+    // 1e-7 of χ the error left is of order (1e-7)³ times a modest factor, so
+    // the iteration stops there; or when the correction has stopped
     // shrinking once it is small (the residual is at the rounding level).
     const double ad = std::fabs(delta), scale = std::fabs(chi) + 1e-300;
-    if (ad <= 4e-15 * scale || (ad >= last_delta && ad < 1e-11 * scale)) {
+    if (ad <= 1e-7 * scale || (ad >= last_delta && ad < 1e-11 * scale)) {
       converged = true;
       break;
     }

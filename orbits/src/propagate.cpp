@@ -51,14 +51,17 @@ class AnalyticPropagator final : public Propagator {
     const double lead = scenario_.lead_time;
     const double mu_e = gm_sun_earth(settings_);
     // Fragment and Earth at the epoch, then the closest approach of their
-    // relative motion; refined on the Kepler orbits while it lies more than
-    // an hour from the point of evaluation (solar tides bend the relative
-    // path by ½ (GM/r³) |d| τ², below 1e-3 R_E for |d| < 1e8 m and τ < 1 h).
+    // relative motion along a straight line; re-evaluated on the Kepler
+    // orbits at the predicted time while the solar tide could bend the
+    // relative path by more than settings.approach_tolerance over the time
+    // to the closest approach (the bend is ½ (GM/r³) |d| τ²).
     double t = 0;
     State f = kepler_propagate(f0, lead, constants::GM_sun);
     State E = scenario_.earth;
     auto [tau, dist] = linear_closest(f.r - E.r, f.v - E.v);
-    for (int it = 0; it < 8 && std::fabs(tau) > 3600.0; ++it) {
+    const double rE = E.r.norm(), tide = 0.5 * constants::GM_sun / (rE * rE * rE);
+    auto bend = [&](double tau_, const State& a, const State& b) { return tide * (a.r - b.r).norm() * tau_ * tau_; };
+    for (int it = 0; it < 8 && bend(tau, f, E) > settings_.approach_tolerance; ++it) {
       const double t_new = std::clamp(t + tau, -lead, settings_.window);
       if (t_new == t) break;
       t = t_new;
@@ -413,7 +416,8 @@ class LvlhPropagator final : public Propagator {
 
 // ------------------------------------------------------------------ public
 
-PropagationSettings::PropagationSettings() : earth_gm(constants::GM_earth), window(2 * constants::day) {}
+PropagationSettings::PropagationSettings()
+    : earth_gm(constants::GM_earth), window(2 * constants::day), approach_tolerance(1e3) {}
 
 const char* model_name(Model m) {
   switch (m) {

@@ -177,7 +177,7 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
   struct DisperseOpts {
     OrbitOptions orbit;
     std::string lead = "15d", model = "patched-conics", stepper = "dopri5", fragments, cloud, out = "dispersion.h5",
-                summary, window = "2d";
+                summary, window = "2d", approach = "1 km";
     double tolerance = 1e-10, azimuth = 90, elevation = 0;
     std::size_t count = 10000;
     std::uint64_t seed = 1;
@@ -194,6 +194,8 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
       ->capture_default_str();
   dis->add_option("--tolerance", dp->tolerance, "numerical/lvlh: relative tolerance per step")->capture_default_str();
   dis->add_flag("--moon", dp->moon, "numerical: include the Moon");
+  dis->add_option("--approach-tolerance", dp->approach, "two-body/patched-conics: largest solar-tide bend of the "
+                                                        "straight-line closest approach")->capture_default_str();
   dis->add_option("--window", dp->window, "Follow encounters this long after the epoch")->capture_default_str();
   auto* frag = dis->add_option("--fragments", dp->fragments, "Draw the cloud from this catalogue's /Statistics "
                                                              "(rubble-fragments, from rubble handoff)");
@@ -226,6 +228,12 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     ps.tolerance = dp->tolerance;
     ps.moon = dp->moon;
     ps.window = parse_duration(dp->window, "--window");
+    try {
+      ps.approach_tolerance = units::parse_quantity_as(dp->approach, units::length);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(std::string("--approach-tolerance: ") + e.what());
+    }
+    if (!(ps.approach_tolerance > 0)) throw InputError("--approach-tolerance: must be positive");
     const Scenario sc = make_scenario(orbit, jd, parse_duration(dp->lead, "--lead-time"), ps.moon, eph);
     const auto prop = Propagator::make(sc, ps);
     const Vec3 axis = asymptote_direction(dp->azimuth, dp->elevation);

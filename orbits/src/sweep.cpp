@@ -90,6 +90,8 @@ SweepConfig read_config(config::Document& doc) {
   c.propagation.tolerance = pr.get_or<double>("tolerance", 1e-10);
   c.propagation.moon = pr.get_or<bool>("moon", false);
   c.propagation.window = pr.quantity_or("window", units::time, 2 * constants::day);
+  c.propagation.approach_tolerance = pr.quantity_or("approach_tolerance", units::length, 1e3);
+  if (!(c.propagation.approach_tolerance > 0)) pr.fail("approach_tolerance", "must be positive");
   auto se = root.section("search");
   c.search.azimuth_step_deg = se.get_or<double>("azimuth_step_deg", 15.0);
   c.search.elevation_step_deg = se.get_or<double>("elevation_step_deg", 15.0);

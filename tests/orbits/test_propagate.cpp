@@ -60,11 +60,12 @@ TEST(Propagation, ZeroRelativeVelocityHitsEarthInEveryModel) {
 TEST(Propagation, KeplerAgreesWithTheNumericalModelWithoutEarthsMass) {
   // Earth's GM = 0: the numerical model integrates pure two-body motion of
   // fragment and Earth, which the analytic model solves exactly; the
-  // analytic closest approach adds the straight-line relative motion over
-  // less than an hour (solar tides: below a metre here).
+  // analytic closest approach adds the straight-line relative motion,
+  // re-evaluated until the solar tide bends it by less than 1 m.
   const Scenario sc = seed_scenario(15);
   auto s2 = settings(Model::two_body), sn = settings(Model::numerical, 1e-12);
   s2.earth_gm = sn.earth_gm = 0;
+  s2.approach_tolerance = 1.0;  // straight-line closest approach good to 1 m
   sn.stepper = Stepper::fehlberg78;
   const auto two = Propagator::make(sc, s2), num = Propagator::make(sc, sn);
   // Velocity changes that make the fragments miss (a pass inside Earth ends

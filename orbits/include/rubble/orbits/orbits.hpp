@@ -226,6 +226,10 @@ struct PropagationSettings {
   bool moon = false;            ///< numerical: add the Moon (ERFA) as a third body
   double earth_gm;              ///< Earth's GM [m^3/s^2]; 0 makes Earth massless (tests)
   double window;                ///< how long after the epoch encounters are followed [s]
+  /// two-body, patched conics: the straight-line closest approach is
+  /// re-evaluated on the Kepler orbits while the solar tide could bend the
+  /// relative path by more than this [m]
+  double approach_tolerance;
   PropagationSettings();
 };
 
