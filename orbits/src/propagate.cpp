@@ -6,7 +6,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "rubble/core/constants.hpp"
 #include "rubble/orbits/orbits.hpp"
@@ -20,9 +19,8 @@ constexpr double gm_moon_ratio = 1 / 81.30056;  // M_moon / M_earth (IERS 2010 /
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t max_steps = 2000000;
 
-double gm_sun_earth(const PropagationSettings& s) {
-  return constants::GM_sun + s.earth_gm * (1 + (s.moon ? gm_moon_ratio : 0.0));
-}
+/// GM of Earth's two-body orbit about the Sun (analytic and LVLH models).
+double gm_sun_earth(const PropagationSettings& s) { return constants::GM_sun + s.earth_gm; }
 
 /// Units of the integrated systems: lengths in au, times in 1/n of a 1 au
 /// orbit (58.1 d), so positions and velocities are of order one and one
@@ -504,15 +502,15 @@ std::unique_ptr<Propagator> Propagator::make(const Scenario& sc, const Propagati
   if (!(s.tolerance > 0 && s.tolerance < 1e-2)) throw InputError("tolerance: must be in (0, 1e-2)");
   if (!(s.window > 0)) throw InputError("window: must be positive");
   if (!(sc.lead_time > 0)) throw InputError("lead time: must be positive");
+  if (s.moon && s.model != Model::numerical)
+    throw InputError(std::string("model ") + model_name(s.model) + ": the Moon is only in the numerical model");
   switch (s.model) {
     case Model::two_body:
     case Model::patched_conics: return std::make_unique<AnalyticPropagator>(sc, s);
     case Model::numerical:
       if (s.moon) return std::make_unique<NumericalPropagator<18>>(sc, s);
       return std::make_unique<NumericalPropagator<12>>(sc, s);
-    case Model::lvlh:
-      if (s.moon) throw InputError("model lvlh: the Moon is only in the numerical model");
-      return std::make_unique<LvlhPropagator>(sc, s);
+    case Model::lvlh: return std::make_unique<LvlhPropagator>(sc, s);
   }
   return nullptr;
 }

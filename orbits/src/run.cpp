@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <cmath>
-#include <fstream>
 #include <cstdio>
 #include <iostream>
 #include <sstream>

@@ -140,6 +140,26 @@ TEST(Propagation, GravitationalFocusingMatchesTheNumericalModel) {
   EXPECT_NEAR(k * (std::sqrt(1 + (b / k) * (b / k)) - 1), constants::R_earth, 1e-6);
 }
 
+TEST(Propagation, TheMoonInTheNumericalModel) {
+  // Earth and Moon start from ERFA at the epoch and are integrated back: the
+  // nominal fragment still hits, and misses move by the Moon's pull over the
+  // last days (below 2 % of the distance here); other models refuse the Moon.
+  const Scenario sc = seed_scenario(15, true);
+  auto with = settings(Model::numerical), without = settings(Model::numerical);
+  with.moon = true;
+  const auto pm = Propagator::make(sc, with), p0 = Propagator::make(sc, without);
+  EXPECT_TRUE(pm->propagate(pm->disruption_state()).impact);
+  for (const Vec3& dv : {Vec3(0, 0, 130), Vec3(0, 0, -150), Vec3(0, 30, 0)}) {
+    const Encounter a = pm->propagate(with_dv(*pm, dv)), b = p0->propagate(with_dv(*p0, dv));
+    ASSERT_FALSE(b.impact);
+    EXPECT_NE(a.distance, b.distance);
+    EXPECT_NEAR(a.distance / b.distance, 1.0, 0.02) << dv.transpose();
+  }
+  auto lv = settings(Model::lvlh);
+  lv.moon = true;
+  EXPECT_THROW(Propagator::make(sc, lv), InputError);
+}
+
 TEST(Propagation, HyperbolicAndNearParabolicFragmentsStayFinite) {
   // A fragment given 20 km/s leaves the Sun on a hyperbola; one given just
   // the local escape speed is parabolic. No model may return NaN or hang.
