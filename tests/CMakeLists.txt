@@ -229,3 +229,9 @@ rubble_cli_test(orbits_sweep_example 0 "task 1/1 \\(a = 0.968 au, e = 0.0242, i 
 rubble_cli_test(orbits_sweep_unknown_key 2 "search.azimut_step_deg.*did you mean.*azimuth_step_deg"
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/seed002_example.toml --out ${ORBITS_OUT}/never
                 --set search.azimut_step_deg=45)
+
+# workflows: a tiny campaign and study on Snakemake, with the report
+add_test(NAME workflows.campaign_report
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_report.sh ${CMAKE_SOURCE_DIR} ${RUBBLE}
+                 ${CMAKE_CURRENT_BINARY_DIR}/campaign_out)
+set_tests_properties(workflows.campaign_report PROPERTIES LABELS "cli" TIMEOUT 600)

@@ -1,55 +1,37 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# The main job: the end-to-end campaign on the embedded default scene
-# (hydro -> handoff -> nbody -> orbits). Installs and builds what is missing
-# first. Runs the stages that exist and says plainly which are not built yet.
+# The main job: the embedded default campaign end to end (hydro -> handoff ->
+# nbody -> orbits -> figures -> report) on Snakemake, then a short summary and
+# the path of the report. Installs and builds what is missing first. A rerun
+# redoes only what changed or did not finish.
+#   ./workflows/demo.sh [--out DIR]        (default runs/demo)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${RUBBLE_BUILD_DIR:-$root/build}"
 run="${RUBBLE_DEMO_DIR:-$root/runs/demo}"
+[ "${1:-}" = "--out" ] && run=$2
 "$root/workflows/setup.sh"
-rubble="$build/bin/rubble"
-"$rubble" --version
-
-# The subcommands this build has, from `rubble --help`.
-available=$("$rubble" --help | awk '/^Subcommands:/ {on = 1; next} on && !NF {exit} on {print $1}')
-has() { grep -qx "$1" <<<"$available"; }
-
-missing=()
-last=""
-if has hydro; then
-  echo "demo: stage 1/4, hydro: a 6 km/s impactor into a porous, cohesive basalt half-sphere (seed 001 set-up)"
-  "$rubble" hydro run "$root/workflows/scenes/kinetic_impactor_porous.toml" --out "$run/hydro"
-  last=$(ls "$run"/hydro/state_*.h5 | sort | tail -1)
-  "$rubble" inspect --validate "$last"
-  echo "demo: hydro outputs in $run/hydro (open series.xmf in ParaView; steps.csv has the energy log)"
-else
-  missing+=(hydro)
-fi
-if has handoff && [ -n "$last" ]; then
-  echo "demo: stage 2/4, handoff: fragments, statistics, beta and N-body bodies of the last state"
-  mkdir -p "$run/handoff"
-  "$rubble" handoff "$last" --out "$run/handoff/fragments.h5" --bodies "$run/handoff/bodies.h5"
-else
-  has handoff || missing+=(handoff)
-fi
-if has nbody && [ -f "$run/handoff/bodies.h5" ]; then
-  echo "demo: stage 3/4, nbody: the fragments under their own gravity for 2 hours, merging on contact"
-  "$rubble" nbody run "$run/handoff/bodies.h5" --out "$run/nbody" --duration 2h --set run.outputs=4
-else
-  has nbody || missing+=(nbody)
-fi
-if has orbits && [ -f "$run/handoff/fragments.h5" ]; then
-  echo "demo: stage 4/4, orbits: 20,000 fragments drawn from the handoff statistics, disrupted 15 days before"
-  echo "      impact on seed 002's sample orbit (a = 0.968 au, e = 0.0242, i = 7.309 deg), patched conics"
-  mkdir -p "$run/orbits"
-  "$rubble" orbits disperse --fragments "$run/handoff/fragments.h5" --count 20000 \
-    --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --lead-time 15d --model patched-conics \
-    --out "$run/orbits/dispersion.h5" --summary "$run/orbits/summary.csv"
-  echo "demo: the cost map over approach directions: rubble orbits sweep workflows/orbits/seed002_example.toml"
-else
-  has orbits || missing+=(orbits)
-fi
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "demo: not built yet: ${missing[*]}; the campaign stops there, and no result of those stages is shown."
-fi
+"${RUBBLE_BUILD_DIR:-$root/build}/bin/rubble" --version
+echo "demo: the default campaign (workflows/campaigns/default.toml): a 6 km/s impactor into a porous, cohesive"
+echo "      basalt half-sphere (seed 001 set-up), its fragments, their reaccumulation for 2 h, and their"
+echo "      dispersion on an impacting orbit sampled from the PHA population, 5 to 30 days before impact"
+RUBBLE="${RUBBLE_BUILD_DIR:-$root/build}/bin/rubble" \
+  "$root/workflows/campaign.sh" "$root/workflows/campaigns/default.toml" --out "$run" -- --quiet all
+/usr/bin/python3 - "$run/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+o = s["orbit"]
+print("demo: summary")
+print(f"  fragments after the impact:         {s['fragments']}")
+print(f"  largest remnant (mass fraction):    {s['largest_remnant_fraction']:.4f} after fragmentation, "
+      f"{s.get('reaccumulated_largest_fraction', float('nan')):.4f} after reaccumulation")
+print(f"  beta:                               {s['beta']:.3f}")
+print(f"  impacting orbit:                    a = {o['a_au']:.4f} au, e = {o['e']:.4f}, i = {o['i_deg']:.2f} deg, "
+      f"impact {o['epoch']}")
+for d in s["dispersion"]:
+    print(f"  impacting mass fraction, lead {d['lead_time_d']:g} d: {d['impacting_mass_fraction']:.4g} ({d['model']})")
+if "best_asymptote_fraction" in s:
+    print(f"  best approach asymptote ({s['sweep_lead_time_d']:g} d):  {s['best_asymptote_fraction']:.4g} at "
+          f"azimuth {s['best_asymptote_deg'][0]:.0f}, elevation {s['best_asymptote_deg'][1]:.0f} deg "
+          f"(worst {s['worst_asymptote_fraction']:.4g})")
+PY
+echo "demo: report: $run/report.html (and report.md; figures in $run/figures)"

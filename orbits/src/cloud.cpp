@@ -138,6 +138,27 @@ Debris cloud_from_fragments(const std::filesystem::path& path, std::size_t count
   return d;
 }
 
+Debris cloud_from_catalogue(const std::filesystem::path& path, const Vec3& axis) {
+  const h5::File f = formats::open(path, formats::Format::fragments);
+  Debris d;
+  d.mass = formats::read_field<double>(f, "Fragments", "Masses", 1);
+  d.radius = formats::read_field<double>(f, "Fragments", "Radii", 1);
+  const auto v = formats::read_field<double>(f, "Fragments", "Velocities", 3);
+  Vec3 p = Vec3::Zero();
+  for (std::size_t k = 0; k < d.size(); ++k) p += d.mass[k] * Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+  if (d.size() == 0) throw InputError(path.string() + ": the catalogue has no fragments");
+  // The impact axis: the system's momentum (the target was at rest). A
+  // catalogue without net momentum has no axis; then +z stands for it.
+  const Vec3 from = p.norm() > 0 ? Vec3(p.normalized()) : Vec3::UnitZ();
+  const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(from, axis.normalized()).toRotationMatrix();
+  d.dv.resize(3 * d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Vec3 w = R * Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+    for (int j = 0; j < 3; ++j) d.dv[3 * k + j] = w[j];
+  }
+  return d;
+}
+
 void recentre(Debris& d) {
   double m = 0;
   Vec3 p = Vec3::Zero();

@@ -176,7 +176,7 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
   struct DisperseOpts {
     OrbitOptions orbit;
     std::string lead = "15d", model = "patched-conics", stepper = "dopri5", fragments, cloud, out = "dispersion.h5",
-                summary, window = "2d", approach = "1 km";
+                summary, window = "2d", approach = "1 km", cloud_from = "statistics";
     double tolerance = 1e-10, azimuth = 90, elevation = 0;
     std::size_t count = 10000;
     std::uint64_t seed = 1;
@@ -202,6 +202,9 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
                                                    "rmin=1 m,rmax=50 m,slope=2.5,density=2000");
   frag->excludes(cl);
   dis->add_option("--count", dp->count, "Fragments drawn from --fragments")->capture_default_str();
+  dis->add_option("--cloud-from", dp->cloud_from, "--fragments: draw 'statistics' (count fragments from the CDFs) "
+                                                  "or take the 'catalogue' fragments themselves")
+      ->capture_default_str();
   dis->add_option("--azimuth", dp->azimuth, "Approach asymptote azimuth in the orbit plane from radial [deg]")
       ->capture_default_str();
   dis->add_option("--elevation", dp->elevation, "Approach asymptote elevation towards the orbit normal [deg]")
@@ -237,8 +240,11 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     const auto prop = Propagator::make(sc, ps);
     const Vec3 axis = asymptote_direction(dp->azimuth, dp->elevation);
     const RandomStreams streams(dp->seed);
-    Debris d = dp->fragments.empty() ? parametric_cloud(CloudParameters::parse(dp->cloud), axis, streams)
-                                     : cloud_from_fragments(dp->fragments, dp->count, axis, streams);
+    if (dp->cloud_from != "statistics" && dp->cloud_from != "catalogue")
+      throw InputError("--cloud-from: '" + dp->cloud_from + "' is neither 'statistics' nor 'catalogue'");
+    Debris d = !dp->fragments.empty() && dp->cloud_from == "catalogue" ? cloud_from_catalogue(dp->fragments, axis)
+               : !dp->fragments.empty() ? cloud_from_fragments(dp->fragments, dp->count, axis, streams)
+                                        : parametric_cloud(CloudParameters::parse(dp->cloud), axis, streams);
     if (!dp->keep_drift) recentre(d);
     log::info("orbits disperse: ", d.size(), " fragments, ", branch_name(orbit.branch), " ", node_name(orbit.node),
               " orbit a = ", orbit.elements.a / constants::au, " au, e = ", orbit.elements.e, ", i = ",
@@ -251,7 +257,8 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
               ", asymptote (", dp->azimuth, ", ", dp->elevation, ") deg, threads ", omp_get_max_threads());
     const Dispersion r = disperse(*prop, d);
     DispersionRecord rec{&sc, &orbit, &ps, dp->azimuth, dp->elevation,
-                         dp->fragments.empty() ? "parametric: " + dp->cloud : dp->fragments};
+                         dp->fragments.empty() ? "parametric: " + dp->cloud
+                                               : dp->cloud_from + " of " + dp->fragments};
     write_dispersion(dp->out, *prop, d, r, rec);
     std::printf("impacting mass fraction %.6g, number fraction %.6g (%zu fragments, %.3g s, %.3g propagations/s)\n",
                 r.impacting_mass_fraction, r.impacting_number_fraction, d.size(), r.wall_seconds,

@@ -36,7 +36,7 @@ struct SweepConfig {
   std::size_t orbit_count = 0;
   std::string branch, node;
   // cloud
-  std::string parametric, fragments;
+  std::string parametric, fragments, cloud_from = "statistics";
   std::size_t fragment_count = 10000;
   bool recentre = true;
   PropagationSettings propagation;
@@ -83,6 +83,7 @@ SweepConfig read_config(config::Document& doc) {
   if (c.parametric.empty() == c.fragments.empty())
     cl.fail("parametric", "give exactly one of cloud.parametric (\"count=1e4,speed=5 m/s,...\") and cloud.fragments");
   c.fragment_count = static_cast<std::size_t>(cl.get_or<std::int64_t>("count", 10000));
+  c.cloud_from = cl.choice_or("from", {"statistics", "catalogue"}, "statistics");
   c.recentre = cl.get_or<bool>("recentre", true);
   auto pr = root.section("propagation");
   c.propagation.model = parse_model(pr.choice_or("model", {"two-body", "patched-conics", "numerical", "lvlh"},
@@ -195,9 +196,10 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
     const Scenario scen = make_scenario(*orbit, c.epoch_jd, c.lead_times[j], c.propagation.moon, c.ephemeris);
     const auto prop = Propagator::make(scen, c.propagation);
     const RandomStreams cloud_streams(splitmix64(c.seed ^ splitmix64(task + 1)));
-    Debris ref = c.parametric.empty()
-                     ? cloud_from_fragments(c.fragments, c.fragment_count, Vec3::UnitX(), cloud_streams)
-                     : parametric_cloud(CloudParameters::parse(c.parametric), Vec3::UnitX(), cloud_streams);
+    Debris ref = !c.parametric.empty() ? parametric_cloud(CloudParameters::parse(c.parametric), Vec3::UnitX(), cloud_streams)
+                 : c.cloud_from == "catalogue"
+                     ? cloud_from_catalogue(c.fragments, Vec3::UnitX())
+                     : cloud_from_fragments(c.fragments, c.fragment_count, Vec3::UnitX(), cloud_streams);
     if (c.recentre) recentre(ref);
     const AsymptoteSearch s = search_asymptote(*prop, ref, c.search);
     const double along = disperse(*prop, rotate_cloud(ref, asymptote_direction(90, 0))).impacting_mass_fraction;

@@ -16,11 +16,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-out = sys.argv[1]
-rows = {int(r["task"]): r for r in csv.DictReader(open(os.path.join(out, "sweep.csv")))}
-tasks = [int(t) for t in sys.argv[2:]] or sorted(rows)
-for task in tasks:
-    r = rows[task]
+
+def plot(out, task, path, row=None):
+    """Draws the cost map of one task of the sweep in folder `out` into `path`."""
+    r = row or {int(x["task"]): x for x in csv.DictReader(open(os.path.join(out, "sweep.csv")))}[task]
     m = list(csv.DictReader(open(os.path.join(out, "maps", f"task_{task:06d}.csv"))))
     az = np.array(sorted({float(x["azimuth_deg"]) for x in m}))
     el = np.array(sorted({float(x["elevation_deg"]) for x in m}))
@@ -48,6 +47,14 @@ for task in tasks:
                  f"lead {float(r['lead_time_d']):.3g} d, {r['model']}", fontsize=10)
     ax.legend(loc="upper right", fontsize=8)
     fig.tight_layout()
-    path = os.path.join(out, f"cost_map_task_{task:06d}.png")
     fig.savefig(path, dpi=120)
-    print(path)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    out = sys.argv[1]
+    rows = {int(r["task"]): r for r in csv.DictReader(open(os.path.join(out, "sweep.csv")))}
+    for task in [int(t) for t in sys.argv[2:]] or sorted(rows):
+        path = os.path.join(out, f"cost_map_task_{task:06d}.png")
+        plot(out, task, path, rows[task])
+        print(path)

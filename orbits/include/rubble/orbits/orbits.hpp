@@ -341,6 +341,16 @@ Debris parametric_cloud(const CloudParameters& p, const Vec3& asymptote, const R
 Debris cloud_from_fragments(const std::filesystem::path& fragments, std::size_t count, const Vec3& asymptote,
                             const RandomStreams& streams);
 
+/// The fragments of a rubble-fragments catalogue themselves (the handoff's,
+/// or the reaccumulated one of `rubble nbody`): each keeps its mass, radius
+/// and velocity, turned so that the file's impact axis (the direction of the
+/// system's total momentum, which is the impactor's) points along the
+/// asymptote: Δv_i = R v_i. The mass distribution and the correlation of
+/// size and speed are kept exactly (the largest remnant stays one body); the
+/// system's centre-of-mass speed (the impact's push) is in the Δv until
+/// recentre() removes it.
+Debris cloud_from_catalogue(const std::filesystem::path& fragments, const Vec3& asymptote);
+
 /// Removes the mass-weighted mean velocity, so that the cloud's centre of
 /// mass stays on the nominal (impacting) orbit.
 void recentre(Debris& d);
