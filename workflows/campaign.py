@@ -162,9 +162,11 @@ def load_campaign(path):
 
 
 def load_study(path):
-    """A study: [study] campaign = FILE, name; [grid] "scene.key" = [values].
-    Returns {run_id: campaign} with each run's overrides appended to hydro.set,
-    and the grid as {run_id: {key: value}}."""
+    """A study: [study] campaign = FILE, name; [grid] KEY = [values], where
+    KEY is a scene key ("materials.target.porosity.porosity", appended to
+    hydro.set), "nbody:key.path" (appended to nbody.set) or
+    "campaign:section.key" (a campaign value, e.g. "campaign:orbits.model").
+    Returns the name, {run_id: campaign} and the grid as {run_id: {key: value}}."""
     raw = _read_toml(path)
     for section in raw:
         if section not in ("study", "grid"):
@@ -185,14 +187,26 @@ def load_study(path):
     for k in keys:
         if not isinstance(grid[k], list) or not grid[k]:
             raise CampaignError(f"{path}: [grid] {k} must be a non-empty list of values")
+    for k in keys:
+        if k.startswith("campaign:"):
+            sec, _, key = k[len("campaign:"):].partition(".")
+            if sec not in SCHEMA or key not in SCHEMA[sec]:
+                raise CampaignError(f"{path}: [grid] {k}: no campaign key {sec}.{key}")
     runs, values = {}, {}
     for n, combo in enumerate(itertools.product(*(grid[k] for k in keys))):
         rid = f"run_{n:03d}"
-        c = copy.deepcopy(campaign)
+        raw_c = copy.deepcopy(campaign)
         for k, v in zip(keys, combo):
-            c["hydro"]["set"].append(f"{k}={toml_value(v)}")
-        c["campaign"]["name"] = f"{st.get('name', 'study')}/{rid}"
-        runs[rid] = c
+            if k.startswith("campaign:"):  # a campaign key, e.g. campaign:orbits.model
+                sec, _, key = k[len("campaign:"):].partition(".")
+                raw_c[sec][key] = v
+            elif k.startswith("nbody:"):   # an N-body configuration override
+                raw_c["nbody"]["set"].append(f"{k[len('nbody:'):]}={toml_value(v)}")
+            else:                          # a scene key (hydro --set)
+                raw_c["hydro"]["set"].append(f"{k}={toml_value(v)}")
+        raw_c["campaign"]["name"] = f"{st.get('name', 'study')}/{rid}"
+        # Check the changed campaign again (types, choices).
+        runs[rid] = resolve(raw_c, cpath)
         values[rid] = dict(zip(keys, combo))
     return st.get("name", "study"), runs, values
 

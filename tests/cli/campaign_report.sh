@@ -39,6 +39,13 @@ done
 grep -q "^rule disperse:" "$work/changed.log" || { echo "changing a lead time did not rerun disperse"; exit 1; }
 [ "$(stat -c %Y "$work/tiny/hydro/last_state.txt")" = "$state_before" ] || { echo "hydro output was rewritten"; exit 1; }
 [ -s "$work/tiny/orbits/lead_10d/summary.csv" ] || { echo "no summary for the new lead time"; exit 1; }
+# Interrupted in the hydro stage (its completion marker not yet written, the
+# states so far on disk): the rerun continues from the last state.
+rm "$work/tiny/hydro/last_state.txt"
+last=$(ls "$work/tiny/hydro"/state_*.h5 | sort | tail -1)
+run "$work/tiny_changed.toml" --out "$work/tiny" > "$work/resume.log" 2>&1 || { tail -30 "$work/resume.log"; exit 1; }
+grep -q "restart from .*$(basename "$last")" "$work/resume.log" || { echo "hydro did not continue from $last"; tail -30 "$work/resume.log"; exit 1; }
+[ -s "$work/tiny/report.html" ] || exit 1
 # A bad campaign is refused before anything runs.
 if run "$root/tests/campaign/bad.toml" --out "$work/bad" > "$work/bad.log" 2>&1; then echo "bad.toml was accepted"; exit 1; fi
 grep -q "\[orbits\] has no key 'lead_time' (did you mean 'lead_times'?)" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
@@ -47,4 +54,4 @@ grep -q "\[orbits\] has no key 'lead_time' (did you mean 'lead_times'?)" "$work/
 run "$root/tests/campaign/tiny_study.toml" --out "$work/study" > "$work/study.log" 2>&1 || { tail -30 "$work/study.log"; exit 1; }
 [ "$(wc -l < "$work/study/study.csv")" = 3 ] || { cat "$work/study/study.csv"; exit 1; }
 head -1 "$work/study/study.csv" | grep -q "^run,materials.target.porosity.porosity,largest_remnant_fraction" || exit 1
-echo "campaign_report: report with 7 figures; rerun idle; a lead-time change reran only the orbit stages; bad file refused; study table of 2 runs"
+echo "campaign_report: report with 7 figures; rerun idle; a lead-time change reran only the orbit stages; an interrupted hydro stage continued; bad file refused; study table of 2 runs"

@@ -246,3 +246,41 @@ TEST(Propagation, CloudFromHandoffStatisticsFollowsTheCdfs) {
   EXPECT_NEAR(mean_r / d.size(), 5.5, 0.1);
   fs::remove(path);
 }
+
+TEST(Propagation, CloudFromACatalogueKeepsItsFragments) {
+  // Two fragments moving along +z (the impact axis: the system's momentum):
+  // the cloud keeps their masses and radii, and turns their velocities so
+  // that +z becomes the asymptote, keeping speeds and the angle between them.
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / "rubble_orbits_catalogue_test.h5";
+  {
+    formats::Writer w(path, formats::Format::fragments);
+    const std::vector<double> m{9e6, 1e6}, x(6, 0.0), v{0, 0, 1, 3, 0, 4}, r{10.0, 5.0}, L(6, 0.0), dmg{0, 1};
+    const std::vector<std::int64_t> members{9, 1};
+    using formats::Column;
+    w.add_group("Fragments", 2,
+                {Column{"Masses", "kg", 1, std::span<const double>(m), ""},
+                 Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
+                 Column{"Radii", "m", 1, std::span<const double>(r), ""},
+                 Column{"AngularMomenta", "kg m^2/s", 3, std::span<const double>(L), ""},
+                 Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
+                 Column{"MeanDamage", "1", 1, std::span<const double>(dmg), ""}});
+    w.commit();
+  }
+  const Vec3 axis = asymptote_direction(270, 0);
+  Debris d = cloud_from_catalogue(path, axis);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(d.mass, (std::vector<double>{9e6, 1e6}));
+  EXPECT_EQ(d.radius, (std::vector<double>{10.0, 5.0}));
+  const Vec3 a(d.dv[0], d.dv[1], d.dv[2]), b(d.dv[3], d.dv[4], d.dv[5]);
+  EXPECT_NEAR(a.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(b.norm(), 5.0, 1e-12);
+  EXPECT_NEAR(a.dot(b), 4.0, 1e-12);  // (0,0,1)·(3,0,4)
+  // The total momentum (9e6 (0,0,1) + 1e6 (3,0,4)) now points along the asymptote.
+  const Vec3 p = 9e6 * a + 1e6 * b;
+  EXPECT_NEAR(p.normalized().dot(axis), 1.0, 1e-12);
+  recentre(d);
+  EXPECT_LT((9e6 * Vec3(d.dv[0], d.dv[1], d.dv[2]) + 1e6 * Vec3(d.dv[3], d.dv[4], d.dv[5])).norm(), 1e-6);
+  fs::remove(path);
+}
