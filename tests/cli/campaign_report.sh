@@ -39,9 +39,11 @@ done
 grep -q "^rule disperse:" "$work/changed.log" || { echo "changing a lead time did not rerun disperse"; exit 1; }
 [ "$(stat -c %Y "$work/tiny/hydro/last_state.txt")" = "$state_before" ] || { echo "hydro output was rewritten"; exit 1; }
 [ -s "$work/tiny/orbits/lead_10d/summary.csv" ] || { echo "no summary for the new lead time"; exit 1; }
-# Interrupted in the hydro stage (its completion marker not yet written, the
-# states so far on disk): the rerun continues from the last state.
-rm "$work/tiny/hydro/last_state.txt"
+# Interrupted in the hydro stage (its completion marker and everything after
+# it not yet written, the states so far on disk): the rerun continues from
+# the last state.
+rm -r "$work/tiny/hydro/last_state.txt" "$work/tiny/handoff" "$work/tiny/nbody" "$work/tiny/orbits" \
+      "$work/tiny/figures" "$work/tiny/report.html" "$work/tiny/report.md" "$work/tiny/summary.json"
 last=$(ls "$work/tiny/hydro"/state_*.h5 | sort | tail -1)
 run "$work/tiny_changed.toml" --out "$work/tiny" > "$work/resume.log" 2>&1 || { tail -30 "$work/resume.log"; exit 1; }
 grep -q "restart from .*$(basename "$last")" "$work/resume.log" || { echo "hydro did not continue from $last"; tail -30 "$work/resume.log"; exit 1; }
