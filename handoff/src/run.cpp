@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -53,6 +54,19 @@ void write_fragments(const fs::path& path, const Particles& p, const std::vector
                                 pm[3 * k + c] = f[k].principal[c];
     for (int c = 0; c < 6; ++c) I[6 * k + c] = f[k].inertia[c];
   }
+  // Material make-up: each fragment's mass fraction of every material of the
+  // state (columns in the order of the dataset's MaterialOrder attribute).
+  std::vector<std::int32_t> materials(p.material.begin(), p.material.end());
+  std::sort(materials.begin(), materials.end());
+  materials.erase(std::unique(materials.begin(), materials.end()), materials.end());
+  const std::size_t nm = std::max<std::size_t>(1, materials.size());
+  std::vector<double> makeup(n * nm, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const auto k = static_cast<std::size_t>(frag[i]);
+    const auto col = static_cast<std::size_t>(std::lower_bound(materials.begin(), materials.end(), p.material[i]) -
+                                              materials.begin());
+    makeup[k * nm + col] += p.m[i] / f[k].mass;
+  }
   formats::Writer w(path, formats::Format::fragments);
   w.set_time(p.time, 0);
   w.set_parameters_text(describe(o));
@@ -65,7 +79,14 @@ void write_fragments(const fs::path& path, const Particles& p, const std::vector
                Column{"FragmentIDs", "1", 1, std::span<const std::int64_t>(ids), ""},
                Column{"PrincipalMoments", "kg m^2", 3, d(pm), "principal moments of inertia, ascending"},
                Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(mat), "the material holding most of the mass"},
-               Column{"MaterialFractions", "1", 1, d(matf), "mass fraction of that material"}});
+               Column{"MaterialFractions", "1", 1, d(matf), "mass fraction of that material"},
+               Column{"MaterialMassFractions", "1", nm, d(makeup),
+                      "mass fraction of each material (columns: the MaterialOrder attribute's material ids)"}});
+  {
+    const std::vector<std::int64_t> order(materials.begin(), materials.end());
+    w.file().group("Fragments").dataset("MaterialMassFractions").set_attribute("MaterialOrder",
+                                                                              std::span<const std::int64_t>(order));
+  }
   w.add_group("Membership", p.size(),
               {Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(p.id), ""},
                Column{"FragmentIDs", "1", 1, std::span<const std::int64_t>(frag), ""}});

@@ -366,4 +366,85 @@ TEST(Handoff, BadInputGivesClearErrors) {
     w.commit();
   }
   EXPECT_THROW(read_particles(bodies), InputError);
+  // an empty state: a clear error, nothing written
+  const auto empty = dir / "empty.h5";
+  {
+    using formats::Column;
+    const std::vector<double> none;
+    const std::vector<std::int64_t> no_ids;
+    const std::vector<std::int32_t> no_mat;
+    formats::Writer w(empty, formats::Format::state);
+    w.set_time(0, 0);
+    w.set_parameters_text("");
+    w.add_group("PartType0", 0,
+                {Column{"Coordinates", "m", 3, std::span<const double>(none), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(none), ""},
+                 Column{"Masses", "kg", 1, std::span<const double>(none), ""},
+                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(no_ids), ""},
+                 Column{"Density", "kg/m^3", 1, std::span<const double>(none), ""},
+                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(none), ""},
+                 Column{"SmoothingLength", "m", 1, std::span<const double>(none), ""},
+                 Column{"Pressure", "Pa", 1, std::span<const double>(none), ""},
+                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(none), ""},
+                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(no_mat), ""},
+                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(no_mat), ""}});
+    w.add_material({"rock", 0, {}, {}});
+    w.commit();
+  }
+  o.fragments_out = dir / "from_empty.h5";
+  try {
+    run(empty, o);
+    FAIL() << "no error for an empty state";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no particles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("empty.h5"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.fragments_out));
+}
+
+TEST(Handoff, MaterialMakeUpOfEachFragment) {
+  // Two touching particles of materials 0 (1 kg) and 1 (3 kg), one far away
+  // of material 1: make-up (0.25, 0.75) and (0, 1), columns in the order of
+  // the MaterialOrder attribute.
+  const auto dir = samples::temp_dir("handoff_makeup");
+  const auto state = dir / "two.h5";
+  {
+    std::vector<double> x = {0, 0, 0, 1, 0, 0, 50, 0, 0}, v(9, 0.0), m = {1, 3, 2}, one(3, 1.0), rho(3, 2000.0),
+                        dmg(3, 0.0);
+    std::vector<std::int64_t> id = {0, 1, 2};
+    std::vector<std::int32_t> mat = {0, 1, 1}, body(3, 0);
+    using formats::Column;
+    formats::Writer w(state, formats::Format::state);
+    w.set_time(1.0, 1);
+    w.set_parameters_text("");
+    w.add_group("PartType0", 3,
+                {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
+                 Column{"Masses", "kg", 1, std::span<const double>(m), ""},
+                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
+                 Column{"Density", "kg/m^3", 1, std::span<const double>(rho), ""},
+                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(one), ""},
+                 Column{"SmoothingLength", "m", 1, std::span<const double>(one), ""},
+                 Column{"Pressure", "Pa", 1, std::span<const double>(one), ""},
+                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(one), ""},
+                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(mat), ""},
+                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(body), ""},
+                 Column{"Damage", "1", 1, std::span<const double>(dmg), ""}});
+    w.add_material({"rock", 0, {}, {}});
+    w.add_material({"ice", 1, {}, {}});
+    w.commit();
+  }
+  Options o;
+  o.fragments_out = dir / "f.h5";
+  const auto s = run(state, o);
+  ASSERT_EQ(s.fragments, 2u);
+  const auto f = h5::File::open(o.fragments_out);
+  const auto order = f.group("Fragments").dataset("MaterialMassFractions").attribute_ints("MaterialOrder");
+  EXPECT_EQ(order, (std::vector<std::int64_t>{0, 1}));
+  const auto frac = formats::read_field<double>(f, "Fragments", "MaterialMassFractions", 2);
+  ASSERT_EQ(frac.size(), 4u);
+  EXPECT_DOUBLE_EQ(frac[0], 0.25);  // fragment 0 (the heavier, 4 kg)
+  EXPECT_DOUBLE_EQ(frac[1], 0.75);
+  EXPECT_DOUBLE_EQ(frac[2], 0.0);   // fragment 1 (2 kg)
+  EXPECT_DOUBLE_EQ(frac[3], 1.0);
 }
