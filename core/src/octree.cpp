@@ -286,17 +286,24 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
 #endif
     std::sort(order_.begin(), order_.end(), before);
   std::vector<std::uint64_t> sorted(n_);
+#pragma omp parallel for schedule(static) if (n_ > parallel_threshold)
   for (std::size_t k = 0; k < n_; ++k) sorted[k] = keys_[order_[k]];
   keys_.swap(sorted);
 
-  for (auto* v : {&px_, &py_, &pz_, &pm_, &peps_, &preach_}) v->resize(n_);
+  // Masses and softenings only exist for gravity trees (a clustering tree
+  // of 1e7 particles saves 160 MB of arrays, and their first touch).
+  const bool keep_eps = has_mass_ || !eps.empty();
+  for (auto* v : {&px_, &py_, &pz_, &preach_}) v->resize(n_);
+  pm_.resize(has_mass_ ? n_ : 0);
+  peps_.resize(keep_eps ? n_ : 0);
+#pragma omp parallel for schedule(static) if (n_ > parallel_threshold)
   for (std::size_t k = 0; k < n_; ++k) {
     const std::size_t i = order_[k];
     px_[k] = x[3 * i];
     py_[k] = x[3 * i + 1];
     pz_[k] = x[3 * i + 2];
-    pm_[k] = has_mass_ ? m[i] : 0.0;
-    peps_[k] = eps.empty() ? 0.0 : eps[i];
+    if (has_mass_) pm_[k] = m[i];
+    if (keep_eps) peps_[k] = eps.empty() ? 0.0 : eps[i];
     preach_[k] = has_reach_ ? reach[i] : 0.0;
   }
 
@@ -364,9 +371,11 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
     for (std::uint32_t k = first; k < last; ++k) {
       const double p[3] = {px_[k], py_[k], pz_[k]};
       add_box(p, p);
-      mass += pm_[k];
-      for (int d = 0; d < 3; ++d) com[d] += pm_[k] * p[d];
-      eps = std::max(eps, peps_[k]);
+      if (has_mass_) {
+        mass += pm_[k];
+        for (int d = 0; d < 3; ++d) com[d] += pm_[k] * p[d];
+      }
+      if (!peps_.empty()) eps = std::max(eps, peps_[k]);
       reach = std::max(reach, preach_[k]);
     }
   } else {
@@ -701,8 +710,12 @@ std::vector<std::int64_t> rank_by_mass(const std::vector<std::uint32_t>& label, 
   std::sort(roots.begin(), roots.end(), [&](std::uint32_t a, std::uint32_t b) {
     return total[a] > total[b] || (total[a] == total[b] && min_id[a] < min_id[b]);
   });
-  std::vector<std::int64_t> rank(n, -1), out(n);
+  // min_id is not needed after the sort: it holds the roots' ranks now (every
+  // label is a root, so no other entry is read).
+  std::vector<std::int64_t>& rank = min_id;
   for (std::size_t k = 0; k < roots.size(); ++k) rank[roots[k]] = static_cast<std::int64_t>(k);
+  std::vector<std::int64_t> out(n);
+#pragma omp parallel for schedule(static) if (n > parallel_threshold)
   for (std::size_t i = 0; i < n; ++i) out[i] = rank[label[i]];
   count = roots.size();
   return out;
