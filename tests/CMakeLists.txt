@@ -235,3 +235,9 @@ add_test(NAME workflows.campaign_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_report.sh ${CMAKE_SOURCE_DIR} ${RUBBLE}
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_out)
 set_tests_properties(workflows.campaign_report PROPERTIES LABELS "cli" TIMEOUT 600)
+
+# hydro energy sources (issue 9)
+add_test(NAME cli.hydro_energy_source
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/energy_source.sh ${RUBBLE} ${CMAKE_CURRENT_SOURCE_DIR}/hydro/scenes
+                 ${CMAKE_CURRENT_BINARY_DIR}/energy_source_out)
+set_tests_properties(cli.hydro_energy_source PROPERTIES LABELS "cli")

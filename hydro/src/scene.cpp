@@ -63,6 +63,18 @@ void Shape::bounds(Vec3& lo, Vec3& hi) const {
   }
 }
 
+bool EnergySource::contains(const Vec3& x) const {
+  const Vec3 d{x[0] - center[0], x[1] - center[1], x[2] - center[2]};
+  if (region == Region::sphere) return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= radius * radius;
+  const double along = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+  const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - along * along;
+  return std::fabs(along) <= 0.5 * length && r2 <= radius * radius;
+}
+
+double EnergySource::deposited_fraction(double t) const {
+  return std::clamp((t - start) / rise_time, 0.0, 1.0);
+}
+
 double Shape::top() const {
   switch (kind) {
     case ShapeKind::sphere: return radius;
@@ -513,6 +525,50 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     for (int k = 0; k < 3; ++k) {
       imp.shape.center[k] = P[k] - dir[k] * d;
       imp.velocity[k] = speed * dir[k];
+    }
+  }
+  // Energy sources: off unless the scene has a [sources] table.
+  if (auto src = root.optional_table("sources")) {
+    for (const auto& name : src->table_names()) {
+      auto t = src->table(name);
+      EnergySource e;
+      e.name = name;
+      const std::string kind = t.choice("type", {"subsurface", "surface", "standoff"});
+      if (kind != "subsurface")
+        t.fail("type", "'" + kind + "' sources are not built yet (issue 9); 'subsurface' is");
+      e.region = t.choice_or("shape", {"sphere", "cylinder"}, "sphere") == "cylinder" ? EnergySource::Region::cylinder
+                                                                                     : EnergySource::Region::sphere;
+      e.radius = t.quantity("radius", units::length);
+      if (!(e.radius > 0)) t.fail("radius", "must be positive");
+      if (e.region == EnergySource::Region::cylinder) {
+        e.length = t.quantity("length", units::length);
+        if (!(e.length > 0)) t.fail("length", "must be positive");
+        e.axis = vec3(t, "axis", units::dimensionless, {0, 0, 1});
+        const double a = std::sqrt(e.axis[0] * e.axis[0] + e.axis[1] * e.axis[1] + e.axis[2] * e.axis[2]);
+        if (!(a > 0)) t.fail("axis", "must not be zero");
+        for (auto& c : e.axis) c /= a;
+      }
+      if (t.has("body")) {
+        // Buried below the top of a body, on the vertical through its centre.
+        const std::string bn = t.get<std::string>("body");
+        const auto it = std::find_if(sc.bodies.begin(), sc.bodies.end(), [&](const SceneBody& b) { return b.name == bn; });
+        if (it == sc.bodies.end()) t.fail("body", "no body '" + bn + "' in [bodies]");
+        const double depth = t.quantity("depth", units::length);
+        if (!(depth >= 0)) t.fail("depth", "must be >= 0");
+        e.center = it->shape.center;
+        e.center[2] += it->shape.top() - depth;
+        if (t.has("center")) t.fail("center", "give either center or body and depth");
+      } else {
+        e.center = vec3(t, "center", units::length, {0, 0, 0}, true);
+      }
+      e.energy = t.quantity("energy", units::energy);
+      if (!(e.energy > 0)) t.fail("energy", "must be positive (e.g. \"80 kt\", 1 kt = 4.184e12 J)");
+      e.start = t.quantity_or("start", units::time, 0.0);
+      if (!(e.start >= 0)) t.fail("start", "must be >= 0");
+      e.rise_time = t.quantity("rise_time", units::time);
+      if (!(e.rise_time > 0)) t.fail("rise_time", "must be positive");
+      if (e.start + e.rise_time > sc.end_time) t.fail("rise_time", "the deposition must end by run.end_time");
+      sc.sources.push_back(e);
     }
   }
   doc.check_unknown_keys();

@@ -9,8 +9,10 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include "rubble/core/atomic_write.hpp"
+#include "rubble/core/constants.hpp"
 #include "rubble/core/formats.hpp"
 #include "rubble/core/log.hpp"
 #include "rubble/core/progress.hpp"
@@ -273,6 +275,40 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   if (saved_derivatives && leap) leap->impl().set_derivatives(std::move(*saved_derivatives), saved_limit);
   else in.start(t);
 
+  // Energy sources (docs/scenes.md): the particles inside each region at the
+  // start of the run receive the energy, uniformly per unit mass, at a
+  // constant rate over the rise time (an operator split after each step, so
+  // the deposited total telescopes to the requested energy).
+  struct ActiveSource {
+    const EnergySource* source;
+    std::vector<std::int64_t> ids;  ///< sorted particle ids (they survive reordering)
+    double mass = 0.0;
+  };
+  std::vector<ActiveSource> sources;
+  double deposited = 0.0;  ///< [J], of every source up to t
+  for (const auto& e : scene.sources) {
+    if (t > e.start && t < e.start + e.rise_time)
+      throw InputError("energy source '" + e.name + "': cannot restart at t = " + format_sim_time(t) +
+                       " during its deposition (" + format_sim_time(e.start) + " to " +
+                       format_sim_time(e.start + e.rise_time) + "); restart from a state before or after it");
+    ActiveSource a{&e, {}, 0.0};
+    for (std::size_t i = 0; i < p.n; ++i) {
+      const Vec3 x{p.state[X * p.n + i], p.state[Y * p.n + i], p.state[Z * p.n + i]};
+      if (e.contains(x)) a.ids.push_back(p.id[i]), a.mass += p.mass[i];
+    }
+    if (a.ids.empty())
+      throw InputError("energy source '" + e.name + "': no particle lies inside its region; move its centre or "
+                       "enlarge its radius");
+    std::sort(a.ids.begin(), a.ids.end());
+    deposited += e.energy * e.deposited_fraction(t);
+    log::info("energy source '", e.name, "': subsurface ",
+              e.region == EnergySource::Region::sphere ? "sphere" : "cylinder", " of radius ", e.radius, " m at (",
+              e.center[0], ", ", e.center[1], ", ", e.center[2], ") m, ", e.energy, " J (",
+              e.energy / constants::kiloton_tnt, " kt TNT) into ", a.ids.size(), " particles (", a.mass, " kg) from ",
+              format_sim_time(e.start), " over ", format_sim_time(e.rise_time));
+    sources.push_back(std::move(a));
+  }
+
   // Output schedule: the scene's times after t, cut at t_end.
   std::vector<double> outputs;
   for (double to : scene.output_times)
@@ -305,7 +341,8 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   std::ofstream steps(log_path, opt.restart.empty() ? std::ios::trunc : std::ios::app);
   if (!steps) throw RunError("cannot write " + log_path.string());
   if (opt.restart.empty())
-    steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,potential_energy,momentum_x,"
+    steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,potential_energy,"
+             "deposited_energy,momentum_x,"
              "momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,wall_time\n";
   steps.precision(17);
 
@@ -336,9 +373,20 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     if (leap && step > 0 && step % scene.sort_every == 0) in.reorder(p.curve_order());
 
     const double target = outputs[next];
+    // Steps land on a source's start and end and resolve its rise (20 steps).
+    double dt_cap = target - t;
+    Criterion why = target == t_end ? Criterion::end_time : Criterion::output_time;
+    for (const auto& a : sources) {
+      const EnergySource& e = *a.source;
+      double c = std::numeric_limits<double>::infinity();
+      if (t < e.start) c = e.start - t;
+      else if (t < e.start + e.rise_time) c = std::min(e.rise_time / 20, e.start + e.rise_time - t);
+      if (c < dt_cap) dt_cap = c, why = Criterion::energy_source;
+    }
+    const double t_old = t;
     StepReport r;
     try {
-      r = in.step(target - t, target == t_end ? Criterion::end_time : Criterion::output_time);
+      r = in.step(dt_cap, why);
     } catch (const NumericalError& e) {
       fs::path last = opt.out_dir / "last_good.h5";
       write_state(last, scene, resolved, p, sph, &in, t, step);
@@ -359,12 +407,25 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     ++step;
     bool reached = std::fabs(t - target) <= 1e-12 * std::max(std::fabs(target), 1e-300) || t > target;
     if (reached) t = target;
+    bool deposited_now = false;
+    for (const auto& a : sources) {
+      const EnergySource& e = *a.source;
+      const double f = e.deposited_fraction(t) - e.deposited_fraction(t_old);
+      if (!(f > 0)) continue;
+      const double du = e.energy * f / a.mass;
+      for (std::size_t i = 0; i < p.n; ++i)
+        if (std::binary_search(a.ids.begin(), a.ids.end(), p.id[i])) p.state[U * p.n + i] += du;
+      deposited += e.energy * f;
+      deposited_now = true;
+    }
+    if (deposited_now) in.start(t);  // the derivatives of the heated state
     Totals tot = totals(p, p.state.data());
     tot.potential_energy = sph.potential_energy();  // of the last evaluation: the end of a leapfrog step
     double wall_now = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     steps << step << ',' << t << ',' << r.dt << ',' << criterion_name(r.limit.criterion) << ','
           << (r.limit.particle < p.n ? p.id[r.limit.particle] : -1) << ',' << tot.kinetic_energy << ','
-          << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.potential_energy << ',' << tot.momentum[0] << ',' << tot.momentum[1]
+          << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.potential_energy << ',' << deposited << ','
+          << tot.momentum[0] << ',' << tot.momentum[1]
           << ',' << tot.momentum[2] << ',' << tot.angular_momentum[0] << ',' << tot.angular_momentum[1] << ','
           << tot.angular_momentum[2] << ',' << wall_now << '\n';
     if (step % 100 == 0) steps.flush();

@@ -75,6 +75,7 @@ const char* criterion_name(Criterion c) {
     case Criterion::output_time: return "output_time";
     case Criterion::end_time: return "end_time";
     case Criterion::error_control: return "error_control";
+    case Criterion::energy_source: return "energy_source";
     case Criterion::none: return "none";
   }
   return "?";

@@ -59,6 +59,25 @@ struct SceneBody {
   Vec3 angular_velocity{0, 0, 0};
 };
 
+/// An energy source (issue 9; docs/scenes.md "Energy sources"): energy
+/// deposited as internal energy, uniformly per unit mass, into the particles
+/// inside a region, at a constant rate over a rise time. Only the subsurface
+/// kind exists so far.
+struct EnergySource {
+  std::string name;
+  enum class Region { sphere, cylinder } region = Region::sphere;
+  Vec3 center{0, 0, 0};   ///< resolved centre (from `center`, or from `body` and `depth`)
+  Vec3 axis{0, 0, 1};     ///< cylinder axis (unit)
+  double radius = 0.0;    ///< sphere or cylinder radius [m]
+  double length = 0.0;    ///< cylinder length [m]
+  double energy = 0.0;    ///< total deposited energy [J]
+  double start = 0.0;     ///< start of the deposition [s]
+  double rise_time = 0.0; ///< duration of the deposition [s]
+  bool contains(const Vec3& x) const;
+  /// Fraction of the energy deposited by time t (0 before start, 1 after).
+  double deposited_fraction(double t) const;
+};
+
 struct Scene {
   std::string name;
   std::filesystem::path file;
@@ -78,6 +97,7 @@ struct Scene {
   SphSettings sph;
   std::vector<SceneMaterial> materials;
   std::vector<SceneBody> bodies;
+  std::vector<EnergySource> sources;  ///< empty: no source (the effect is off)
 };
 
 /// Reads and checks a scene (overrides applied first, unknown keys rejected).

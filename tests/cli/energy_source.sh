@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# energy_source.sh RUBBLE SCENES WORKDIR: a subsurface source deposits exactly
+# the requested energy (to round-off), none before its start, at a constant
+# rate over its rise time, and the budget (total - deposited) closes; a burst
+# in porous rock that reaches Tillotson's expanded regime runs stably to the
+# end; bad source keys are clear errors.
+set -euo pipefail
+rubble=$1; scenes=$2; work=$3
+rm -rf "$work"; mkdir -p "$work"
+"$rubble" hydro run "$scenes/subsurface_burst.toml" --out "$work/burst" > "$work/burst.log" 2>&1 || { tail -20 "$work/burst.log"; exit 1; }
+grep -q "energy source 'burst': subsurface sphere of radius 0.8 m at (0, 0, 1.5) m, 1e+09 J" "$work/burst.log" || { cat "$work/burst.log"; exit 1; }
+/usr/bin/python3 - "$work/burst/steps.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+E, t0, tau = 1e9, 2e-5, 1e-4
+e0 = float(rows[0]["total_energy"]) - float(rows[0]["deposited_energy"])
+for r in rows:
+    t, dep = float(r["time"]), float(r["deposited_energy"])
+    # the schedule: none before the start, linear over the rise, all after
+    want = E * min(max((t - t0) / tau, 0.0), 1.0)
+    assert abs(dep - want) <= 1e-12 * E, f"t = {t}: deposited {dep}, expected {want}"
+    # the budget: what arrived is in the total energy (SPH conserves to 1e-3 here)
+    err = abs(float(r["total_energy"]) - dep - e0)
+    assert err <= 1e-3 * E, f"t = {t}: total - deposited moved by {err} J ({err / E:.2e} of the deposit)"
+last = float(rows[-1]["deposited_energy"])
+assert abs(last - E) <= 1e-12 * E, f"deposited {last} J, requested {E} J"
+n_src = sum(r["criterion"] == "energy_source" for r in rows)
+assert n_src >= 20, f"only {n_src} steps limited by the source: the rise is not resolved"
+print(f"deposited {last!r} J of {E} J; budget within {max(abs(float(r['total_energy']) - float(r['deposited_energy']) - e0) for r in rows) / E:.1e} of it")
+PY
+"$rubble" hydro run "$scenes/porous_vaporising_burst.toml" --out "$work/vapour" > "$work/vapour.log" 2>&1 || { tail -20 "$work/vapour.log"; exit 1; }
+/usr/bin/python3 - "$work/vapour" <<'PY'
+import glob, sys
+import h5py, numpy as np
+last = sorted(glob.glob(sys.argv[1] + "/state_*.h5"))[-1]
+with h5py.File(last) as f:
+    t = f["Header"].attrs["Time"]
+    p = f["PartType0"]
+    u, rho = p["InternalEnergy"][:], p["Density"][:]
+    mat = f["Materials/rock"].attrs
+    assert abs(t - 3e-4) < 1e-12, f"the run stopped at {t}"
+    for name in ("Coordinates", "Velocities", "Density", "InternalEnergy", "Pressure"):
+        assert np.isfinite(p[name][:]).all(), f"{name} not finite"
+    hot = (u > mat["E_cv"]) & (rho < mat["rho0"])
+    assert hot.any(), f"no particle reached the expanded regime (max u {u.max():.3g} J/kg, E_cv {mat['E_cv']:.3g})"
+    print(f"{hot.sum()} particles in Tillotson's expanded regime at t = {t} s; max u {u.max():.3g} J/kg")
+PY
+bad() {  # bad KEY=VALUE... EXPECTED: a scene with these source keys is refused with that message
+  local expect=$1; shift
+  { sed -n '1,/^\[sources.burst\]/p' "$scenes/subsurface_burst.toml" | sed '$d'; echo "[sources.burst]"; printf '%s\n' "$@"; } > "$work/bad.toml"
+  if "$rubble" hydro init "$work/bad.toml" --out "$work/bad.h5" > "$work/bad.log" 2>&1; then echo "accepted: $*"; exit 1; fi
+  grep -q -- "$expect" "$work/bad.log" || { echo "expected '$expect' for: $*"; cat "$work/bad.log"; exit 1; }
+}
+bad "'standoff' sources are not built yet" 'type = "standoff"' 'radius = "1 m"' 'energy = "1 kt"' 'rise_time = "1 us"'
+bad "radius" 'type = "subsurface"' 'energy = "1 kt"' 'rise_time = "1 us"' 'center = ["0 m", "0 m", "0 m"]'
+bad "no body 'moon'" 'type = "subsurface"' 'radius = "1 m"' 'energy = "1 kt"' 'rise_time = "1 us"' 'body = "moon"' 'depth = "1 m"'
+bad "must end by run.end_time" 'type = "subsurface"' 'radius = "1 m"' 'energy = "1 kt"' 'rise_time = "1 s"' 'center = ["0 m", "0 m", "0 m"]'
+echo "energy_source: requested energy deposited to round-off on schedule; budget closes; vapour regime stable; bad keys refused"
