@@ -32,6 +32,23 @@ std::vector<std::string> split_csv(const std::string& line) {
   return out;
 }
 
+/// Calls f with the fields of every data row of a CSV table (comment lines
+/// starting with '#' and the header line skipped).
+template <class F>
+void for_each_row(std::string_view text, F&& f) {
+  std::istringstream is{std::string(text)};
+  std::string line;
+  bool header = false;
+  while (std::getline(is, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (!header) {
+      header = true;
+      continue;
+    }
+    f(split_csv(line));
+  }
+}
+
 double to_number(const std::string& s, const std::string& where) {
   try {
     std::size_t pos = 0;
@@ -145,41 +162,19 @@ Population Population::builtin(const std::string& name) {
   auto impl = std::make_unique<Impl>();
   impl->name = name;
   const std::string where = "built-in population '" + name + "'";
-  {
-    std::istringstream is{std::string(tables->marginal)};
-    std::string line;
-    bool header = false;
-    while (std::getline(is, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      if (!header) {
-        header = true;
-        continue;
-      }
-      const auto f = split_csv(line);
-      impl->marginal[variable_index(f.at(0))].push_back(
-          {to_number(f.at(1), where), to_number(f.at(2), where), to_number(f.at(3), where)});
+  for_each_row(tables->marginal, [&](const std::vector<std::string>& f) {
+    impl->marginal[variable_index(f.at(0))].push_back(
+        {to_number(f.at(1), where), to_number(f.at(2), where), to_number(f.at(3), where)});
+  });
+  for_each_row(tables->joint, [&](const std::vector<std::string>& f) {
+    Cell c;
+    for (int k = 0; k < 3; ++k) {
+      c.lo[k] = to_number(f.at(2 * k), where);
+      c.hi[k] = to_number(f.at(2 * k + 1), where);
     }
-  }
-  {
-    std::istringstream is{std::string(tables->joint)};
-    std::string line;
-    bool header = false;
-    while (std::getline(is, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      if (!header) {
-        header = true;
-        continue;
-      }
-      const auto f = split_csv(line);
-      Cell c;
-      for (int k = 0; k < 3; ++k) {
-        c.lo[k] = to_number(f.at(2 * k), where);
-        c.hi[k] = to_number(f.at(2 * k + 1), where);
-      }
-      c.count = to_number(f.at(6), where);
-      impl->joint.push_back(c);
-    }
-  }
+    c.count = to_number(f.at(6), where);
+    impl->joint.push_back(c);
+  });
   return Population(std::move(impl));
 }
 

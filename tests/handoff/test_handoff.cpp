@@ -55,6 +55,41 @@ std::vector<std::vector<std::int64_t>> sets(const Particles& p, const std::vecto
   return s;
 }
 
+/// Writes a minimal rubble-state file: positions x (N×3), masses, materials,
+/// and damage when given (empty: the state has no Damage field); velocities
+/// zero, density 2000 kg/m^3, h = 1 m; one material record per distinct id.
+void write_state(const std::filesystem::path& path, const std::vector<double>& x, const std::vector<double>& m,
+                 const std::vector<std::int32_t>& material, const std::vector<double>& damage = {}) {
+  const std::size_t n = m.size();
+  const std::vector<double> v(3 * n, 0.0), one(n, 1.0), rho(n, 2000.0);
+  std::vector<std::int64_t> id(n);
+  std::iota(id.begin(), id.end(), 0);
+  const std::vector<std::int32_t> body(n, 0);
+  using formats::Column;
+  std::vector<Column> cols = {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
+                              Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
+                              Column{"Masses", "kg", 1, std::span<const double>(m), ""},
+                              Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
+                              Column{"Density", "kg/m^3", 1, std::span<const double>(rho), ""},
+                              Column{"InternalEnergy", "J/kg", 1, std::span<const double>(one), ""},
+                              Column{"SmoothingLength", "m", 1, std::span<const double>(one), ""},
+                              Column{"Pressure", "Pa", 1, std::span<const double>(one), ""},
+                              Column{"SoundSpeed", "m/s", 1, std::span<const double>(one), ""},
+                              Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(material), ""},
+                              Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(body), ""}};
+  if (!damage.empty()) cols.push_back(Column{"Damage", "1", 1, std::span<const double>(damage), ""});
+  formats::Writer w(path, formats::Format::state);
+  w.set_time(1.0, 1);
+  w.set_parameters_text("");
+  w.add_group("PartType0", n, cols);
+  std::vector<std::int32_t> ids(material.begin(), material.end());
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids.empty()) ids.push_back(0);
+  for (auto k : ids) w.add_material({"material_" + std::to_string(k), k, {}, {}});
+  w.commit();
+}
+
 Particles permuted(const Particles& p, std::uint64_t seed) {
   std::vector<std::size_t> o(p.size());
   std::iota(o.begin(), o.end(), 0);
@@ -311,29 +346,7 @@ TEST(Handoff, BadInputGivesClearErrors) {
   const auto dir = samples::temp_dir("handoff_bad");
   // a state without damage: the run says how to go on
   const auto state = dir / "fluid.h5";
-  {
-    std::vector<double> x = {0, 0, 0, 1, 0, 0}, v(6, 0.0), one(2, 1.0), rho(2, 2000.0);
-    std::vector<std::int64_t> id = {0, 1};
-    std::vector<std::int32_t> zero(2, 0);
-    using formats::Column;
-    formats::Writer w(state, formats::Format::state);
-    w.set_time(1.0, 1);
-    w.set_parameters_text("");
-    w.add_group("PartType0", 2,
-                {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
-                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
-                 Column{"Masses", "kg", 1, std::span<const double>(one), ""},
-                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
-                 Column{"Density", "kg/m^3", 1, std::span<const double>(rho), ""},
-                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(one), ""},
-                 Column{"SmoothingLength", "m", 1, std::span<const double>(one), ""},
-                 Column{"Pressure", "Pa", 1, std::span<const double>(one), ""},
-                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(one), ""},
-                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(zero), ""},
-                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(zero), ""}});
-    w.add_material({"rock", 0, {}, {}});
-    w.commit();
-  }
+  write_state(state, {0, 0, 0, 1, 0, 0}, {1.0, 1.0}, {0, 0});
   Options o;
   o.fragments_out = dir / "f.h5";
   try {
@@ -368,29 +381,7 @@ TEST(Handoff, BadInputGivesClearErrors) {
   EXPECT_THROW(read_particles(bodies), InputError);
   // an empty state: a clear error, nothing written
   const auto empty = dir / "empty.h5";
-  {
-    using formats::Column;
-    const std::vector<double> none;
-    const std::vector<std::int64_t> no_ids;
-    const std::vector<std::int32_t> no_mat;
-    formats::Writer w(empty, formats::Format::state);
-    w.set_time(0, 0);
-    w.set_parameters_text("");
-    w.add_group("PartType0", 0,
-                {Column{"Coordinates", "m", 3, std::span<const double>(none), ""},
-                 Column{"Velocities", "m/s", 3, std::span<const double>(none), ""},
-                 Column{"Masses", "kg", 1, std::span<const double>(none), ""},
-                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(no_ids), ""},
-                 Column{"Density", "kg/m^3", 1, std::span<const double>(none), ""},
-                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(none), ""},
-                 Column{"SmoothingLength", "m", 1, std::span<const double>(none), ""},
-                 Column{"Pressure", "Pa", 1, std::span<const double>(none), ""},
-                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(none), ""},
-                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(no_mat), ""},
-                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(no_mat), ""}});
-    w.add_material({"rock", 0, {}, {}});
-    w.commit();
-  }
+  write_state(empty, {}, {}, {});
   o.fragments_out = dir / "from_empty.h5";
   try {
     run(empty, o);
@@ -408,32 +399,7 @@ TEST(Handoff, MaterialMakeUpOfEachFragment) {
   // the MaterialOrder attribute.
   const auto dir = samples::temp_dir("handoff_makeup");
   const auto state = dir / "two.h5";
-  {
-    std::vector<double> x = {0, 0, 0, 1, 0, 0, 50, 0, 0}, v(9, 0.0), m = {1, 3, 2}, one(3, 1.0), rho(3, 2000.0),
-                        dmg(3, 0.0);
-    std::vector<std::int64_t> id = {0, 1, 2};
-    std::vector<std::int32_t> mat = {0, 1, 1}, body(3, 0);
-    using formats::Column;
-    formats::Writer w(state, formats::Format::state);
-    w.set_time(1.0, 1);
-    w.set_parameters_text("");
-    w.add_group("PartType0", 3,
-                {Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
-                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
-                 Column{"Masses", "kg", 1, std::span<const double>(m), ""},
-                 Column{"ParticleIDs", "1", 1, std::span<const std::int64_t>(id), ""},
-                 Column{"Density", "kg/m^3", 1, std::span<const double>(rho), ""},
-                 Column{"InternalEnergy", "J/kg", 1, std::span<const double>(one), ""},
-                 Column{"SmoothingLength", "m", 1, std::span<const double>(one), ""},
-                 Column{"Pressure", "Pa", 1, std::span<const double>(one), ""},
-                 Column{"SoundSpeed", "m/s", 1, std::span<const double>(one), ""},
-                 Column{"MaterialIDs", "1", 1, std::span<const std::int32_t>(mat), ""},
-                 Column{"BodyIDs", "1", 1, std::span<const std::int32_t>(body), ""},
-                 Column{"Damage", "1", 1, std::span<const double>(dmg), ""}});
-    w.add_material({"rock", 0, {}, {}});
-    w.add_material({"ice", 1, {}, {}});
-    w.commit();
-  }
+  write_state(state, {0, 0, 0, 1, 0, 0, 50, 0, 0}, {1, 3, 2}, {0, 1, 1}, {0.0, 0.0, 0.0});
   Options o;
   o.fragments_out = dir / "f.h5";
   const auto s = run(state, o);
