@@ -47,19 +47,29 @@ int main(int argc, char** argv) {
 
   try {
     rubble::mpi::Session mpi(argc, argv);
-    try {
-      app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
-      if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-      app.exit(e);
-      return 2;
-    }
-    return ctx.exit_code;
-  } catch (const rubble::InputError& e) {
-    return report("error: ", e.what(), e.detail(), ctx.verbose, 2);
-  } catch (const rubble::RunError& e) {
-    return report("run failed: ", e.what(), e.detail(), ctx.verbose, 1);
-  } catch (const std::exception& e) {
+    const int rc = [&]() -> int {
+      try {
+        try {
+          app.parse(argc, argv);
+        } catch (const CLI::ParseError& e) {
+          if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+          app.exit(e);
+          return 2;
+        }
+        return ctx.exit_code;
+      } catch (const rubble::InputError& e) {
+        return report("error: ", e.what(), e.detail(), ctx.verbose, 2);
+      } catch (const rubble::RunError& e) {
+        return report("run failed: ", e.what(), e.detail(), ctx.verbose, 1);
+      } catch (const std::exception& e) {
+        return report("run failed: ", e.what(), "", ctx.verbose, 1);
+      }
+    }();
+    // A rank that fails while others wait at a barrier would hang them: end
+    // the whole job (the message is already on stderr).
+    if (rc != 0 && rc != 130 && rubble::mpi::size() > 1) rubble::mpi::abort(rc);
+    return rc;
+  } catch (const std::exception& e) {  // MPI start-up
     return report("run failed: ", e.what(), "", ctx.verbose, 1);
   }
 }

@@ -23,8 +23,12 @@ done
 kind=campaign
 grep -Eq '^\s*\[(study|grid)\]' "$file" && kind=study
 [ -n "$out" ] || out="$root/runs/$(basename "$file" .toml)"
+# MPI launcher of the sweep: srun under the Slurm profile, mpirun otherwise
+# (RUBBLE_MPI overrides; --config on this command line replaces the profile's).
+mpi="${RUBBLE_MPI:-mpirun}"
+[ "$profile" = slurm ] && [ -z "${RUBBLE_MPI:-}" ] && mpi=srun
 [ -d "$profile" ] || profile="$root/workflows/profiles/$profile"
 mkdir -p "$out"
 exec snakemake -s "$root/workflows/Snakefile" --profile "$profile" --directory "$out" \
-  --config "$kind=$(realpath "$file")" "out=$(realpath -m "$out")" "rubble=${RUBBLE:-$root/build/bin/rubble}" \
+  --config "$kind=$(realpath "$file")" "out=$(realpath -m "$out")" "rubble=${RUBBLE:-$root/build/bin/rubble}" "mpi=$mpi" \
   "${extra[@]}"

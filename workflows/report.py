@@ -6,8 +6,8 @@ numbers and the resolved configuration.
 
 Usage: report.py RUN_DIR"""
 import csv
-import glob
 import html
+import tomllib
 import json
 import os
 import sys
@@ -29,8 +29,18 @@ def atomic_write(path, text):
     os.replace(path + ".tmp", path)
 
 
+def configured(run):
+    """What this run's campaign asks for (stale files of earlier
+    configurations in the folder are not reported)."""
+    c = tomllib.load(open(os.path.join(run, "campaign.resolved.toml"), "rb"))
+    leads = [os.path.join(run, "orbits", f"lead_{str(t).replace(' ', '')}", "summary.csv")
+             for t in c["orbits"]["lead_times"]]
+    return c, leads
+
+
 def main(run):
     s = {}
+    cfg, lead_files = configured(run)
     m, mt = fragments(os.path.join(run, "handoff", "fragments.h5"))
     s["fragments"] = int(len(m))
     s["largest_remnant_fraction"] = float(m.max() / m.sum())
@@ -38,14 +48,14 @@ def main(run):
     s["beta_normal"] = float(mt.get("BetaNormal", float("nan")))
     s["target_delta_v_m_s"] = float(mt.get("TargetDeltaV", float("nan")))
     nb = os.path.join(run, "nbody", "fragments.h5")
-    if os.path.exists(nb):
+    if cfg["nbody"]["enabled"] and os.path.exists(nb):
         mn, _ = fragments(nb)
         s["reaccumulated_fragments"] = int(len(mn))
         s["reaccumulated_largest_fraction"] = float(mn.max() / mn.sum())
     orbit = json.load(open(os.path.join(run, "orbits", "orbit.json")))
     s["orbit"] = orbit["sample"] | {"branch": orbit["solutions"][0]["branch"], "node": orbit["solutions"][0]["node"]}
     leads = []
-    for fcsv in glob.glob(os.path.join(run, "orbits", "lead_*", "summary.csv")):
+    for fcsv in lead_files:
         for r in csv.DictReader(open(fcsv)):
             leads.append({k: (float(v) if k not in ("model",) else v) for k, v in r.items()})
     leads.sort(key=lambda r: r["lead_time_d"])
@@ -54,7 +64,7 @@ def main(run):
         s["impacting_mass_fraction"] = leads[len(leads) // 2]["impacting_mass_fraction"]
         s["impacting_mass_fraction_lead_time_d"] = leads[len(leads) // 2]["lead_time_d"]
     sw = os.path.join(run, "orbits", "sweep", "sweep.csv")
-    if os.path.exists(sw):
+    if cfg["sweep"]["enabled"] and os.path.exists(sw):
         r = next(csv.DictReader(open(sw)))
         s["best_asymptote_fraction"] = float(r["best_fraction"])
         s["best_asymptote_deg"] = [float(r["best_azimuth_deg"]), float(r["best_elevation_deg"])]
@@ -90,8 +100,9 @@ def main(run):
                 ("reaccumulation.png", "Reaccumulation history"),
                 ("impacting_vs_lead_time.png", "Impacting fraction against lead time"),
                 ("cost_map.png", "Impacting mass over the approach asymptotes")]
-    figs = [(f, c) for f, c in captions if os.path.exists(os.path.join(run, "figures", f))]
-    missing = [c for f, c in captions if not os.path.exists(os.path.join(run, "figures", f))]
+    drawn = set(open(os.path.join(run, "figures", "drawn.txt")).read().split())
+    figs = [(f, c) for f, c in captions if f in drawn]
+    missing = [c for f, c in captions if f not in drawn]
     name = os.path.basename(os.path.abspath(run))
     md = [f"# rubble campaign report: {name}", "", "## Key numbers", "", "| quantity | value |", "|---|---|"]
     md += [f"| {k} | {v} |" for k, v in rows]

@@ -29,6 +29,10 @@ int size() {
   return s;
 }
 
+void abort(int code) {
+  if (active()) MPI_Abort(MPI_COMM_WORLD, code);
+}
+
 void barrier() {
   if (active()) MPI_Barrier(MPI_COMM_WORLD);
 }

@@ -276,37 +276,47 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   else in.start(t);
 
   // Energy sources (docs/scenes.md): the particles inside each region at the
-  // start of the run receive the energy, uniformly per unit mass, at a
+  // source's start receive the energy, uniformly per unit mass, at a
   // constant rate over the rise time (an operator split after each step, so
-  // the deposited total telescopes to the requested energy).
+  // the deposited total telescopes to the requested energy). The steps land
+  // on the start, so a run and its restart choose the same particles.
   struct ActiveSource {
     const EnergySource* source;
     std::vector<std::int64_t> ids;  ///< sorted particle ids (they survive reordering)
     double mass = 0.0;
+    bool chosen = false;
   };
   std::vector<ActiveSource> sources;
   double deposited = 0.0;  ///< [J], of every source up to t
-  for (const auto& e : scene.sources) {
-    if (t > e.start && t < e.start + e.rise_time)
-      throw InputError("energy source '" + e.name + "': cannot restart at t = " + format_sim_time(t) +
-                       " during its deposition (" + format_sim_time(e.start) + " to " +
-                       format_sim_time(e.start + e.rise_time) + "); restart from a state before or after it");
-    ActiveSource a{&e, {}, 0.0};
+  auto choose = [&](ActiveSource& a) {
+    const EnergySource& e = *a.source;
     for (std::size_t i = 0; i < p.n; ++i) {
       const Vec3 x{p.state[X * p.n + i], p.state[Y * p.n + i], p.state[Z * p.n + i]};
       if (e.contains(x)) a.ids.push_back(p.id[i]), a.mass += p.mass[i];
     }
     if (a.ids.empty())
-      throw InputError("energy source '" + e.name + "': no particle lies inside its region; move its centre or "
-                       "enlarge its radius");
+      throw InputError("energy source '" + e.name + "': no particle lies inside its region at t = " +
+                       format_sim_time(t) + "; move its centre or enlarge its radius");
     std::sort(a.ids.begin(), a.ids.end());
-    deposited += e.energy * e.deposited_fraction(t);
+    a.chosen = true;
     log::info("energy source '", e.name, "': subsurface ",
               e.region == EnergySource::Region::sphere ? "sphere" : "cylinder", " of radius ", e.radius, " m at (",
               e.center[0], ", ", e.center[1], ", ", e.center[2], ") m, ", e.energy, " J (",
               e.energy / constants::kiloton_tnt, " kt TNT) into ", a.ids.size(), " particles (", a.mass, " kg) from ",
               format_sim_time(e.start), " over ", format_sim_time(e.rise_time));
-    sources.push_back(std::move(a));
+  };
+  for (const auto& e : scene.sources) {
+    if (t > e.start && t < e.start + e.rise_time)
+      throw InputError("energy source '" + e.name + "': cannot restart at t = " + format_sim_time(t) +
+                       " during its deposition (" + format_sim_time(e.start) + " to " +
+                       format_sim_time(e.start + e.rise_time) + "); restart from a state before or after it");
+    deposited += e.energy * e.deposited_fraction(t);
+    if (t >= e.start + e.rise_time) {
+      log::info("energy source '", e.name, "': deposited before this restart (", e.energy, " J)");
+      continue;
+    }
+    sources.push_back(ActiveSource{&e, {}, 0.0, false});
+    if (t >= e.start) choose(sources.back());
   }
 
   // Output schedule: the scene's times after t, cut at t_end.
@@ -394,7 +404,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
                      e.what() + "; the last good state is " + last.string());
     }
     if (r.dt < scene.dt_min && r.limit.criterion != Criterion::output_time && r.limit.criterion != Criterion::end_time &&
-        t + r.dt < target) {
+        r.limit.criterion != Criterion::energy_source && t + r.dt < target) {
       fs::path last = opt.out_dir / "last_good.h5";
       write_state(last, scene, resolved, p, sph, &in, t, step);
       char buf[200];
@@ -407,9 +417,15 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     ++step;
     bool reached = std::fabs(t - target) <= 1e-12 * std::max(std::fabs(target), 1e-300) || t > target;
     if (reached) t = target;
-    bool deposited_now = false;
-    for (const auto& a : sources) {
+    for (const auto& a : sources) {  // land exactly on a source's start and end
       const EnergySource& e = *a.source;
+      for (double edge : {e.start, e.start + e.rise_time})
+        if (t_old < edge && std::fabs(t - edge) <= 1e-12 * std::max(std::fabs(edge), 1e-300)) t = edge;
+    }
+    bool deposited_now = false;
+    for (auto& a : sources) {
+      const EnergySource& e = *a.source;
+      if (!a.chosen && t >= e.start) choose(a);
       const double f = e.deposited_fraction(t) - e.deposited_fraction(t_old);
       if (!(f > 0)) continue;
       const double du = e.energy * f / a.mass;

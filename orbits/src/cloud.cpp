@@ -144,12 +144,23 @@ Debris cloud_from_catalogue(const std::filesystem::path& path, const Vec3& axis)
   d.mass = formats::read_field<double>(f, "Fragments", "Masses", 1);
   d.radius = formats::read_field<double>(f, "Fragments", "Radii", 1);
   const auto v = formats::read_field<double>(f, "Fragments", "Velocities", 3);
-  Vec3 p = Vec3::Zero();
-  for (std::size_t k = 0; k < d.size(); ++k) p += d.mass[k] * Vec3(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
   if (d.size() == 0) throw InputError(path.string() + ": the catalogue has no fragments");
-  // The impact axis: the system's momentum (the target was at rest). A
-  // catalogue without net momentum has no axis; then +z stands for it.
-  const Vec3 from = p.norm() > 0 ? Vec3(p.normalized()) : Vec3::UnitZ();
+  // The impact axis: the impactor's momentum as the handoff recorded it, or
+  // else the system's momentum (the target was at rest). A catalogue without
+  // net momentum (an energy source, a conserving system: only round-off left)
+  // has no axis; +z stands for it.
+  Vec3 p = Vec3::Zero();
+  double scale = 0;
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Vec3 w(v[3 * k], v[3 * k + 1], v[3 * k + 2]);
+    p += d.mass[k] * w;
+    scale += d.mass[k] * w.norm();
+  }
+  if (f.has_group("MomentumTransfer") && f.group("MomentumTransfer").has_attribute("ImpactorMomentum")) {
+    const auto ip = f.group("MomentumTransfer").attribute_doubles("ImpactorMomentum");
+    if (ip.size() == 3) p = Vec3(ip[0], ip[1], ip[2]), scale = p.norm() > 0 ? p.norm() : scale;
+  }
+  const Vec3 from = p.norm() > 1e-9 * scale && p.norm() > 0 ? Vec3(p.normalized()) : Vec3::UnitZ();
   const Eigen::Matrix3d R = Eigen::Quaterniond::FromTwoVectors(from, axis.normalized()).toRotationMatrix();
   d.dv.resize(3 * d.size());
   for (std::size_t k = 0; k < d.size(); ++k) {

@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
+#include <memory>
 #include <numeric>
 
 #include "rubble/core/constants.hpp"
@@ -20,16 +22,28 @@ struct Objective {
   const Propagator* p;
   const Debris* reference;
   int* evaluations;
+  std::exception_ptr error;  ///< an exception inside GSL's callback, rethrown after
   double operator()(double az, double el) const {
     ++*evaluations;
     return disperse(*p, rotate_cloud(*reference, asymptote_direction(az, el))).impacting_mass_fraction;
   }
 };
 
+/// GSL calls this from C: exceptions must not unwind through it.
 double gsl_objective(const gsl_vector* x, void* params) {
-  const auto& f = *static_cast<const Objective*>(params);
-  return f(gsl_vector_get(x, 0), gsl_vector_get(x, 1));
+  auto& f = *static_cast<Objective*>(params);
+  try {
+    return f(gsl_vector_get(x, 0), gsl_vector_get(x, 1));
+  } catch (...) {
+    if (!f.error) f.error = std::current_exception();
+    return GSL_NAN;
+  }
 }
+
+struct GslFree {
+  void operator()(gsl_vector* v) const { gsl_vector_free(v); }
+  void operator()(gsl_multimin_fminimizer* m) const { gsl_multimin_fminimizer_free(m); }
+};
 
 /// Azimuth in [0, 360) and elevation in [-90, 90] of a direction.
 void normalise(double& az, double& el) {
@@ -59,7 +73,7 @@ AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, c
   const int nel = std::max(1, static_cast<int>(std::lround(180.0 / s.elevation_step_deg)));
   for (int a = 0; a < naz; ++a) out.azimuth_deg.push_back((a + 0.5) * 360.0 / naz);
   for (int e = 0; e < nel; ++e) out.elevation_deg.push_back(-90 + (e + 0.5) * 180.0 / nel);
-  Objective f{&p, &reference, &out.evaluations};
+  Objective f{&p, &reference, &out.evaluations, nullptr};
   out.fraction.resize(static_cast<std::size_t>(naz) * nel);
   for (int e = 0; e < nel; ++e)
     for (int a = 0; a < naz; ++a) out.fraction[e * naz + a] = f(out.azimuth_deg[a], out.elevation_deg[e]);
@@ -79,27 +93,24 @@ AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, c
   const gsl_multimin_fminimizer_type* T = gsl_multimin_fminimizer_nmsimplex2;
   gsl_multimin_function F{&gsl_objective, 2, &f};
   for (int k = 0; k < std::min<int>(s.starts, static_cast<int>(order.size())); ++k) {
-    gsl_vector* x = gsl_vector_alloc(2);
-    gsl_vector* step = gsl_vector_alloc(2);
-    gsl_vector_set(x, 0, out.azimuth_deg[order[k] % naz]);
-    gsl_vector_set(x, 1, out.elevation_deg[order[k] / naz]);
-    gsl_vector_set(step, 0, 0.5 * 360.0 / naz);
-    gsl_vector_set(step, 1, 0.5 * 180.0 / nel);
-    gsl_multimin_fminimizer* m = gsl_multimin_fminimizer_alloc(T, 2);
-    gsl_multimin_fminimizer_set(m, &F, x, step);
-    for (int it = 0; it < s.max_iterations; ++it) {
-      if (gsl_multimin_fminimizer_iterate(m) != GSL_SUCCESS) break;
+    std::unique_ptr<gsl_vector, GslFree> x(gsl_vector_alloc(2)), step(gsl_vector_alloc(2));
+    gsl_vector_set(x.get(), 0, out.azimuth_deg[order[k] % naz]);
+    gsl_vector_set(x.get(), 1, out.elevation_deg[order[k] / naz]);
+    gsl_vector_set(step.get(), 0, 0.5 * 360.0 / naz);
+    gsl_vector_set(step.get(), 1, 0.5 * 180.0 / nel);
+    std::unique_ptr<gsl_multimin_fminimizer, GslFree> m(gsl_multimin_fminimizer_alloc(T, 2));
+    gsl_multimin_fminimizer_set(m.get(), &F, x.get(), step.get());
+    for (int it = 0; it < s.max_iterations && !f.error; ++it) {
+      if (gsl_multimin_fminimizer_iterate(m.get()) != GSL_SUCCESS) break;
       // Converged when the simplex is smaller than 0.1 deg.
-      if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m), 0.1) == GSL_SUCCESS) break;
+      if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m.get()), 0.1) == GSL_SUCCESS) break;
     }
+    if (f.error) std::rethrow_exception(f.error);
     if (m->fval < out.best_fraction) {
       out.best_fraction = m->fval;
       out.best_azimuth_deg = gsl_vector_get(m->x, 0);
       out.best_elevation_deg = gsl_vector_get(m->x, 1);
     }
-    gsl_multimin_fminimizer_free(m);
-    gsl_vector_free(step);
-    gsl_vector_free(x);
   }
   normalise(out.best_azimuth_deg, out.best_elevation_deg);
   return out;

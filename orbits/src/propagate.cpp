@@ -69,7 +69,11 @@ class AnalyticPropagator final : public Propagator {
     }
     Encounter enc;
     const Vec3 d = f.r - E.r, u = f.v - E.v;
-    enc.time = t + tau;
+    // A closest approach outside the followed interval [disruption, epoch +
+    // window] counts at the interval's end, as the integrating models do.
+    const double t_ca = std::clamp(t + tau, -lead, settings_.window);
+    if (t_ca != t + tau) dist = (d + u * (t_ca - t)).norm();
+    enc.time = t_ca;
     enc.distance = dist;
     enc.impact_parameter = dist;
     if (settings_.model == Model::two_body) {
@@ -91,8 +95,11 @@ class AnalyticPropagator final : public Propagator {
     enc.impact = dist < capture_radius(vinf, gm, constants::R_earth);
     // Perigee of the hyperbola: r_p = (GM/v∞²)(sqrt(1 + (b v∞²/GM)²) - 1).
     const double k = gm / (vinf * vinf);
+    if (t_ca != t + tau) {  // the pass is outside the interval: no hyperbola there
+      enc.impact = dist < constants::R_earth;
+      return enc;
+    }
     enc.distance = k * (std::sqrt(1 + (dist / k) * (dist / k)) - 1);
-    (void)d;
     return enc;
   }
 };

@@ -200,8 +200,8 @@ std::vector<ImpactingOrbit> solve_impacting_orbits(const OrbitSample& s, const V
       o.closed_form_difference = (u - geometric).norm();
       o.elements = elements_from_state(o.state, mu);
       o.branch = branch_sign < 0 ? Branch::inbound : Branch::outbound;
-      // Ascending when the body is on the northern half of its orbit
-      // (argument of latitude u with cos u > 0).
+      // Ascending when the body is nearer its ascending node than its
+      // descending one (argument of latitude u with cos u >= 0).
       const Vec3 node(-n.y(), n.x(), 0);
       o.node = (node.norm() < 1e-14 || node.dot(rh) >= 0) ? Node::ascending : Node::descending;
       out.push_back(o);

@@ -187,12 +187,18 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
       sample = c.explicit_orbits[k];
     }
     const auto sol = solve_impacting_orbits(sample, earth.r, constants::GM_sun);
-    const ImpactingOrbit* orbit = &sol.front();
+    const ImpactingOrbit* orbit = nullptr;
     for (const auto& o : sol)
       if ((c.branch.empty() || c.branch == branch_name(o.branch)) && (c.node.empty() || c.node == node_name(o.node))) {
         orbit = &o;
         break;
       }
+    if (!orbit) {
+      std::string have;
+      for (const auto& o : sol) have += std::string(have.empty() ? "" : ", ") + branch_name(o.branch) + " " + node_name(o.node);
+      throw InputError(config_path.string() + ": [orbits] branch/node: orbit " + std::to_string(k) +
+                       " has no such solution (it has: " + have + ")");
+    }
     const Scenario scen = make_scenario(*orbit, c.epoch_jd, c.lead_times[j], c.propagation.moon, c.ephemeris);
     const auto prop = Propagator::make(scen, c.propagation);
     const RandomStreams cloud_streams(splitmix64(c.seed ^ splitmix64(task + 1)));

@@ -42,7 +42,7 @@ grep -q "^rule disperse:" "$work/changed.log" || { echo "changing a lead time di
 # Interrupted in the hydro stage (its completion marker and everything after
 # it not yet written, the states so far on disk): the rerun continues from
 # the last state.
-rm -r "$work/tiny/hydro/last_state.txt" "$work/tiny/handoff" "$work/tiny/nbody" "$work/tiny/orbits" \
+rm -r "$work/tiny/hydro/last_state.txt" "$work/tiny/hydro/finished" "$work/tiny/handoff" "$work/tiny/nbody" "$work/tiny/orbits" \
       "$work/tiny/figures" "$work/tiny/report.html" "$work/tiny/report.md" "$work/tiny/summary.json"
 last=$(ls "$work/tiny/hydro"/state_*.h5 | sort | tail -1)
 run "$work/tiny_changed.toml" --out "$work/tiny" > "$work/resume.log" 2>&1 || { tail -30 "$work/resume.log"; exit 1; }

@@ -25,6 +25,7 @@ import csv
 import glob
 import os
 import sys
+import tomllib
 
 import h5py
 import matplotlib
@@ -98,12 +99,12 @@ def catalogue(path):
         return g["Masses"][:], g["Radii"][:], g["Velocities"][:]
 
 
-def size_frequency(run, path):
+def size_frequency(run, nbody, path):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     for label, file in (("after fragmentation (handoff)", "handoff/fragments.h5"),
                         ("after reaccumulation (nbody)", "nbody/fragments.h5")):
         fp = os.path.join(run, file)
-        if not os.path.exists(fp):
+        if not os.path.exists(fp) or (file.startswith("nbody") and not nbody):
             continue
         m, r, _ = catalogue(fp)
         rs = np.sort(r)[::-1]
@@ -197,9 +198,9 @@ def reaccumulation(run, path):
     plt.close(fig)
 
 
-def impacting_vs_lead(run, path):
+def impacting_vs_lead(run, leads, path):
     rows = []
-    for fcsv in glob.glob(os.path.join(run, "orbits", "lead_*", "summary.csv")):
+    for fcsv in leads:
         rows += list(csv.DictReader(open(fcsv)))
     rows.sort(key=lambda r: float(r["lead_time_d"]))
     lead = [float(r["lead_time_d"]) for r in rows]
@@ -232,18 +233,28 @@ def main():
         fn(*args, os.path.join(out, name))
         made.append(name)
 
+    # What the campaign asks for (a folder may hold files of earlier configurations).
+    cfg_path = os.path.join(a.run, "campaign.resolved.toml")
+    cfg = tomllib.load(open(cfg_path, "rb")) if os.path.exists(cfg_path) else None
+    nbody = cfg["nbody"]["enabled"] if cfg else bool(glob.glob(os.path.join(a.run, "nbody", "bodies_*.h5")))
+    sweep_on = cfg["sweep"]["enabled"] if cfg else True
+    leads = ([os.path.join(a.run, "orbits", f"lead_{str(t).replace(' ', '')}", "summary.csv")
+              for t in cfg["orbits"]["lead_times"]] if cfg
+             else glob.glob(os.path.join(a.run, "orbits", "lead_*", "summary.csv")))
     draw("cross_sections.png", cross_sections, a.run, a.fields.split(","), a.states.split(","))
-    draw("size_frequency.png", size_frequency, a.run)
+    draw("size_frequency.png", size_frequency, a.run, nbody)
     draw("speeds.png", speeds, a.run)
     draw("beta_lorenz.png", beta_lorenz, a.run)
-    if glob.glob(os.path.join(a.run, "nbody", "bodies_*.h5")):
+    if nbody:
         draw("reaccumulation.png", reaccumulation, a.run)
-    if glob.glob(os.path.join(a.run, "orbits", "lead_*", "summary.csv")):
-        draw("impacting_vs_lead_time.png", impacting_vs_lead, a.run)
+    if leads and all(os.path.exists(f) for f in leads):
+        draw("impacting_vs_lead_time.png", impacting_vs_lead, a.run, leads)
     sweep = os.path.join(a.run, "orbits", "sweep")
-    if os.path.exists(os.path.join(sweep, "sweep.csv")):
+    if sweep_on and os.path.exists(os.path.join(sweep, "sweep.csv")):
         cost_map.plot(sweep, 0, os.path.join(out, "cost_map.png"))
         made.append("cost_map.png")
+    with open(os.path.join(out, "drawn.txt"), "w") as f:
+        f.write("\n".join(made) + "\n")
     print("figures: " + ", ".join(made))
 
 

@@ -28,5 +28,8 @@ int size();
 bool active();
 /// Waits for every rank (nothing without an MPI session).
 void barrier();
+/// Ends every rank of the job with this exit code (MPI_Abort); returns only
+/// without an MPI session.
+void abort(int code);
 
 }  // namespace rubble::mpi

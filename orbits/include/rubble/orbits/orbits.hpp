@@ -147,7 +147,7 @@ class Population {
 // ------------------------------------------------------------------ impacting orbits
 
 enum class Branch { inbound, outbound };  ///< v_r < 0 (before perihelion) or v_r ≥ 0
-enum class Node { ascending, descending };  ///< argument of latitude with cos u > 0, or < 0
+enum class Node { ascending, descending };  ///< nearer the ascending node (cos u >= 0 for the argument of latitude u), or not
 
 struct ImpactingOrbit {
   State state;          ///< heliocentric state at the epoch (r = Earth's centre)
@@ -308,7 +308,7 @@ struct Debris {
 /// The approach asymptote, the direction the impactor (or the blast) pushes
 /// the debris, in the LVLH frame: azimuth in the orbit plane from the radial
 /// direction towards the along-track one, elevation towards the orbit
-/// normal. (90°, 0°) is along the velocity.
+/// normal. (90°, 0°) is the along-track (transverse) direction.
 Vec3 asymptote_direction(double azimuth_deg, double elevation_deg);
 
 /// A parametric cloud for studies without a hydro run: log-normal speeds
