@@ -50,6 +50,14 @@ struct System::Contacts {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::size_t broken = 0;
   double elastic = 0;  // energy stored in contacts and springs at the last force evaluation
+  // The dashpot forces of the last evaluation (on body j; -F on i): their
+  // work in each kick is what the energy budget counts as dissipated.
+  struct Damper {
+    std::uint32_t i, j;
+    Vec force;
+  };
+  std::vector<Damper> dampers;
+  std::vector<Vec> before;  // relative velocities before a kick (reused)
 };
 
 System::System(Bodies bodies, Settings settings, double time)
@@ -127,6 +135,7 @@ void System::contact_forces(double dt) {
   std::unordered_map<std::uint64_t, Vec> next;
   next.reserve(C.pairs.size());
   C.elastic = 0;
+  C.dampers.clear();
   auto apply = [&](std::uint32_t i, std::uint32_t j, const Vec& Fj, const Vec& si, const Vec& sj) {
     add(a_, j, Fj / b_.m[j]);
     add(a_, i, -Fj / b_.m[i]);
@@ -148,7 +157,9 @@ void System::contact_forces(double dt) {
     // the classical linear model: the dashpot may pull briefly at the end of
     // the contact, which makes the restitution exactly eps_n (clamping the
     // force at zero would raise it, Schwager & Pöschel 2007)
-    const double fn = kn * overlap - damping(cs.restitution_normal, mu, kn) * un;
+    const double cn = damping(cs.restitution_normal, mu, kn);
+    const double fn = kn * overlap - cn * un;
+    if (cn > 0) C.dampers.push_back({i, j, -cn * un * nrm});
     // tangential spring: carried over from the last step, rotated into the
     // current tangent plane, stretched by the tangential contact velocity
     const std::uint64_t key = pair_key(b_.id[i], b_.id[j]);
@@ -180,6 +191,7 @@ void System::contact_forces(double dt) {
     const Vec nrm = d / L;
     const double un = (get(b_.v, sp.j) - get(b_.v, sp.i)).dot(nrm);
     const Vec Fj = -(sp.k * (L - sp.length0) + sp.c * un) * nrm;
+    if (sp.c > 0) C.dampers.push_back({sp.i, sp.j, -sp.c * un * nrm});
     add(a_, sp.j, Fj / b_.m[sp.j]);
     add(a_, sp.i, -Fj / b_.m[sp.i]);
     C.elastic += 0.5 * sp.k * (L - sp.length0) * (L - sp.length0);
@@ -214,7 +226,17 @@ double System::next_dt() const {
 
 void System::kick(double dt) {
   const std::size_t n3 = 3 * b_.size();
+  // The dashpots' work in this kick: impulse times the mean relative velocity
+  // before and after (exact for a kick), counted as dissipated energy.
+  auto& D = contacts_->dampers;
+  auto& before = contacts_->before;
+  before.clear();
+  for (const auto& d : D) before.push_back(get(b_.v, d.j) - get(b_.v, d.i));
   for (std::size_t k = 0; k < n3; ++k) b_.v[k] += dt * a_[k];
+  for (std::size_t k = 0; k < D.size(); ++k) {
+    const Vec after = get(b_.v, D[k].j) - get(b_.v, D[k].i);
+    dissipated_ -= dt * D[k].force.dot(0.5 * (before[k] + after));
+  }
   if (!alpha_.empty())
     for (std::size_t k = 0; k < n3; ++k) b_.w[k] += dt * alpha_[k];
 }

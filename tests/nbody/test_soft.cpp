@@ -41,6 +41,7 @@ TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
   for (double en : {1.0, 0.8, 0.5, 0.2}) {
     Settings s = soft(1e4, en);
     System sys(head_on(1.0), s);
+    const double E0 = sys.totals().energy();
     double t_in = -1, t_out = -1;
     while (sys.time() < 5.0) {
       sys.step(1e30);
@@ -54,6 +55,17 @@ TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
     std::printf("eps_n %.1f: separation speed %.4f, contact %.4f s (linear model %.4f s)\n", en, u, t_out - t_in, tc);
     EXPECT_NEAR(u, en, 0.03);
     EXPECT_NEAR(t_out - t_in, tc, 0.1 * tc);
+    // The energy budget: the dashpot's work (counted in the kicks) is the
+    // dissipated energy, so E + D stays at E0 while (1 - eps²) of E0 (0.36 to
+    // 0.96) is lost; what is left is the integrator's error at 20 steps per
+    // contact (2e-4 undamped, 2.5e-3 to 5.2e-3 damped, measured), far below a
+    // missing or double-counted loss.
+    const double budget = std::abs(sys.totals().energy() + sys.dissipated() - E0) / E0;
+    std::printf("eps_n %.1f: loss %.4f of E0, |E + D - E0|/E0 = %.2e\n", en, 1 - sys.totals().energy() / E0, budget);
+    EXPECT_LT(budget, 1e-2);
+    if (en == 1.0) {
+      EXPECT_EQ(sys.dissipated(), 0.0);
+    }
   }
 }
 
