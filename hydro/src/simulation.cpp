@@ -283,8 +283,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   struct ActiveSource {
     const EnergySource* source;
     std::vector<std::int64_t> ids;  ///< sorted particle ids (they survive reordering)
-    double mass = 0.0;
-    bool chosen = false;
+    double mass = 0.0;  ///< of the particles (ids empty: not chosen yet)
   };
   std::vector<ActiveSource> sources;
   double deposited = 0.0;  ///< [J], of every source up to t
@@ -298,7 +297,6 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
       throw InputError("energy source '" + e.name + "': no particle lies inside its region at t = " +
                        format_sim_time(t) + "; move its centre or enlarge its radius");
     std::sort(a.ids.begin(), a.ids.end());
-    a.chosen = true;
     log::info("energy source '", e.name, "': subsurface ",
               e.region == EnergySource::Region::sphere ? "sphere" : "cylinder", " of radius ", e.radius, " m at (",
               e.center[0], ", ", e.center[1], ", ", e.center[2], ") m, ", e.energy, " J (",
@@ -315,7 +313,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
       log::info("energy source '", e.name, "': deposited before this restart (", e.energy, " J)");
       continue;
     }
-    sources.push_back(ActiveSource{&e, {}, 0.0, false});
+    sources.push_back(ActiveSource{&e, {}, 0.0});
     if (t >= e.start) choose(sources.back());
   }
 
@@ -425,7 +423,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     bool deposited_now = false;
     for (auto& a : sources) {
       const EnergySource& e = *a.source;
-      if (!a.chosen && t >= e.start) choose(a);
+      if (a.ids.empty() && t >= e.start) choose(a);
       const double f = e.deposited_fraction(t) - e.deposited_fraction(t_old);
       if (!(f > 0)) continue;
       const double du = e.energy * f / a.mass;

@@ -178,6 +178,12 @@ Population Population::builtin(const std::string& name) {
   return Population(std::move(impl));
 }
 
+Population Population::open(const std::string& name_or_path) {
+  const auto names = builtin_names();
+  return std::find(names.begin(), names.end(), name_or_path) != names.end() ? builtin(name_or_path)
+                                                                             : from_csv(name_or_path);
+}
+
 Population Population::from_csv(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open the element list");

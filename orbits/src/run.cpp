@@ -78,10 +78,11 @@ struct OrbitOptions {
   }
   /// The chosen solution (the first that matches --branch and --node).
   ImpactingOrbit pick(const std::vector<ImpactingOrbit>& sol) const {
-    for (const auto& o : sol)
-      if ((branch.empty() || branch == branch_name(o.branch)) && (node.empty() || node == node_name(o.node))) return o;
-    throw InputError("--branch/--node: no solution is " + (branch.empty() ? std::string() : branch + " ") +
-                     (node.empty() ? std::string() : node) + "; rubble orbits solve lists them");
+    try {
+      return pick_solution(sol, branch, node);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--branch/--node: ") + e.what());
+    }
   }
 };
 
@@ -149,10 +150,7 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     if (!sa->i_range.empty()) std::tie(b.i_min_deg, b.i_max_deg) = std::pair(sa->i_range[0], sa->i_range[1]);
     if (sa->mode != "marginal" && sa->mode != "joint")
       throw InputError("--mode: '" + sa->mode + "' is neither 'marginal' nor 'joint'");
-    const auto names = Population::builtin_names();
-    const Population pop = std::find(names.begin(), names.end(), sa->population) != names.end()
-                               ? Population::builtin(sa->population)
-                               : Population::from_csv(sa->population);
+    const Population pop = Population::open(sa->population);
     const auto sampler = pop.sampler(sa->mode == "joint" ? SamplingMode::joint : SamplingMode::marginal, b);
     const RandomStreams streams(sa->seed);
     std::array<std::size_t, 4> rejected{0, 0, 0, 0};

@@ -97,6 +97,16 @@ const char* rejection_name(Rejection r) {
   }
   return "?";
 }
+const ImpactingOrbit& pick_solution(const std::vector<ImpactingOrbit>& sol, const std::string& branch,
+                                    const std::string& node) {
+  for (const auto& o : sol)
+    if ((branch.empty() || branch == branch_name(o.branch)) && (node.empty() || node == node_name(o.node))) return o;
+  std::string have;
+  for (const auto& o : sol) have += std::string(have.empty() ? "" : ", ") + branch_name(o.branch) + " " + node_name(o.node);
+  throw InputError("no impacting orbit is " + (branch.empty() ? std::string("any branch") : branch) + " and " +
+                   (node.empty() ? std::string("any node") : node) + " (the solutions: " + have + ")");
+}
+
 const char* branch_name(Branch b) { return b == Branch::inbound ? "inbound" : "outbound"; }
 const char* node_name(Node n) { return n == Node::ascending ? "ascending" : "descending"; }
 

@@ -153,9 +153,7 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
   std::optional<Population> pop;
   std::optional<PopulationSampler> sampler;
   if (c.explicit_orbits.empty()) {
-    const auto names = Population::builtin_names();
-    pop = std::find(names.begin(), names.end(), c.population) != names.end() ? Population::builtin(c.population)
-                                                                             : Population::from_csv(c.population);
+    pop = Population::open(c.population);
     sampler = pop->sampler(c.mode, c.bounds);
   }
   log::info("orbits sweep: ", norbits, " orbits × ", nlead, " lead times = ", summary.tasks, " tasks on ", ranks,
@@ -188,16 +186,10 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
     }
     const auto sol = solve_impacting_orbits(sample, earth.r, constants::GM_sun);
     const ImpactingOrbit* orbit = nullptr;
-    for (const auto& o : sol)
-      if ((c.branch.empty() || c.branch == branch_name(o.branch)) && (c.node.empty() || c.node == node_name(o.node))) {
-        orbit = &o;
-        break;
-      }
-    if (!orbit) {
-      std::string have;
-      for (const auto& o : sol) have += std::string(have.empty() ? "" : ", ") + branch_name(o.branch) + " " + node_name(o.node);
-      throw InputError(config_path.string() + ": [orbits] branch/node: orbit " + std::to_string(k) +
-                       " has no such solution (it has: " + have + ")");
+    try {
+      orbit = &pick_solution(sol, c.branch, c.node);
+    } catch (const InputError& e) {
+      throw InputError(config_path.string() + ": [orbits] branch/node, orbit " + std::to_string(k) + ": " + e.what());
     }
     const Scenario scen = make_scenario(*orbit, c.epoch_jd, c.lead_times[j], c.propagation.moon, c.ephemeris);
     const auto prop = Propagator::make(scen, c.propagation);

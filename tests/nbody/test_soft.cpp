@@ -58,7 +58,8 @@ TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
     // The energy budget: the dashpot's work (counted in the kicks) is the
     // dissipated energy, so E + D stays at E0 while (1 - eps²) of E0 (0.36 to
     // 0.96) is lost; what is left is the integrator's error at 20 steps per
-    // contact (2e-4 undamped, 2.5e-3 to 5.2e-3 damped, measured), far below a
+    // contact (2e-4 undamped, 2.5e-3 to 5.2e-3 damped, measured; it falls as
+    // dt², see DissipatedEnergyClosesTheBudgetAtSecondOrder), far below a
     // missing or double-counted loss.
     const double budget = std::abs(sys.totals().energy() + sys.dissipated() - E0) / E0;
     std::printf("eps_n %.1f: loss %.4f of E0, |E + D - E0|/E0 = %.2e\n", en, 1 - sys.totals().energy() / E0, budget);
@@ -67,6 +68,26 @@ TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
       EXPECT_EQ(sys.dissipated(), 0.0);
     }
   }
+}
+
+TEST(Soft, DissipatedEnergyClosesTheBudgetAtSecondOrder) {
+  // With the dashpot's work counted in the kicks, what E + D still misses is
+  // the leapfrog's own error: it falls as dt² (halving the step divides it by
+  // about 4), while a missing or double-counted loss would not shrink at all.
+  const double k = 1e4 / 2, mu = 0.5, tc = M_PI / std::sqrt(k / mu);
+  double err[2];
+  for (int r = 0; r < 2; ++r) {
+    Settings s = soft(1e4, 0.2);
+    s.dt = tc / (20.0 * (r + 1));
+    System sys(head_on(1.0), s);
+    const double E0 = sys.totals().energy();
+    while (sys.time() < 3.0) sys.step(1e30);
+    err[r] = std::abs(sys.totals().energy() + sys.dissipated() - E0) / E0;
+    EXPECT_GT(sys.dissipated(), 0.9 * E0);  // eps_n = 0.2: 96 % of E0 is lost
+  }
+  std::printf("|E + D - E0|/E0: %.2e at tc/20, %.2e at tc/40 (ratio %.1f)\n", err[0], err[1], err[0] / err[1]);
+  EXPECT_GT(err[0] / err[1], 3.0);
+  EXPECT_LT(err[1], 3e-3);
 }
 
 TEST(Soft, ElasticContactConservesEnergyAndMomentum) {

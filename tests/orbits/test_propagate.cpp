@@ -33,6 +33,27 @@ State with_dv(const Propagator& p, const Vec3& dv_lvlh) {
   return State{p.disruption_state().r, p.disruption_state().v + p.lvlh_axes() * dv_lvlh};
 }
 
+/// Writes a rubble-fragments catalogue of fragments with masses m, radii r
+/// and velocities v (N×3), at the origin, with these /Statistics.
+void write_catalogue(const std::filesystem::path& path, const std::vector<double>& m, const std::vector<double>& r,
+                     const std::vector<double>& v, const std::vector<formats::Distribution>& stats = {}) {
+  const std::size_t n = m.size();
+  const std::vector<double> zero3(3 * n, 0.0), damage(n, 0.5);
+  const std::vector<std::int64_t> members(n, 1);
+  using formats::Column;
+  formats::Writer w(path, formats::Format::fragments);
+  w.add_group("Fragments", n,
+              {Column{"Masses", "kg", 1, std::span<const double>(m), ""},
+               Column{"Coordinates", "m", 3, std::span<const double>(zero3), ""},
+               Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
+               Column{"Radii", "m", 1, std::span<const double>(r), ""},
+               Column{"AngularMomenta", "kg m^2/s", 3, std::span<const double>(zero3), ""},
+               Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
+               Column{"MeanDamage", "1", 1, std::span<const double>(damage), ""}});
+  for (const auto& d : stats) w.add_distribution(d);
+  w.commit();
+}
+
 }  // namespace
 
 TEST(Propagation, ZeroRelativeVelocityHitsEarthInEveryModel) {
@@ -209,24 +230,10 @@ TEST(Propagation, CloudFromHandoffStatisticsFollowsTheCdfs) {
   // drawn cloud must follow them (inverse transform, linear between points).
   namespace fs = std::filesystem;
   const fs::path path = fs::temp_directory_path() / "rubble_orbits_stats_test.h5";
-  {
-    formats::Writer w(path, formats::Format::fragments);
-    const std::vector<double> m{8e6, 1e6}, x(6, 0.0), r{10.0, 5.0}, L(6, 0.0), dmg{0.5, 0.5};
-    const std::vector<std::int64_t> members{8, 1};
-    using formats::Column;
-    w.add_group("Fragments", 2,
-                {Column{"Masses", "kg", 1, std::span<const double>(m), ""},
-                 Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
-                 Column{"Velocities", "m/s", 3, std::span<const double>(x), ""},
-                 Column{"Radii", "m", 1, std::span<const double>(r), ""},
-                 Column{"AngularMomenta", "kg m^2/s", 3, std::span<const double>(L), ""},
-                 Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
-                 Column{"MeanDamage", "1", 1, std::span<const double>(dmg), ""}});
-    w.add_distribution({"size", "m", {1.0, 10.0}, {0.0, 1.0}, ""});
-    w.add_distribution({"speed_centre_of_mass", "m/s", {1.0, 3.0}, {0.0, 1.0}, ""});
-    w.add_distribution({"direction_cosine", "1", {0.5, 1.0}, {0.0, 1.0}, ""});
-    w.commit();
-  }
+  write_catalogue(path, {8e6, 1e6}, {10.0, 5.0}, std::vector<double>(6, 0.0),
+                  {{"size", "m", {1.0, 10.0}, {0.0, 1.0}, ""},
+                   {"speed_centre_of_mass", "m/s", {1.0, 3.0}, {0.0, 1.0}, ""},
+                   {"direction_cosine", "1", {0.5, 1.0}, {0.0, 1.0}, ""}});
   const Vec3 axis = asymptote_direction(30, 20);
   const Debris d = cloud_from_fragments(path, 20000, axis, RandomStreams(9));
   ASSERT_EQ(d.size(), 20000u);
@@ -253,21 +260,7 @@ TEST(Propagation, CloudFromACatalogueKeepsItsFragments) {
   // that +z becomes the asymptote, keeping speeds and the angle between them.
   namespace fs = std::filesystem;
   const fs::path path = fs::temp_directory_path() / "rubble_orbits_catalogue_test.h5";
-  {
-    formats::Writer w(path, formats::Format::fragments);
-    const std::vector<double> m{9e6, 1e6}, x(6, 0.0), v{0, 0, 1, 3, 0, 4}, r{10.0, 5.0}, L(6, 0.0), dmg{0, 1};
-    const std::vector<std::int64_t> members{9, 1};
-    using formats::Column;
-    w.add_group("Fragments", 2,
-                {Column{"Masses", "kg", 1, std::span<const double>(m), ""},
-                 Column{"Coordinates", "m", 3, std::span<const double>(x), ""},
-                 Column{"Velocities", "m/s", 3, std::span<const double>(v), ""},
-                 Column{"Radii", "m", 1, std::span<const double>(r), ""},
-                 Column{"AngularMomenta", "kg m^2/s", 3, std::span<const double>(L), ""},
-                 Column{"NumMembers", "1", 1, std::span<const std::int64_t>(members), ""},
-                 Column{"MeanDamage", "1", 1, std::span<const double>(dmg), ""}});
-    w.commit();
-  }
+  write_catalogue(path, {9e6, 1e6}, {10.0, 5.0}, {0, 0, 1, 3, 0, 4});
   const Vec3 axis = asymptote_direction(270, 0);
   Debris d = cloud_from_catalogue(path, axis);
   ASSERT_EQ(d.size(), 2u);

@@ -127,6 +127,9 @@ class Population {
   /// (a_au, i_deg or inc also accepted); each row one orbit, drawn uniformly.
   static Population from_csv(const std::filesystem::path& path);
   static std::vector<std::string> builtin_names();
+  /// A built-in table by name ("neo", "pha"), else the CSV element list at
+  /// that path.
+  static Population open(const std::string& name_or_path);
 
   Population(Population&&) noexcept;
   Population& operator=(Population&&) noexcept;
@@ -189,6 +192,11 @@ std::vector<ImpactingOrbit> solve_impacting_orbits(const OrbitSample& s, const V
 /// The residuals f1..f3 of seed 002 eq 8 for a velocity (for tests).
 std::array<double, 3> velocity_system(const Vec3& v, const Vec3& r, double h, double cos_i, double v_r,
                                       double speed);
+
+/// The first solution on the given branch and node ("" matches any);
+/// throws InputError naming the solutions there are when none matches.
+const ImpactingOrbit& pick_solution(const std::vector<ImpactingOrbit>& solutions, const std::string& branch,
+                                    const std::string& node);
 
 const char* branch_name(Branch b);
 const char* node_name(Node n);
