@@ -88,6 +88,8 @@ Sph::Sph(const SphSettings& settings, std::vector<EquationOfState> materials, st
 }
 
 void Sph::resize(std::size_t n) {
+  if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
+    scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   if (support_.size() == n) return;
   support_.resize(n);
   hinv_.resize(n);

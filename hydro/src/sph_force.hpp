@@ -49,8 +49,12 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
 #pragma omp parallel
   {
     TimestepLimit local;
+    NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 64) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t count = cells_.gather(i, nb);
+      const std::uint32_t* nb_j = nb.j.data();
+      const double *nb_dx = nb.dx.data(), *nb_dy = nb.dy.data(), *nb_dz = nb.dz.data(), *nb_r2 = nb.r2.data();
       const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i];
       const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
       double ax = 0, ay = 0, az = 0, drho = 0, du = 0, mu_max = 0;
@@ -68,10 +72,10 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         const double* ri = R + 6 * i;
         r0 = ri[0], r1 = ri[1], r2i = ri[2], r3 = ri[3], r4 = ri[4], r5 = ri[5];
       }
-      std::uint32_t count = 0;
-      cells_.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
-        ++count;
-        if (r2 == 0.0) return;
+      for (std::size_t q = 0; q < count; ++q) {
+        const std::uint32_t j = nb_j[q];
+        const double dx = nb_dx[q], dy = nb_dy[q], dz = nb_dz[q], r2 = nb_r2[q];
+        if (r2 == 0.0) continue;
         const double r = std::sqrt(r2), rinv = 1.0 / r;
         const double hj = h[j];
         // Each particle's pressure term with its own kernel (Springel & Hernquist
@@ -84,13 +88,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         double vdotr = ux * dx + uy * dy + uz * dz;
         double visc = 0.0;
         if constexpr (Visc) {
-          if (vdotr < 0.0) {
-            double hbar = 0.5 * (hi + hj);
-            double mu = hbar * vdotr / (r2 + 0.01 * hbar * hbar);
-            visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-            if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
-            mu_max = std::max(mu_max, -mu);
-          }
+          // Only approaching pairs (v_ij . x_ij < 0); mu = 0 gives visc = 0
+          // exactly, without a branch that would mispredict half the time.
+          const double hbar = 0.5 * (hi + hj);
+          const double mu = hbar * std::min(vdotr, 0.0) / (r2 + 0.01 * hbar * hbar);
+          visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+          if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
+          mu_max = std::max(mu_max, -mu);
         }
         const double mj = m[j];
         if constexpr (Solid == 0) {
@@ -149,7 +153,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           sy -= w * uy;
           sz -= w * uz;
         }
-      });
+      }
       pairs += count;
       neighbours_[i] = count;
       if constexpr (Solid > 0) {

@@ -33,6 +33,18 @@ struct PositionView {
   double operator()(std::size_t i, int d) const { return (d == 0 ? x : d == 1 ? y : z)[i * stride]; }
 };
 
+/// One particle's neighbours, structure of arrays (a per-thread scratch
+/// buffer: it grows to the largest neighbour count seen and is then reused).
+struct NeighbourList {
+  std::vector<std::uint32_t> j;
+  std::vector<double> dx, dy, dz, r2;
+  std::size_t size = 0;
+  void grow(std::size_t capacity) {
+    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(capacity);
+    j.resize(capacity);
+  }
+};
+
 class CellList {
  public:
   /// Builds the grid. positions: N×3 row-major; support: N support radii.
@@ -45,6 +57,11 @@ class CellList {
   /// Calls f(j, dx, dy, dz, r2) for every neighbour j != i, with dx = x_i - x_j.
   template <class F>
   void for_each_neighbour(std::size_t i, F&& f) const;
+  /// Writes the neighbours of i (j != i, in the order for_each_neighbour
+  /// visits them) to out and returns their number. A pair loop over the list
+  /// keeps its sums in registers, which a loop body called per neighbour
+  /// cannot.
+  std::size_t gather(std::size_t i, NeighbourList& out) const;
 
   std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   double cell_size() const { return cell_; }
@@ -94,21 +111,28 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
         const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
         const std::uint32_t begin = cell_start_[row + kx0], end = cell_start_[row + kx1 + 1];
         for (std::uint32_t k0 = begin; k0 < end; k0 += 64) {
-          const std::uint32_t k1 = end - k0 < 64 ? end : k0 + 64;
-          double r2s[64];
-          bool hit[64];
-          for (std::uint32_t k = k0; k < k1; ++k) {  // vectorised distance test
-            double dx = xi - px[k], dy = yi - py[k], dz = zi - pz[k];
-            double r2 = dx * dx + dy * dy + dz * dz;
-            double H = Hi > pH[k] ? Hi : pH[k];
-            r2s[k - k0] = r2;
-            hit[k - k0] = r2 < H * H;
+          const std::uint32_t len = end - k0 < 64 ? end - k0 : 64;
+          const double *qx = px + k0, *qy = py + k0, *qz = pz + k0, *qH = pH + k0;
+          double r2s[64], gap[64];
+          for (std::uint32_t k = 0; k < len; ++k) {  // distance test, vectorised (doubles only)
+            const double dx = xi - qx[k], dy = yi - qy[k], dz = zi - qz[k];
+            const double r2 = dx * dx + dy * dy + dz * dz;
+            const double H = Hi > qH[k] ? Hi : qH[k];
+            r2s[k] = r2;
+            gap[k] = r2 - H * H;
           }
-          for (std::uint32_t k = k0; k < k1; ++k) {
-            if (!hit[k - k0]) continue;
-            std::uint32_t j = order_[k];
+          // Branch-free compaction of the hits: about one candidate in six is
+          // a neighbour, a branch per candidate would mispredict often.
+          std::uint8_t sel[64];
+          std::uint32_t m = 0;
+          for (std::uint32_t k = 0; k < len; ++k) {
+            sel[m] = static_cast<std::uint8_t>(k);
+            m += gap[k] < 0.0 ? 1u : 0u;
+          }
+          for (std::uint32_t s = 0; s < m; ++s) {
+            const std::uint32_t k = sel[s], j = order_[k0 + k];
             if (j == i) continue;
-            f(j, xi - px[k], yi - py[k], zi - pz[k], r2s[k - k0]);
+            f(j, xi - qx[k], yi - qy[k], zi - qz[k], r2s[k]);
           }
         }
       }
@@ -156,6 +180,22 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
       }
     }
   }
+}
+
+inline std::size_t CellList::gather(std::size_t i, NeighbourList& out) const {
+  std::size_t m = 0, cap = out.j.size();
+  std::uint32_t* J = out.j.data();
+  double *X = out.dx.data(), *Y = out.dy.data(), *Z = out.dz.data(), *R = out.r2.data();
+  for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+    if (m == cap) {
+      out.grow(cap = 2 * cap + 128);
+      J = out.j.data(), X = out.dx.data(), Y = out.dy.data(), Z = out.dz.data(), R = out.r2.data();
+    }
+    J[m] = j, X[m] = dx, Y[m] = dy, Z[m] = dz, R[m] = r2;
+    ++m;
+  });
+  out.size = m;
+  return m;
 }
 
 }  // namespace rubble::hydro

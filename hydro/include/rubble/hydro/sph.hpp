@@ -209,6 +209,7 @@ class Sph {
   // the artificial stress R (xx yy zz xy xz yz).
   std::vector<double> sigma_, gradv_, astress_;
   std::vector<std::uint32_t> neighbours_;
+  std::vector<NeighbourList> scratch_;  // one per thread
   // Self-gravity only: positions N×3 for the tree, accelerations, potentials.
   octree::Octree tree_;
   std::vector<double> positions_, gravity_acc_, potential_, fixed_softening_;
