@@ -79,6 +79,14 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   order_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  // Slabs of one z-plane each; with periodic z an even number of them (the
+  // last takes two planes when the count is odd), see slabs().
+  const std::size_t plane = static_cast<std::size_t>(dims_[0]) * dims_[1];
+  std::size_t slabs = static_cast<std::size_t>(dims_[2]);
+  if (box.periodic[2] && slabs % 2 == 1 && slabs > 1) --slabs;
+  slab_start_.resize(slabs + 1);
+  for (std::size_t s = 0; s < slabs; ++s) slab_start_[s] = cell_start_[s * plane];
+  slab_start_[slabs] = static_cast<std::uint32_t>(n);
   px_.resize(n);
   py_.resize(n);
   pz_.resize(n);

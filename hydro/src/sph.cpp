@@ -102,6 +102,7 @@ void Sph::resize(std::size_t n) {
   if (effects_.strength) {
     sigma_.resize(6 * n);
     gradv_.resize(9 * n);
+    corr_.resize(6 * n);
   }
   if (effects_.artificial_stress) astress_.resize(6 * n);
   if (effects_.self_gravity) {
@@ -115,7 +116,7 @@ double Sph::bytes_per_particle() const {
   std::size_t n = support_.size();
   if (n == 0) return 0.0;
   std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
-                   balsara_.size() + sigma_.size() + gradv_.size() + astress_.size() + positions_.size() +
+                   balsara_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() + positions_.size() +
                    gravity_acc_.size() + potential_.size()) * sizeof(double) +
                   neighbours_.size() * sizeof(std::uint32_t) + tree_.bytes();
   return static_cast<double>(b) / static_cast<double>(n);

@@ -107,7 +107,10 @@ speed = "3 km/s"
     std::printf("  %s rtol %.0e: %zu steps, %zu evaluations\n", method.c_str(), rtol, steps, in->evaluations());
     return std::vector<double>(p.var(X), p.var(X) + 3 * p.n);
   };
-  auto ref = final_positions("dormand_prince_5_4", 1e-10);
+  // The reference: Dormand-Prince at rtol 1e-12, within 1e-10 m of runs at
+  // 1e-13 (at rtol 1e-10 it is 5e-9 m off, the level of Heun-Euler's error at
+  // 1e-8, which then no longer measures convergence).
+  auto ref = final_positions("dormand_prince_5_4", 1e-12);
   for (const auto& m : arkode_methods()) {
     double prev = 1e300;
     for (double rtol : {1e-6, 1e-7, 1e-8}) {

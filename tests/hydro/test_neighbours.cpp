@@ -15,6 +15,49 @@ using namespace rubble;
 using namespace rubble::hydro;
 
 namespace {
+// Half lists: every pair of the brute-force search in exactly one of its
+// particles' half lists, and a half list reaches only its own slab and the
+// next (the last slab reaches the first with periodic z), which is what lets
+// the pair loop run the even slabs, then the odd ones, concurrently.
+void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_t>>& ref, bool periodic_z) {
+  const std::size_t n = ref.size(), slabs = cl.slabs();
+  ASSERT_GE(slabs, 1u);
+  ASSERT_EQ(cl.slab_begin(0), 0u);
+  ASSERT_EQ(cl.slab_begin(slabs), n);
+  if (periodic_z) {
+    EXPECT_TRUE(slabs == 1 || slabs % 2 == 0) << slabs << " slabs";
+  }
+  std::vector<std::size_t> slab_of(n);
+  for (std::size_t s = 0; s < slabs; ++s)
+    for (std::size_t k = cl.slab_begin(s); k < cl.slab_begin(s + 1); ++k) slab_of[cl.particle(k)] = s;
+  std::vector<std::vector<std::uint32_t>> got(n);
+  NeighbourList nb;
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = cl.particle(k);
+    const std::size_t m = cl.gather_half(k, nb);
+    ASSERT_EQ(m, nb.size);
+    for (std::size_t q = 0; q < m; ++q) {
+      const std::uint32_t j = nb.j[q];
+      ASSERT_NE(j, i);
+      EXPECT_NEAR(nb.r2[q], nb.dx[q] * nb.dx[q] + nb.dy[q] * nb.dy[q] + nb.dz[q] * nb.dz[q], 1e-12);
+      got[i].push_back(j);
+      got[j].push_back(i);
+      const std::size_t si = slab_of[i], sj = slab_of[j];
+      const bool reach = sj == si || sj == si + 1 || (periodic_z && si == slabs - 1 && sj == 0);
+      EXPECT_TRUE(reach) << "particle " << i << " in slab " << si << " reaches slab " << sj;
+    }
+    total += m;
+  }
+  std::size_t full = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::sort(got[i].begin(), got[i].end());
+    ASSERT_EQ(got[i], ref[i]) << "particle " << i << " (each pair exactly once in the half lists)";
+    full += ref[i].size();
+  }
+  EXPECT_EQ(2 * total, full);
+}
+
 void compare(const std::vector<double>& x, const std::vector<double>& H) {
   CellList cl;
   cl.build(x, H);
@@ -33,6 +76,7 @@ void compare(const std::vector<double>& x, const std::vector<double>& H) {
     for (auto j : ref[i]) ASSERT_TRUE(std::binary_search(ref[j].begin(), ref[j].end(), i));
   }
   EXPECT_GT(total, 0u);
+  compare_half(cl, ref, false);
 }
 }  // namespace
 
@@ -118,6 +162,19 @@ TEST(Neighbours, PeriodicBoxMatchesBruteForceWithNearestImages) {
     ASSERT_EQ(got, ref[i]) << "particle " << i;
   }
   EXPECT_GT(across, 0u);
+  compare_half(cl, ref, true);
+  // An odd number of z-planes of cells (period 1.0, cell edge 0.2): the last
+  // two planes make one slab.
+  box.hi[2] = 1.0;
+  std::vector<double> x1, H1;
+  for (int i = 0; i < 1200; ++i) {
+    x1.insert(x1.end(), {s.uniform(-1.0, 1.0), s.uniform(-0.5, 0.5), s.uniform(0.0, 1.0)});
+    H1.push_back(i == 0 ? 0.2 : 0.1 + 0.1 * s.uniform());
+  }
+  CellList odd;
+  odd.build(x1, H1, box);
+  EXPECT_EQ(odd.slabs(), 4u);
+  compare_half(odd, brute_force_neighbours(x1, H1, box), true);
   // A period shorter than three support radii is refused.
   std::vector<double> big(H.size(), 0.4);
   EXPECT_THROW(cl.build(x, big, box), std::invalid_argument);

@@ -283,7 +283,8 @@ TEST(Strength, FluidScenesAllocateNoSolidFields) {
   sf.derivatives(pf, pf.state.data(), d.data());
   d.assign(ps.state.size(), 0.0);
   ss.derivatives(ps, ps.state.data(), d.data());
-  EXPECT_DOUBLE_EQ(ss.bytes_per_particle() - sf.bytes_per_particle(), (6 + 9) * 8.0);
+  // sigma/rho^2 (6), the velocity gradient (9) and its correction-matrix sums (6).
+  EXPECT_DOUBLE_EQ(ss.bytes_per_particle() - sf.bytes_per_particle(), (6 + 9 + 6) * 8.0);
   EXPECT_DOUBLE_EQ(ps.bytes_per_particle() - pf.bytes_per_particle(), 5 * 8.0);
   EXPECT_EQ(sf.effects().fields().find("DeviatoricStress"), std::string::npos);
   EXPECT_NE(ss.effects().fields().find("DeviatoricStress"), std::string::npos);

@@ -57,17 +57,41 @@ class CellList {
   /// Calls f(j, dx, dy, dz, r2) for every neighbour j != i, with dx = x_i - x_j.
   template <class F>
   void for_each_neighbour(std::size_t i, F&& f) const;
-  /// Writes the neighbours of i (j != i, in the order for_each_neighbour
-  /// visits them) to out and returns their number. A pair loop over the list
-  /// keeps its sums in registers, which a loop body called per neighbour
-  /// cannot.
-  std::size_t gather(std::size_t i, NeighbourList& out) const;
+
+  // Half lists, for pair loops that compute each pair once. Particles are
+  // numbered in cell order (k = 0 .. N-1, particle(k) is the index). Each pair
+  // belongs to one of its two particles: the one whose half-shell of cells
+  // (offset (dz, dy, dx) lexicographically positive, or the same cell and a
+  // larger k) holds the other.
+  std::uint32_t particle(std::size_t k) const { return order_[k]; }
+  /// Writes the neighbours j of particle(k) that belong to it (each pair is in
+  /// exactly one of its particles' half lists) and returns their number. A
+  /// pair loop over the list keeps its sums in registers, which a loop body
+  /// called per neighbour cannot.
+  std::size_t gather_half(std::size_t k, NeighbourList& out) const;
+  /// Slabs: bands of whole z-planes of cells, slab s holding cell positions
+  /// [slab_begin(s), slab_begin(s + 1)). A half list reaches only its own slab
+  /// and the next (with periodic z, the last slab also reaches the first, and
+  /// the number of slabs is even), so the even slabs can be processed
+  /// concurrently, then the odd ones, without two threads writing to one
+  /// particle.
+  std::size_t slabs() const { return slab_start_.empty() ? 0 : slab_start_.size() - 1; }
+  std::size_t slab_begin(std::size_t s) const { return slab_start_[s]; }
 
   std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   double cell_size() const { return cell_; }
 
  private:
   void build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box);
+  /// Distance test of (x, y, z, Hi) against cell positions [begin, end), calls
+  /// f(k, dx, dy, dz, r2) for each hit in increasing k.
+  template <class F>
+  void scan(std::uint32_t begin, std::uint32_t end, double x, double y, double z, double Hi, F&& f) const;
+  /// Periodic grids: calls f(k, dx, dy, dz, r2) for the neighbours of the
+  /// particle at cell position k0 (nearest images), over all 27 cells or only
+  /// the half-shell.
+  template <class F>
+  void scan_periodic(std::size_t k0, bool half, F&& f) const;
   PositionView p_{nullptr, nullptr, nullptr, 1};
   std::span<const double> H_;
   PeriodicBox box_;
@@ -77,6 +101,7 @@ class CellList {
   std::vector<std::uint32_t> cell_start_;  // CSR: particles of cell c are order_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_of_;
+  std::vector<std::uint32_t> slab_start_;
   // Positions and support radii copied in cell order, so that the distance
   // test runs over contiguous memory (and vectorises).
   std::vector<double> px_, py_, pz_, pH_;
@@ -96,49 +121,41 @@ inline int CellList::coord(double x, int d) const {
 }
 
 template <class F>
-void CellList::for_each_neighbour(std::size_t i, F&& f) const {
-  const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
-  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
-  if (!box_.any()) {
-    const double* px = px_.data();
-    const double* py = py_.data();
-    const double* pz = pz_.data();
-    const double* pH = pH_.data();
-    for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
-      for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
-        // The three cells along x of a row are contiguous in cell order.
-        const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
-        const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
-        const std::uint32_t begin = cell_start_[row + kx0], end = cell_start_[row + kx1 + 1];
-        for (std::uint32_t k0 = begin; k0 < end; k0 += 64) {
-          const std::uint32_t len = end - k0 < 64 ? end - k0 : 64;
-          const double *qx = px + k0, *qy = py + k0, *qz = pz + k0, *qH = pH + k0;
-          double r2s[64], gap[64];
-          for (std::uint32_t k = 0; k < len; ++k) {  // distance test, vectorised (doubles only)
-            const double dx = xi - qx[k], dy = yi - qy[k], dz = zi - qz[k];
-            const double r2 = dx * dx + dy * dy + dz * dz;
-            const double H = Hi > qH[k] ? Hi : qH[k];
-            r2s[k] = r2;
-            gap[k] = r2 - H * H;
-          }
-          // Branch-free compaction of the hits: about one candidate in six is
-          // a neighbour, a branch per candidate would mispredict often.
-          std::uint8_t sel[64];
-          std::uint32_t m = 0;
-          for (std::uint32_t k = 0; k < len; ++k) {
-            sel[m] = static_cast<std::uint8_t>(k);
-            m += gap[k] < 0.0 ? 1u : 0u;
-          }
-          for (std::uint32_t s = 0; s < m; ++s) {
-            const std::uint32_t k = sel[s], j = order_[k0 + k];
-            if (j == i) continue;
-            f(j, xi - qx[k], yi - qy[k], zi - qz[k], r2s[k]);
-          }
-        }
-      }
-    return;
+void CellList::scan(std::uint32_t begin, std::uint32_t end, double xi, double yi, double zi, double Hi, F&& f) const {
+  const double *px = px_.data(), *py = py_.data(), *pz = pz_.data(), *pH = pH_.data();
+  for (std::uint32_t k0 = begin; k0 < end; k0 += 64) {
+    const std::uint32_t len = end - k0 < 64 ? end - k0 : 64;
+    const double *qx = px + k0, *qy = py + k0, *qz = pz + k0, *qH = pH + k0;
+    double r2s[64], gap[64];
+    for (std::uint32_t k = 0; k < len; ++k) {  // distance test, vectorised (doubles only)
+      const double dx = xi - qx[k], dy = yi - qy[k], dz = zi - qz[k];
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const double H = Hi > qH[k] ? Hi : qH[k];
+      r2s[k] = r2;
+      gap[k] = r2 - H * H;
+    }
+    // Branch-free compaction of the hits: about one candidate in six is a
+    // neighbour, a branch per candidate would mispredict often.
+    std::uint8_t sel[64];
+    std::uint32_t m = 0;
+    for (std::uint32_t k = 0; k < len; ++k) {
+      sel[m] = static_cast<std::uint8_t>(k);
+      m += gap[k] < 0.0 ? 1u : 0u;
+    }
+    for (std::uint32_t s = 0; s < m; ++s) {
+      const std::uint32_t k = sel[s];
+      f(k0 + k, xi - qx[k], yi - qy[k], zi - qz[k], r2s[k]);
+    }
   }
-  // Periodic: cells wrap along periodic axes, distances use the nearest image.
+}
+
+template <class F>
+void CellList::scan_periodic(std::size_t k0, bool half, F&& f) const {
+  const std::uint32_t c0 = cell_of_[order_[k0]];
+  const int cx = static_cast<int>(c0 % static_cast<std::uint32_t>(dims_[0])),
+            cy = static_cast<int>(c0 / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1])),
+            cz = static_cast<int>(c0 / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
+  const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
   const double L[3] = {box_.length(0), box_.length(1), box_.length(2)};
   auto wrap = [&](int k, int d, bool& skip) {
     skip = false;
@@ -155,45 +172,89 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
     if (v < -0.5 * L[d]) return v + L[d];
     return v;
   };
-  for (int oz = -1; oz <= 1; ++oz) {
+  for (int oz = half ? 0 : -1; oz <= 1; ++oz) {
     bool sz;
     int kz = wrap(cz + oz, 2, sz);
     if (sz) continue;
-    for (int oy = -1; oy <= 1; ++oy) {
+    for (int oy = half && oz == 0 ? 0 : -1; oy <= 1; ++oy) {
       bool sy;
       int ky = wrap(cy + oy, 1, sy);
       if (sy) continue;
-      for (int ox = -1; ox <= 1; ++ox) {
+      for (int ox = half && oz == 0 && oy == 0 ? 0 : -1; ox <= 1; ++ox) {
         bool sx;
         int kx = wrap(cx + ox, 0, sx);
         if (sx) continue;
         std::size_t c = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0] + kx;
+        const bool own = oz == 0 && oy == 0 && ox == 0;
         for (std::uint32_t k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          if (k == k0 || (own && half && k < k0)) continue;
           double dx = image(xi - px_[k], 0), dy = image(yi - py_[k], 1), dz = image(zi - pz_[k], 2);
           double r2 = dx * dx + dy * dy + dz * dz;
           double H = Hi > pH_[k] ? Hi : pH_[k];
-          if (r2 < H * H) {
-            std::uint32_t j = order_[k];
-            if (j != i) f(j, dx, dy, dz, r2);
-          }
+          if (r2 < H * H) f(k, dx, dy, dz, r2);
         }
       }
     }
   }
 }
 
-inline std::size_t CellList::gather(std::size_t i, NeighbourList& out) const {
+template <class F>
+void CellList::for_each_neighbour(std::size_t i, F&& f) const {
+  if (box_.any()) {
+    // The cell position of i: its cell's range holds it.
+    const std::uint32_t c = cell_of_[i];
+    std::size_t k0 = cell_start_[c];
+    while (order_[k0] != i) ++k0;
+    scan_periodic(k0, false, [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
+      f(order_[k], dx, dy, dz, r2);
+    });
+    return;
+  }
+  const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
+  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
+  for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
+    for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
+      // The three cells along x of a row are contiguous in cell order.
+      const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
+      const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
+      scan(cell_start_[row + kx0], cell_start_[row + kx1 + 1], xi, yi, zi, Hi,
+           [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
+             const std::uint32_t j = order_[k];
+             if (j != i) f(j, dx, dy, dz, r2);
+           });
+    }
+}
+
+inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) const {
   std::size_t m = 0, cap = out.j.size();
   std::uint32_t* J = out.j.data();
   double *X = out.dx.data(), *Y = out.dy.data(), *Z = out.dz.data(), *R = out.r2.data();
-  for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
+  auto emit = [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
     if (m == cap) {
       out.grow(cap = 2 * cap + 128);
       J = out.j.data(), X = out.dx.data(), Y = out.dy.data(), Z = out.dz.data(), R = out.r2.data();
     }
-    J[m] = j, X[m] = dx, Y[m] = dy, Z[m] = dz, R[m] = r2;
+    J[m] = order_[k], X[m] = dx, Y[m] = dy, Z[m] = dz, R[m] = r2;
     ++m;
-  });
+  };
+  if (box_.any()) {
+    scan_periodic(k0, true, emit);
+  } else {
+    const std::uint32_t c = cell_of_[order_[k0]];
+    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(dims_[0])),
+              cy = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1])),
+              cz = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
+    const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
+    const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
+    for (int kz = cz; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
+      for (int ky = kz == cz ? cy : (cy > 0 ? cy - 1 : 0); ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
+        const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
+        // In the particle's own row, only what follows it in cell order.
+        const std::uint32_t begin =
+            kz == cz && ky == cy ? static_cast<std::uint32_t>(k0 + 1) : cell_start_[row + kx0];
+        scan(begin, cell_start_[row + kx1 + 1], xi, yi, zi, Hi, emit);
+      }
+  }
   out.size = m;
   return m;
 }

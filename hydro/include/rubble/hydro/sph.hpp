@@ -208,6 +208,7 @@ class Sph {
   // Solid effects only: sigma/rho^2 (xx yy zz xy xz yz), grad v (row-major 3x3),
   // the artificial stress R (xx yy zz xy xz yz).
   std::vector<double> sigma_, gradv_, astress_;
+  std::vector<double> corr_;  // strength only: the correction-matrix sums (xx yy zz xy xz yz)
   std::vector<std::uint32_t> neighbours_;
   std::vector<NeighbourList> scratch_;  // one per thread
   // Self-gravity only: positions N×3 for the tree, accelerations, potentials.
