@@ -43,10 +43,13 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
       lo[d] = box.lo[d];
       hi[d] = box.hi[d];
     }
-  // Cell edge >= the largest support radius; grown if the grid would have far
-  // more cells than particles (a sparse cloud of fragments), which keeps the
-  // memory O(N) and the search correct.
-  cell_ = Hmax > 0 ? Hmax : 1.0;
+  // Cell edge >= the largest support radius / reach (the stencil spans reach
+  // cells each way: half-radius cells test about 0.58 of the candidates of
+  // full-radius ones); grown if the grid would have far more cells than
+  // particles (a sparse cloud of fragments), which keeps the memory O(N) and
+  // the search correct. Periodic grids keep reach 1.
+  reach_ = box.any() ? 1 : 2;
+  cell_ = Hmax > 0 ? Hmax / reach_ : 1.0;
   double ext[3];
   for (int d = 0; d < 3; ++d) ext[d] = std::max(hi[d] - lo[d], 0.0);
   const double max_cells = 2.0 * static_cast<double>(n) + 64.0;
@@ -79,13 +82,15 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   order_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
-  // Slabs of one z-plane each; with periodic z an even number of them (the
-  // last takes two planes when the count is odd), see slabs().
+  // Slabs of reach z-planes each (the last may be thinner); with periodic z an
+  // even number of them (the last takes two planes when the count is odd),
+  // see slabs().
   const std::size_t plane = static_cast<std::size_t>(dims_[0]) * dims_[1];
-  std::size_t slabs = static_cast<std::size_t>(dims_[2]);
+  const std::size_t thick = static_cast<std::size_t>(reach_);
+  std::size_t slabs = (static_cast<std::size_t>(dims_[2]) + thick - 1) / thick;
   if (box.periodic[2] && slabs % 2 == 1 && slabs > 1) --slabs;
   slab_start_.resize(slabs + 1);
-  for (std::size_t s = 0; s < slabs; ++s) slab_start_[s] = cell_start_[s * plane];
+  for (std::size_t s = 0; s < slabs; ++s) slab_start_[s] = cell_start_[s * thick * plane];
   slab_start_[slabs] = static_cast<std::uint32_t>(n);
   px_.resize(n);
   py_.resize(n);

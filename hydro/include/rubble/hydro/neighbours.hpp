@@ -2,10 +2,12 @@
 // Neighbour search on a linked-cell grid, O(N), for variable smoothing
 // lengths: j is a neighbour of i when |x_i - x_j| < max(H_i, H_j) (H = support
 // radius), the symmetric gather-scatter criterion, so that every pair term is
-// seen from both particles. The grid's cell edge is at least the largest H,
-// so the 27 cells around a particle hold all its neighbours.
+// seen from both particles. The grid's cell edge is at least half the largest
+// H (the largest H with periodic axes), so the 5^3 (3^3) cells around a
+// particle hold all its neighbours.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -77,6 +79,8 @@ class CellList {
   /// particle.
   std::size_t slabs() const { return slab_start_.empty() ? 0 : slab_start_.size() - 1; }
   std::size_t slab_begin(std::size_t s) const { return slab_start_[s]; }
+  /// Whether the last slab's half lists reach the first (periodic z).
+  bool slabs_wrap() const { return box_.periodic[2] && slabs() > 1; }
 
   std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   double cell_size() const { return cell_; }
@@ -98,6 +102,7 @@ class CellList {
   double cell_ = 0.0, inv_cell_[3] = {0, 0, 0};
   double origin_[3] = {0, 0, 0};
   int dims_[3] = {0, 0, 0};
+  int reach_ = 1;  // the stencil spans reach_ cells each way (cell edge >= H_max / reach_)
   std::vector<std::uint32_t> cell_start_;  // CSR: particles of cell c are order_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> order_;
   std::vector<std::uint32_t> cell_of_;
@@ -211,11 +216,11 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
     return;
   }
   const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
-  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
-  for (int kz = cz > 0 ? cz - 1 : 0; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
-    for (int ky = cy > 0 ? cy - 1 : 0; ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
-      // The three cells along x of a row are contiguous in cell order.
-      const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
+  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2), r = reach_;
+  const int kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
+  for (int kz = std::max(cz - r, 0); kz <= std::min(cz + r, dims_[2] - 1); ++kz)
+    for (int ky = std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
+      // The cells along x of a row are contiguous in cell order.
       const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
       scan(cell_start_[row + kx0], cell_start_[row + kx1 + 1], xi, yi, zi, Hi,
            [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
@@ -245,9 +250,9 @@ inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) con
               cy = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1])),
               cz = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
     const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
-    const int kx0 = cx > 0 ? cx - 1 : 0, kx1 = cx + 1 < dims_[0] ? cx + 1 : cx;
-    for (int kz = cz; kz <= (cz + 1 < dims_[2] ? cz + 1 : cz); ++kz)
-      for (int ky = kz == cz ? cy : (cy > 0 ? cy - 1 : 0); ky <= (cy + 1 < dims_[1] ? cy + 1 : cy); ++ky) {
+    const int r = reach_, kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
+    for (int kz = cz; kz <= std::min(cz + r, dims_[2] - 1); ++kz)
+      for (int ky = kz == cz ? cy : std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
         const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
         // In the particle's own row, only what follows it in cell order.
         const std::uint32_t begin =

@@ -211,6 +211,7 @@ class Sph {
   std::vector<double> corr_;  // strength only: the correction-matrix sums (xx yy zz xy xz yz)
   std::vector<std::uint32_t> neighbours_;
   std::vector<NeighbourList> scratch_;  // one per thread
+  std::vector<char> slab_tokens_;
   // Self-gravity only: positions N×3 for the tree, accelerations, potentials.
   octree::Octree tree_;
   std::vector<double> positions_, gravity_acc_, potential_, fixed_softening_;
