@@ -95,6 +95,9 @@ int main(int argc, char** argv) {
       for (int c = 0; c < 5; ++c) p.var(layout.stress + c)[i] = 1e5 * r.normal();
     if (layout.distention >= 0) p.var(layout.distention)[i] = solid.alpha0;
   }
+  // The lattice is set-up only: freed, so that the peak RSS is the solver's
+  // (until 2026-12-16 it stayed alive and added 24 B per particle).
+  std::vector<Point>().swap(pts);
   if (layout.damage >= 0) {
     FlawBody all{&solid, std::vector<std::size_t>(p.n), 1.0, 0};
     for (std::size_t i = 0; i < p.n; ++i) all.members[i] = i;

@@ -8,19 +8,22 @@
 
 namespace rubble::hydro {
 
-void CellList::build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box) {
+void CellList::build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box,
+                     double scale) {
   const double* base = positions.data();
-  build_impl(PositionView{base, base + 1, base + 2, 3}, support, box);
+  build_impl(PositionView{base, base + 1, base + 2, 3}, support, box, scale);
 }
 
 void CellList::build(const double* x, const double* y, const double* z, std::span<const double> support,
-                     const PeriodicBox& box) {
-  build_impl(PositionView{x, y, z, 1}, support, box);
+                     const PeriodicBox& box, double scale) {
+  build_impl(PositionView{x, y, z, 1}, support, box, scale);
 }
 
-void CellList::build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box) {
+void CellList::build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box,
+                          double scale) {
   p_ = p;
   H_ = support;
+  scale_ = scale;
   box_ = box;
   std::size_t n = support.size();
   double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, Hmax = 0.0;
@@ -31,7 +34,7 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
         lo[d] = std::min(lo[d], p(i, d));
         hi[d] = std::max(hi[d], p(i, d));
       }
-      Hmax = std::max(Hmax, support[i]);
+      Hmax = std::max(Hmax, scale * support[i]);
     }
   }
   for (int d = 0; d < 3; ++d)
@@ -70,18 +73,16 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
     inv_cell_[d] = box.periodic[d] ? dims_[d] / box.length(d) : 1.0 / cell_;
   }
   std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-  cell_of_.resize(n);
+  // Counting sort without a per-particle cell array: count, prefix sum, place
+  // with the starts as fill pointers, shift them back.
   cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    int cx = coord(p(i, 0), 0), cy = coord(p(i, 1), 1), cz = coord(p(i, 2), 2);
-    std::size_t c = (static_cast<std::size_t>(cz) * dims_[1] + cy) * dims_[0] + cx;
-    cell_of_[i] = static_cast<std::uint32_t>(c);
-    ++cell_start_[c + 1];
-  }
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_index(p(i, 0), p(i, 1), p(i, 2)) + 1];
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   order_.resize(n);
-  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::size_t i = 0; i < n; ++i) order_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t i = 0; i < n; ++i)
+    order_[cell_start_[cell_index(p(i, 0), p(i, 1), p(i, 2))]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t c = ncell; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
+  cell_start_[0] = 0;
   // Slabs of reach z-planes each (the last may be thinner); with periodic z an
   // even number of them (the last takes two planes when the count is odd),
   // see slabs().
@@ -102,7 +103,7 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
     px_[k] = p(i, 0);
     py_[k] = p(i, 1);
     pz_[k] = p(i, 2);
-    pH_[k] = support[i];
+    pH_[k] = scale * support[i];
   }
 }
 

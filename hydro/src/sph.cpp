@@ -90,8 +90,7 @@ Sph::Sph(const SphSettings& settings, std::vector<EquationOfState> materials, st
 void Sph::resize(std::size_t n) {
   if (scratch_.size() < static_cast<std::size_t>(omp_get_max_threads()))
     scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  if (support_.size() == n) return;
-  support_.resize(n);
+  if (hinv_.size() == n) return;
   hinv_.resize(n);
   pressure_.resize(n);
   sound_speed_.resize(n);
@@ -106,6 +105,7 @@ void Sph::resize(std::size_t n) {
   }
   if (effects_.artificial_stress) astress_.resize(6 * n);
   if (effects_.self_gravity) {
+    support_.resize(n);
     positions_.resize(3 * n);
     gravity_acc_.resize(3 * n);
     potential_.resize(n);
@@ -113,7 +113,7 @@ void Sph::resize(std::size_t n) {
 }
 
 double Sph::bytes_per_particle() const {
-  std::size_t n = support_.size();
+  std::size_t n = hinv_.size();
   if (n == 0) return 0.0;
   std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
                    balsara_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() + positions_.size() +
@@ -659,8 +659,7 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
 std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
   const std::size_t n = p.n;
   resize(n);
-  for (std::size_t i = 0; i < n; ++i) support_[i] = 2.0 * y[H * n + i];
-  cells_.build(y + X * n, y + Y * n, y + Z * n, support_, settings_.box);
+  cells_.build(y + X * n, y + Y * n, y + Z * n, {y + H * n, n}, settings_.box, 2.0);
   std::vector<double> rho(n);
   with_kernel(settings_.kernel, [&](auto kernel) { density_loop<decltype(kernel)>(p, y, rho.data()); });
   return rho;
@@ -685,6 +684,8 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
     fixed_softening_.assign(n, settings_.gravity_softening);
     tree_.build(positions_, p.mass, fixed_softening_);
   } else {
+    const double* h = y + H * n;
+    for (std::size_t i = 0; i < n; ++i) support_[i] = 2.0 * h[i];
     tree_.build(positions_, p.mass, support_);
   }
   tree_.gravity(g, gravity_acc_, potential_);
@@ -725,10 +726,9 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    support_[i] = 2.0 * h[i];
     hinv_[i] = 1.0 / h[i];
   }
-  cells_.build(y + X * n, y + Y * n, y + Z * n, support_, settings_.box);
+  cells_.build(y + X * n, y + Y * n, y + Z * n, {h, n}, settings_.box, 2.0);  // support radius 2h
 
   return with_kernel(settings_.kernel, [&](auto kernel) -> TimestepLimit {
     using K = decltype(kernel);

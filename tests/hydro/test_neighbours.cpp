@@ -179,3 +179,24 @@ TEST(Neighbours, PeriodicBoxMatchesBruteForceWithNearestImages) {
   std::vector<double> big(H.size(), 0.4);
   EXPECT_THROW(cl.build(x, big, box), std::invalid_argument);
 }
+
+TEST(Neighbours, SmoothingLengthsWithAScaleMatchSupportRadii) {
+  // build(h, scale 2) is the search over support radii 2h (what the SPH uses).
+  auto s = RandomStreams(6).stream("positions");
+  std::vector<double> x, h, H;
+  for (int i = 0; i < 800; ++i) {
+    for (int d = 0; d < 3; ++d) x.push_back(s.uniform(-1, 1));
+    h.push_back(0.05 + 0.1 * s.uniform());
+    H.push_back(2.0 * h.back());
+  }
+  CellList cl;
+  cl.build(x, h, {}, 2.0);
+  auto ref = brute_force_neighbours(x, H);
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    std::vector<std::uint32_t> got;
+    cl.for_each_neighbour(i, [&](std::uint32_t j, double, double, double, double) { got.push_back(j); });
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, ref[i]) << "particle " << i;
+  }
+  compare_half(cl, ref, false);
+}

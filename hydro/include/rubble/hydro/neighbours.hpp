@@ -49,12 +49,14 @@ struct NeighbourList {
 
 class CellList {
  public:
-  /// Builds the grid. positions: N×3 row-major; support: N support radii.
-  /// Both must stay alive and unchanged while the list is used.
-  void build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box = {});
+  /// Builds the grid. positions: N×3 row-major; support: N support radii
+  /// (times scale: smoothing lengths with scale 2). Both must stay alive and
+  /// unchanged while the list is used.
+  void build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box = {},
+             double scale = 1.0);
   /// The same for separate coordinate arrays (structure of arrays).
   void build(const double* x, const double* y, const double* z, std::span<const double> support,
-             const PeriodicBox& box = {});
+             const PeriodicBox& box = {}, double scale = 1.0);
 
   /// Calls f(j, dx, dy, dz, r2) for every neighbour j != i, with dx = x_i - x_j.
   template <class F>
@@ -86,7 +88,7 @@ class CellList {
   double cell_size() const { return cell_; }
 
  private:
-  void build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box);
+  void build_impl(const PositionView& p, std::span<const double> support, const PeriodicBox& box, double scale);
   /// Distance test of (x, y, z, Hi) against cell positions [begin, end), calls
   /// f(k, dx, dy, dz, r2) for each hit in increasing k.
   template <class F>
@@ -98,6 +100,7 @@ class CellList {
   void scan_periodic(std::size_t k0, bool half, F&& f) const;
   PositionView p_{nullptr, nullptr, nullptr, 1};
   std::span<const double> H_;
+  double scale_ = 1.0;
   PeriodicBox box_;
   double cell_ = 0.0, inv_cell_[3] = {0, 0, 0};
   double origin_[3] = {0, 0, 0};
@@ -105,12 +108,14 @@ class CellList {
   int reach_ = 1;  // the stencil spans reach_ cells each way (cell edge >= H_max / reach_)
   std::vector<std::uint32_t> cell_start_;  // CSR: particles of cell c are order_[cell_start_[c] .. cell_start_[c+1])
   std::vector<std::uint32_t> order_;
-  std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> slab_start_;
   // Positions and support radii copied in cell order, so that the distance
   // test runs over contiguous memory (and vectorises).
   std::vector<double> px_, py_, pz_, pH_;
   int coord(double x, int d) const;
+  std::size_t cell_index(double x, double y, double z) const {
+    return (static_cast<std::size_t>(coord(z, 2)) * dims_[1] + coord(y, 1)) * dims_[0] + coord(x, 0);
+  }
 };
 
 /// Reference O(N^2) search with the same criterion, for tests.
@@ -156,11 +161,8 @@ void CellList::scan(std::uint32_t begin, std::uint32_t end, double xi, double yi
 
 template <class F>
 void CellList::scan_periodic(std::size_t k0, bool half, F&& f) const {
-  const std::uint32_t c0 = cell_of_[order_[k0]];
-  const int cx = static_cast<int>(c0 % static_cast<std::uint32_t>(dims_[0])),
-            cy = static_cast<int>(c0 / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1])),
-            cz = static_cast<int>(c0 / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
   const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
+  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
   const double L[3] = {box_.length(0), box_.length(1), box_.length(2)};
   auto wrap = [&](int k, int d, bool& skip) {
     skip = false;
@@ -207,15 +209,14 @@ template <class F>
 void CellList::for_each_neighbour(std::size_t i, F&& f) const {
   if (box_.any()) {
     // The cell position of i: its cell's range holds it.
-    const std::uint32_t c = cell_of_[i];
-    std::size_t k0 = cell_start_[c];
+    std::size_t k0 = cell_start_[cell_index(p_(i, 0), p_(i, 1), p_(i, 2))];
     while (order_[k0] != i) ++k0;
     scan_periodic(k0, false, [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
       f(order_[k], dx, dy, dz, r2);
     });
     return;
   }
-  const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = H_[i];
+  const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = scale_ * H_[i];
   const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2), r = reach_;
   const int kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
   for (int kz = std::max(cz - r, 0); kz <= std::min(cz + r, dims_[2] - 1); ++kz)
@@ -245,11 +246,8 @@ inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) con
   if (box_.any()) {
     scan_periodic(k0, true, emit);
   } else {
-    const std::uint32_t c = cell_of_[order_[k0]];
-    const int cx = static_cast<int>(c % static_cast<std::uint32_t>(dims_[0])),
-              cy = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0]) % static_cast<std::uint32_t>(dims_[1])),
-              cz = static_cast<int>(c / static_cast<std::uint32_t>(dims_[0] * dims_[1]));
     const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
+    const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
     const int r = reach_, kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
     for (int kz = cz; kz <= std::min(cz + r, dims_[2] - 1); ++kz)
       for (int ky = kz == cz ? cy : std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
