@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The price of accuracy for hydro: error against wall time over resolution x
 // kernel x integrator x tolerance, for Sod (L1 density error against the
-// exact Riemann solution at t = 0.2) and Sedov (relative error of the shock
-// radius at t = 0.035 against the similarity solution) and, for the solid
+// exact Riemann solution at t = 0.2) and Sedov (L1 density error within 1.5 R
+// at t = 0.035 against the similarity solution) and, for the solid
 // physics, the elastic standing wave (relative L2 error of v_x at
 // t = 0.8 L/c_p against the linear solution; problems::elastic_wave). Writes
 // CSV to stdout:
@@ -136,10 +136,8 @@ int main(int argc, char** argv) {
             evals = in->evaluations();
             std::vector<double> d(b.particles.state.size());
             sph.derivatives(b.particles, b.particles.state.data(), d.data());
-            // Shock radius: the densest of 100 shells over [0, 0.5] (as the Sedov test).
-            double R = problems::shock_radius(b.particles, sph.density(), 0.5, 100);
-            double Rx = problems::sedov_xi0(5.0 / 3.0) * std::pow(t * t, 0.2);
-            error = std::fabs(R / Rx - 1.0);
+            // L1 density error of the radial profile against the similarity solution.
+            error = problems::sedov_density_l1(b.particles, sph.density(), 5.0 / 3.0, 1.0, t);
             n = b.particles.n;
           } else {
             std::fprintf(stderr, "unknown problem %s (sod, sedov, wave)\n", prob.c_str());

@@ -62,15 +62,27 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
     if (cells <= max_cells) break;
     cell_ *= std::cbrt(cells / max_cells) * 1.0001;
   }
+  int dims[3];
   for (int d = 0; d < 3; ++d) {
-    origin_[d] = lo[d];
-    dims_[d] = static_cast<int>(std::floor(ext[d] / cell_)) + 1;
+    dims[d] = static_cast<int>(std::floor(ext[d] / cell_)) + 1;
     if (box.periodic[d]) {
       // Whole cells tile the period, each at least one support radius wide; at
       // least three so that the 27-cell stencil never visits a cell twice.
-      dims_[d] = std::max(3, static_cast<int>(std::floor(box.length(d) / cell_)));
+      dims[d] = std::max(3, static_cast<int>(std::floor(box.length(d) / cell_)));
     }
-    inv_cell_[d] = box.periodic[d] ? dims_[d] / box.length(d) : 1.0 / cell_;
+  }
+  // Grid axes: the slowest (slabs are cut along it) is the spatial axis with
+  // the most cells, so that a long tube or a flat target still has many slabs.
+  const int slow = dims[2] >= dims[1] && dims[2] >= dims[0] ? 2 : (dims[1] >= dims[0] ? 1 : 0);
+  for (int g = 0, d = 0; d < 3; ++d)
+    if (d != slow) ax_[g++] = d;
+  ax_[2] = slow;
+  for (int g = 0; g < 3; ++g) {
+    const int d = ax_[g];
+    origin_[g] = lo[d];
+    dims_[g] = dims[d];
+    periodic_[g] = box.periodic[d];
+    inv_cell_[g] = box.periodic[d] ? dims_[g] / box.length(d) : 1.0 / cell_;
   }
   std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   // Counting sort without a per-particle cell array: count, prefix sum, place
@@ -89,7 +101,7 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   const std::size_t plane = static_cast<std::size_t>(dims_[0]) * dims_[1];
   const std::size_t thick = static_cast<std::size_t>(reach_);
   std::size_t slabs = (static_cast<std::size_t>(dims_[2]) + thick - 1) / thick;
-  if (box.periodic[2] && slabs % 2 == 1 && slabs > 1) --slabs;
+  if (periodic_[2] && slabs % 2 == 1 && slabs > 1) --slabs;
   slab_start_.resize(slabs + 1);
   for (std::size_t s = 0; s < slabs; ++s) slab_start_[s] = cell_start_[s * thick * plane];
   slab_start_[slabs] = static_cast<std::uint32_t>(n);

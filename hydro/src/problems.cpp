@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "rubble/core/constants.hpp"
 #include "rubble/core/random.hpp"
@@ -220,10 +221,91 @@ double shock_radius(const Particles& p, const double* density, double r_max, int
   return (static_cast<double>(best) + 0.5) * r_max / bins;
 }
 
-double sedov_xi0(double gamma) {
-  if (std::fabs(gamma - 5.0 / 3.0) < 1e-9) return std::pow(0.4936, -0.2);
-  if (std::fabs(gamma - 1.4) < 1e-9) return std::pow(0.8511, -0.2);
-  throw std::invalid_argument("sedov_xi0: tabulated for gamma = 5/3 and 7/5 only");
+namespace {
+
+// Landau & Lifshitz §106 (j = 3, uniform background): with V = 5tv/(2r),
+//   xi^5 = [(g+1)V/2]^-2 [(g+1)/(7-g) (5-(3g-1)V)]^n1 [(g+1)/(g-1) (gV-1)]^n2,
+//   rho/rho1 = [(g+1)/(g-1) (gV-1)]^n3 [(g+1)/(7-g) (5-(3g-1)V)]^n4 [(g+1)/(g-1) (1-V)]^n5,
+//   c^2 = (2r/5t)^2 Z,  Z = g(g-1)(1-V)V^2 / (2(gV-1)),
+// n1 = -(13g^2-7g+12)/((3g-1)(2g+1)), n2 = 5(g-1)/(2g+1), n3 = 3/(2g+1),
+// n4 = -n1/(2-g), n5 = -2/(2-g); rho1 = rho0 (g+1)/(g-1) behind the shock.
+struct SedovForm {
+  double g, n1, n2, n3, n4, n5;
+  explicit SedovForm(double gamma) : g(gamma) {
+    if (!(gamma > 1.0 && gamma < 2.0))
+      throw std::invalid_argument("Sedov solution: gamma must lie in (1, 2), got " + std::to_string(gamma));
+    n1 = -(13 * g * g - 7 * g + 12) / ((3 * g - 1) * (2 * g + 1));
+    n2 = 5 * (g - 1) / (2 * g + 1);
+    n3 = 3 / (2 * g + 1);
+    n4 = -n1 / (2 - g);
+    n5 = -2 / (2 - g);
+  }
+  double v_centre() const { return 1.0 / g; }
+  double v_shock() const { return 2.0 / (g + 1); }
+  double log_xi(double V) const {
+    return 0.2 * (-2 * std::log((g + 1) * V / 2) + n1 * std::log((g + 1) / (7 - g) * (5 - (3 * g - 1) * V)) +
+                  n2 * std::log((g + 1) / (g - 1) * (g * V - 1)));
+  }
+  SedovProfile at(double V, double xi) const {
+    const double rho = (g + 1) / (g - 1) * std::pow((g + 1) / (g - 1) * (g * V - 1), n3) *
+                       std::pow((g + 1) / (7 - g) * (5 - (3 * g - 1) * V), n4) *
+                       std::pow((g + 1) / (g - 1) * (1 - V), n5);
+    const double Z = g * (g - 1) * (1 - V) * V * V / (2 * (g * V - 1));
+    // v/U = xi V, p/(rho0 U^2) = rho c^2/g / U^2 = rho xi^2 Z / g.
+    return {rho, xi * V, rho * xi * xi * Z / g};
+  }
+  // V(xi) by bisection: xi(V) rises from 0 at the centre to 1 at the shock.
+  double V_of(double xi) const {
+    double lo = v_centre(), hi = v_shock();
+    const double target = std::log(xi);
+    for (int it = 0; it < 100 && hi - lo > 1e-15 * hi; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (log_xi(mid) < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+};
+
+}  // namespace
+
+SedovProfile sedov_profile(double gamma, double xi) {
+  const SedovForm f(gamma);
+  if (xi >= 1.0) return xi == 1.0 ? f.at(f.v_shock(), 1.0) : SedovProfile{1.0, 0.0, 0.0};
+  if (xi <= 0.0) return {0.0, 0.0, 0.0};
+  return f.at(f.V_of(xi), xi);
+}
+
+double sedov_alpha(double gamma) {
+  // E = 4 pi R^3 U^2 rho0 Int_0^1 (rho v^2/2 + p/(g-1)) xi^2 dxi with U = 2R/(5t):
+  // alpha = (16 pi/25) Int_0^1 (rho (v/U)^2/2 + p/((g-1) rho0 U^2)) xi^2 dxi (Simpson).
+  const int n = 20000;
+  double sum = 0.0;
+  for (int k = 1; k < n; ++k) {  // the integrand vanishes at xi = 0
+    const double xi = static_cast<double>(k) / n;
+    const SedovProfile q = sedov_profile(gamma, xi);
+    sum += (k % 2 ? 4.0 : 2.0) * (0.5 * q.density * q.velocity * q.velocity + q.pressure / (gamma - 1)) * xi * xi;
+  }
+  const SedovProfile s = sedov_profile(gamma, 1.0);
+  sum += 0.5 * s.density * s.velocity * s.velocity + s.pressure / (gamma - 1);
+  return 16.0 * M_PI / 25.0 * sum / (3.0 * n);
+}
+
+double sedov_xi0(double gamma) { return std::pow(sedov_alpha(gamma), -0.2); }
+
+double sedov_density_l1(const Particles& p, const double* density, double gamma, double energy, double t) {
+  const double R = sedov_xi0(gamma) * std::pow(energy * t * t, 0.2);
+  const SedovForm f(gamma);
+  double sum = 0.0;
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double r = std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
+    if (r >= 1.5 * R) continue;
+    const double xi = r / R;
+    const double exact = xi >= 1.0 ? 1.0 : (xi <= 0.0 ? 0.0 : f.at(f.V_of(xi), xi).density);
+    sum += std::fabs(density[i] - exact);
+    ++m;
+  }
+  return m ? sum / static_cast<double>(m) : 0.0;
 }
 
 namespace {

@@ -218,8 +218,9 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
     };
     // The even slabs as independent tasks; an odd slab adds to its own
     // particles and the next slab's, so it waits for the even slabs on either
-    // side (with periodic z the last slab's next is the first). Each particle
-    // thus receives its sums in one order, whatever the threads do.
+    // side (along a periodic slab axis the last slab's next is the first).
+    // Each particle thus receives its sums in one order, whatever the threads
+    // do.
 #pragma omp single
     for (std::size_t pass = 0; pass < 2; ++pass)
       for (std::size_t s = pass; s < slabs; s += 2) {

@@ -17,15 +17,17 @@ using namespace rubble::hydro;
 namespace {
 // Half lists: every pair of the brute-force search in exactly one of its
 // particles' half lists, and a half list reaches only its own slab and the
-// next (the last slab reaches the first with periodic z), which is what lets
-// the pair loop run the even slabs, then the odd ones, concurrently.
-void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_t>>& ref, bool periodic_z) {
+// next (the last slab reaches the first when the slab axis is periodic), which
+// is what lets the pair loop run the even slabs, then the odd ones,
+// concurrently.
+void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_t>>& ref, bool wrap) {
   const std::size_t n = ref.size(), slabs = cl.slabs();
   ASSERT_GE(slabs, 1u);
   ASSERT_EQ(cl.slab_begin(0), 0u);
   ASSERT_EQ(cl.slab_begin(slabs), n);
-  if (periodic_z) {
-    EXPECT_TRUE(slabs == 1 || slabs % 2 == 0) << slabs << " slabs";
+  EXPECT_EQ(cl.slabs_wrap(), wrap);
+  if (wrap) {
+    EXPECT_TRUE(slabs % 2 == 0) << slabs << " slabs";
   }
   std::vector<std::size_t> slab_of(n);
   for (std::size_t s = 0; s < slabs; ++s)
@@ -44,7 +46,7 @@ void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_
       got[i].push_back(j);
       got[j].push_back(i);
       const std::size_t si = slab_of[i], sj = slab_of[j];
-      const bool reach = sj == si || sj == si + 1 || (periodic_z && si == slabs - 1 && sj == 0);
+      const bool reach = sj == si || sj == si + 1 || (wrap && si == slabs - 1 && sj == 0);
       EXPECT_TRUE(reach) << "particle " << i << " in slab " << si << " reaches slab " << sj;
     }
     total += m;
@@ -163,17 +165,18 @@ TEST(Neighbours, PeriodicBoxMatchesBruteForceWithNearestImages) {
   }
   EXPECT_GT(across, 0u);
   compare_half(cl, ref, true);
-  // An odd number of z-planes of cells (period 1.0, cell edge 0.2): the last
-  // two planes make one slab.
-  box.hi[2] = 1.0;
+  // Slabs are cut along the axis with the most cells (x, periodic); an odd
+  // number of planes (period 2.2, cell edge 0.2: 11) puts the last two in one
+  // slab.
+  box.hi[0] = 1.2;
   std::vector<double> x1, H1;
   for (int i = 0; i < 1200; ++i) {
-    x1.insert(x1.end(), {s.uniform(-1.0, 1.0), s.uniform(-0.5, 0.5), s.uniform(0.0, 1.0)});
+    x1.insert(x1.end(), {s.uniform(-1.0, 1.2), s.uniform(-0.5, 0.5), s.uniform(0.0, 0.9)});
     H1.push_back(i == 0 ? 0.2 : 0.1 + 0.1 * s.uniform());
   }
   CellList odd;
   odd.build(x1, H1, box);
-  EXPECT_EQ(odd.slabs(), 4u);
+  EXPECT_EQ(odd.slabs(), 10u);
   compare_half(odd, brute_force_neighbours(x1, H1, box), true);
   // A period shorter than three support radii is refused.
   std::vector<double> big(H.size(), 0.4);

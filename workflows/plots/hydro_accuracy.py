@@ -19,7 +19,7 @@ fig, axes = plt.subplots(1, len(problems), figsize=(6 * len(problems), 4.5), squ
 colours = {"cubic_spline": "tab:blue", "wendland_c2": "tab:orange", "wendland_c4": "tab:green",
            "wendland_c6": "tab:red"}
 markers = ["o", "s", "^", "v", "D", "x"]
-labels = {"sod": "Sod: L1 density error, t = 0.2", "sedov": "Sedov: |R/R_exact - 1|, t = 0.035",
+labels = {"sod": "Sod: L1 density error, t = 0.2", "sedov": "Sedov: L1 density error (r < 1.5 R), t = 0.035",
           "wave": "elastic P wave: L2 error of v_x / A, t = 0.8 L/c_p"}
 for ax, prob in zip(axes[0], problems):
     series = defaultdict(list)

@@ -63,26 +63,27 @@ class CellList {
   void for_each_neighbour(std::size_t i, F&& f) const;
 
   // Half lists, for pair loops that compute each pair once. Particles are
-  // numbered in cell order (k = 0 .. N-1, particle(k) is the index). Each pair
+  // numbered in cell order (k = 0 .. N-1, particle(k) is the index; the
+  // grid's slowest axis is the spatial axis with the most cells). Each pair
   // belongs to one of its two particles: the one whose half-shell of cells
-  // (offset (dz, dy, dx) lexicographically positive, or the same cell and a
-  // larger k) holds the other.
+  // (offset lexicographically positive, slowest axis first, or the same cell
+  // and a larger k) holds the other.
   std::uint32_t particle(std::size_t k) const { return order_[k]; }
   /// Writes the neighbours j of particle(k) that belong to it (each pair is in
   /// exactly one of its particles' half lists) and returns their number. A
   /// pair loop over the list keeps its sums in registers, which a loop body
   /// called per neighbour cannot.
   std::size_t gather_half(std::size_t k, NeighbourList& out) const;
-  /// Slabs: bands of whole z-planes of cells, slab s holding cell positions
-  /// [slab_begin(s), slab_begin(s + 1)). A half list reaches only its own slab
-  /// and the next (with periodic z, the last slab also reaches the first, and
-  /// the number of slabs is even), so the even slabs can be processed
+  /// Slabs: bands of whole planes of cells across the slowest grid axis, slab
+  /// s holding cell positions [slab_begin(s), slab_begin(s + 1)). A half list
+  /// reaches only its own slab and the next (along a periodic axis the last
+  /// slab also reaches the first, and the number of slabs is even), so the even slabs can be processed
   /// concurrently, then the odd ones, without two threads writing to one
   /// particle.
   std::size_t slabs() const { return slab_start_.empty() ? 0 : slab_start_.size() - 1; }
   std::size_t slab_begin(std::size_t s) const { return slab_start_[s]; }
-  /// Whether the last slab's half lists reach the first (periodic z).
-  bool slabs_wrap() const { return box_.periodic[2] && slabs() > 1; }
+  /// Whether the last slab's half lists reach the first (periodic slab axis).
+  bool slabs_wrap() const { return periodic_[2] && slabs() > 1; }
 
   std::size_t cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
   double cell_size() const { return cell_; }
@@ -103,6 +104,10 @@ class CellList {
   double scale_ = 1.0;
   PeriodicBox box_;
   double cell_ = 0.0, inv_cell_[3] = {0, 0, 0};
+  // Grid axes g = 0 (fastest in cell order) .. 2 (slowest) are the spatial
+  // axes ax_[g]; origin_, dims_, inv_cell_ and periodic_ are per grid axis.
+  int ax_[3] = {0, 1, 2};
+  bool periodic_[3] = {false, false, false};
   double origin_[3] = {0, 0, 0};
   int dims_[3] = {0, 0, 0};
   int reach_ = 1;  // the stencil spans reach_ cells each way (cell edge >= H_max / reach_)
@@ -113,8 +118,15 @@ class CellList {
   // test runs over contiguous memory (and vectorises).
   std::vector<double> px_, py_, pz_, pH_;
   int coord(double x, int d) const;
+  /// The grid coordinates of a spatial point.
+  void cell_coords(double x, double y, double z, int& c0, int& c1, int& c2) const {
+    const double q[3] = {x, y, z};
+    c0 = coord(q[ax_[0]], 0), c1 = coord(q[ax_[1]], 1), c2 = coord(q[ax_[2]], 2);
+  }
   std::size_t cell_index(double x, double y, double z) const {
-    return (static_cast<std::size_t>(coord(z, 2)) * dims_[1] + coord(y, 1)) * dims_[0] + coord(x, 0);
+    int c0, c1, c2;
+    cell_coords(x, y, z, c0, c1, c2);
+    return (static_cast<std::size_t>(c2) * dims_[1] + c1) * dims_[0] + c0;
   }
 };
 
@@ -162,12 +174,13 @@ void CellList::scan(std::uint32_t begin, std::uint32_t end, double xi, double yi
 template <class F>
 void CellList::scan_periodic(std::size_t k0, bool half, F&& f) const {
   const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
-  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
+  int cx, cy, cz;  // grid axes 0, 1, 2
+  cell_coords(xi, yi, zi, cx, cy, cz);
   const double L[3] = {box_.length(0), box_.length(1), box_.length(2)};
   auto wrap = [&](int k, int d, bool& skip) {
     skip = false;
     if (k >= 0 && k < dims_[d]) return k;
-    if (!box_.periodic[d]) {
+    if (!periodic_[d]) {
       skip = true;
       return 0;
     }
@@ -217,7 +230,9 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
     return;
   }
   const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = scale_ * H_[i];
-  const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2), r = reach_;
+  const int r = reach_;
+  int cx, cy, cz;  // grid axes 0, 1, 2
+  cell_coords(xi, yi, zi, cx, cy, cz);
   const int kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
   for (int kz = std::max(cz - r, 0); kz <= std::min(cz + r, dims_[2] - 1); ++kz)
     for (int ky = std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
@@ -247,7 +262,8 @@ inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) con
     scan_periodic(k0, true, emit);
   } else {
     const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
-    const int cx = coord(xi, 0), cy = coord(yi, 1), cz = coord(zi, 2);
+    int cx, cy, cz;  // grid axes 0, 1, 2
+    cell_coords(xi, yi, zi, cx, cy, cz);
     const int r = reach_, kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
     for (int kz = cz; kz <= std::min(cz + r, dims_[2] - 1); ++kz)
       for (int ky = kz == cz ? cy : std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {

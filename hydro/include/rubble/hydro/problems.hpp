@@ -60,9 +60,26 @@ struct Blast {
 };
 Blast sedov(int cells_per_side, double gamma, double energy, KernelKind kernel = KernelKind::wendland_c2,
             double eta = 1.3);
-/// xi0 of R = xi0 (E t^2/rho0)^(1/5) in 3-D: 1.15167 for gamma = 5/3 and
-/// 1.03275 for gamma = 7/5 (Kamm & Timmes 2007, alpha = 0.4936 and 0.8511).
+/// The Sedov-Taylor similarity solution in 3-D for a uniform, cold
+/// background (Landau & Lifshitz, Fluid Mechanics §106, in the parametric
+/// form with V = 5 t v/(2 r) from 1/gamma at the centre to 2/(gamma + 1) at
+/// the shock), 1 < gamma < 2. sedov_profile gives rho/rho0, v/U and
+/// p/(rho0 U^2) at xi = r/R (U = dR/dt = 2R/(5t)); 0 for xi > 1 (v, p) and
+/// 1 (rho).
+struct SedovProfile {
+  double density, velocity, pressure;
+};
+SedovProfile sedov_profile(double gamma, double xi);
+/// alpha of E = alpha rho0 R^5/t^2, by quadrature of the profile's energy
+/// (0.4936 for gamma = 5/3, 0.8511 for 7/5: Kamm & Timmes 2007).
+double sedov_alpha(double gamma);
+/// xi0 = alpha^(-1/5) of R = xi0 (E t^2/rho0)^(1/5): 1.15167 for gamma = 5/3,
+/// 1.03275 for 7/5.
 double sedov_xi0(double gamma);
+/// The blast's L1 density error: the mean |rho_i - rho_exact(r_i)| over the
+/// particles within 1.5 R of the centre (R the exact shock radius), in units
+/// of rho0 (the background density 1 of problems::sedov).
+double sedov_density_l1(const Particles& p, const double* density, double gamma, double energy, double t);
 /// The blast's shock radius: the centre of the densest shell of a radial
 /// profile with `bins` shells over [0, r_max].
 double shock_radius(const Particles& p, const double* density, double r_max, int bins);
