@@ -26,8 +26,9 @@ inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i)
 }
 
 // Each pair is computed once (the half lists of CellList) and added to both
-// particles: the terms are written for i, and j's follow from the symmetry of
-// the pair (x_ji = -x_ij, v_ji = -v_ij). The sums go straight into the rate
+// particles (with few slabs, once from each side: see `half` below): the
+// terms are written for i, and j's follow from the symmetry of the pair
+// (x_ji = -x_ij, v_ji = -v_ij). The sums go straight into the rate
 // slots they end in (dv/dt, drho/dt, du/dt; the XSPH sums in dx/dt, the
 // largest mu in dh/dt until the last pass), the solid velocity-gradient and
 // correction sums into gradv_ and corr_. Even slabs of cells run
@@ -58,6 +59,12 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   double *sx = dydt + X * n, *sy = dydt + Y * n, *sz = dydt + Z * n, *mu_of = dydt + H * n;
   std::uint32_t* count = neighbours_.data();
   const std::size_t slabs = cells_.slabs();
+  // Half lists need slabs to share among threads. Where one slab holds more
+  // than a sixth of the particles (a few large cells: a smoothing length that
+  // varies strongly, as in a blast), each particle gathers its full list
+  // instead: every pair is computed twice, but the threads share particles.
+  // The choice depends on the state only, never on the thread count.
+  const bool half = cells_.largest_slab() * 6 <= n;
   slab_tokens_.resize(slabs);
   char* tok = slab_tokens_.data();  // task dependencies, one address per slab
   TimestepLimit best;
@@ -75,11 +82,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         for (int k = 0; k < 6; ++k) Cm[6 * i + k] = 0.0;
       }
     }
-    auto slab_pass = [&](std::size_t s) {
+    // The particle at cell position k with its half list (adding to both
+    // particles of each pair) or its full list (adding to its own sums only).
+    auto particle_pass = [&]<bool Half>(std::size_t k) {
       NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      for (std::size_t k = cells_.slab_begin(s); k < cells_.slab_begin(s + 1); ++k) {
+      {
         const std::uint32_t i = cells_.particle(k);
-        const std::size_t nj = cells_.gather_half(k, nb);
+        const std::size_t nj = cells_.gather(k, nb, Half);
         const std::uint32_t* nb_j = nb.j.data();
         const double *nb_dx = nb.dx.data(), *nb_dy = nb.dy.data(), *nb_dz = nb.dz.data(), *nb_r2 = nb.r2.data();
         const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i], mi = m[i];
@@ -102,7 +111,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         for (std::size_t q = 0; q < nj; ++q) {
           const std::uint32_t j = nb_j[q];
           const double dx = nb_dx[q], dy = nb_dy[q], dz = nb_dz[q], r2 = nb_r2[q];
-          ++count[j];
+          if constexpr (Half) ++count[j];
           if (r2 == 0.0) continue;
           const double r = std::sqrt(r2), rinv = 1.0 / r;
           const double hj = h[j];
@@ -124,7 +133,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
             visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
             if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
             mu_max = std::max(mu_max, -mu);
-            mu_of[j] = std::max(mu_of[j], -mu);
+            if constexpr (Half) mu_of[j] = std::max(mu_of[j], -mu);
           }
           const double mj = m[j];
           if constexpr (Solid == 0) {
@@ -132,11 +141,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
             const double f = Pi_rho2 * gi + Pj_rho2 * gj + visc * g;
             const double fx = f * dx, fy = f * dy, fz = f * dz;
             axi -= mj * fx, ayi -= mj * fy, azi -= mj * fz;
-            ax[j] += mi * fx, ay[j] += mi * fy, az[j] += mi * fz;
             drhoi += mj * gi * vdotr;
-            drho[j] += mi * gj * vdotr;
             dui += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
-            du[j] += mi * (Pj_rho2 * gj + 0.5 * visc * g) * vdotr;
+            if constexpr (Half) {
+              ax[j] += mi * fx, ay[j] += mi * fy, az[j] += mi * fz;
+              drho[j] += mi * gj * vdotr;
+              du[j] += mi * (Pj_rho2 * gj + 0.5 * visc * g) * vdotr;
+            }
           } else {
             // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
             const double* sj = sig + 6 * j;
@@ -169,38 +180,40 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
               work_j -= half_work;
             }
             axi += mj * fx, ayi += mj * fy, azi += mj * fz;
-            ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
             dui += mj * work_i;
-            du[j] += mi * work_j;
             const double w = -mj * gi;
             lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
             lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
             lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
             cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
             cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
-            const double wj = -mi * gj;
-            double* Lj = L + 9 * j;
-            Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
-            Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
-            Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
-            double* Cj = Cm + 6 * j;
-            Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
-            Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
             drhoi += mj * gi * vdotr;
-            drho[j] += mi * gj * vdotr;
+            if constexpr (Half) {
+              ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
+              du[j] += mi * work_j;
+              const double wj = -mi * gj;
+              double* Lj = L + 9 * j;
+              Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
+              Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
+              Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
+              double* Cj = Cm + 6 * j;
+              Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
+              Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
+              drho[j] += mi * gj * vdotr;
+            }
           }
           if constexpr (Cond) {
             const double rhobar = 0.5 * (rhoi + rho[j]);
             const double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
             const double cond = alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
             dui += mj * cond;
-            du[j] -= mi * cond;
+            if constexpr (Half) du[j] -= mi * cond;
           }
           if constexpr (Xsph) {
             const double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) /
                              (0.5 * (rhoi + rho[j]));
             sxi -= mj * w * ux, syi -= mj * w * uy, szi -= mj * w * uz;
-            sx[j] += mi * w * ux, sy[j] += mi * w * uy, sz[j] += mi * w * uz;
+            if constexpr (Half) sx[j] += mi * w * ux, sy[j] += mi * w * uy, sz[j] += mi * w * uz;
           }
         }
         ax[i] += axi, ay[i] += ayi, az[i] += azi, drho[i] += drhoi, du[i] += dui;
@@ -216,23 +229,32 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         }
       }
     };
-    // The even slabs as independent tasks; an odd slab adds to its own
-    // particles and the next slab's, so it waits for the even slabs on either
-    // side (along a periodic slab axis the last slab's next is the first).
-    // Each particle thus receives its sums in one order, whatever the threads
-    // do.
+    if (half) {
+      auto slab_pass = [&](std::size_t s) {
+        for (std::size_t k = cells_.slab_begin(s); k < cells_.slab_begin(s + 1); ++k)
+          particle_pass.template operator()<true>(k);
+      };
+      // The even slabs as independent tasks; an odd slab adds to its own
+      // particles and the next slab's, so it waits for the even slabs on
+      // either side (along a periodic slab axis the last slab's next is the
+      // first). Each particle thus receives its sums in one order, whatever
+      // the threads do.
 #pragma omp single
-    for (std::size_t pass = 0; pass < 2; ++pass)
-      for (std::size_t s = pass; s < slabs; s += 2) {
-        if (pass == 0) {
+      for (std::size_t pass = 0; pass < 2; ++pass)
+        for (std::size_t s = pass; s < slabs; s += 2) {
+          if (pass == 0) {
 #pragma omp task depend(out : tok[s])
-          slab_pass(s);
-        } else {
-          const std::size_t next = s + 1 < slabs ? s + 1 : (cells_.slabs_wrap() ? 0 : s - 1);
+            slab_pass(s);
+          } else {
+            const std::size_t next = s + 1 < slabs ? s + 1 : (cells_.slabs_wrap() ? 0 : s - 1);
 #pragma omp task depend(in : tok[s - 1], tok[next])
-          slab_pass(s);
+            slab_pass(s);
+          }
         }
-      }
+    } else {
+#pragma omp for schedule(dynamic, 64)
+      for (std::size_t k = 0; k < n; ++k) particle_pass.template operator()<false>(k);
+    }
     // Every pair is in: the rates, the velocity gradient and the time step.
 #pragma omp for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {

@@ -37,7 +37,11 @@ void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_
   std::size_t total = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = cl.particle(k);
-    const std::size_t m = cl.gather_half(k, nb);
+    // The full list: every neighbour, as the brute-force search.
+    std::vector<std::uint32_t> all(nb.j.begin(), nb.j.begin() + static_cast<std::ptrdiff_t>(cl.gather(k, nb, false)));
+    std::sort(all.begin(), all.end());
+    ASSERT_EQ(all, ref[i]) << "particle " << i << " (full list)";
+    const std::size_t m = cl.gather(k, nb, true);
     ASSERT_EQ(m, nb.size);
     for (std::size_t q = 0; q < m; ++q) {
       const std::uint32_t j = nb.j[q];

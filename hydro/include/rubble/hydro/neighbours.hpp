@@ -69,11 +69,12 @@ class CellList {
   // (offset lexicographically positive, slowest axis first, or the same cell
   // and a larger k) holds the other.
   std::uint32_t particle(std::size_t k) const { return order_[k]; }
-  /// Writes the neighbours j of particle(k) that belong to it (each pair is in
-  /// exactly one of its particles' half lists) and returns their number. A
-  /// pair loop over the list keeps its sums in registers, which a loop body
-  /// called per neighbour cannot.
-  std::size_t gather_half(std::size_t k, NeighbourList& out) const;
+  /// Writes the neighbours j of particle(k) to out and returns their number:
+  /// with half, only those that belong to it (each pair is in exactly one of
+  /// its particles' half lists), otherwise all. A pair loop over the list
+  /// keeps its sums in registers, which a loop body called per neighbour
+  /// cannot.
+  std::size_t gather(std::size_t k, NeighbourList& out, bool half) const;
   /// Slabs: bands of whole planes of cells across the slowest grid axis, slab
   /// s holding cell positions [slab_begin(s), slab_begin(s + 1)). A half list
   /// reaches only its own slab and the next (along a periodic axis the last
@@ -82,6 +83,13 @@ class CellList {
   /// particle.
   std::size_t slabs() const { return slab_start_.empty() ? 0 : slab_start_.size() - 1; }
   std::size_t slab_begin(std::size_t s) const { return slab_start_[s]; }
+  /// The number of particles in the fullest slab.
+  std::size_t largest_slab() const {
+    std::size_t m = 0;
+    for (std::size_t s = 0; s + 1 < slab_start_.size(); ++s)
+      m = std::max<std::size_t>(m, slab_start_[s + 1] - slab_start_[s]);
+    return m;
+  }
   /// Whether the last slab's half lists reach the first (periodic slab axis).
   bool slabs_wrap() const { return periodic_[2] && slabs() > 1; }
 
@@ -246,7 +254,7 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
     }
 }
 
-inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) const {
+inline std::size_t CellList::gather(std::size_t k0, NeighbourList& out, bool half) const {
   std::size_t m = 0, cap = out.j.size();
   std::uint32_t* J = out.j.data();
   double *X = out.dx.data(), *Y = out.dy.data(), *Z = out.dz.data(), *R = out.r2.data();
@@ -259,19 +267,24 @@ inline std::size_t CellList::gather_half(std::size_t k0, NeighbourList& out) con
     ++m;
   };
   if (box_.any()) {
-    scan_periodic(k0, true, emit);
+    scan_periodic(k0, half, emit);
   } else {
     const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
     int cx, cy, cz;  // grid axes 0, 1, 2
     cell_coords(xi, yi, zi, cx, cy, cz);
     const int r = reach_, kx0 = std::max(cx - r, 0), kx1 = std::min(cx + r, dims_[0] - 1);
-    for (int kz = cz; kz <= std::min(cz + r, dims_[2] - 1); ++kz)
-      for (int ky = kz == cz ? cy : std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
+    for (int kz = half ? cz : std::max(cz - r, 0); kz <= std::min(cz + r, dims_[2] - 1); ++kz)
+      for (int ky = half && kz == cz ? cy : std::max(cy - r, 0); ky <= std::min(cy + r, dims_[1] - 1); ++ky) {
         const std::size_t row = (static_cast<std::size_t>(kz) * dims_[1] + ky) * dims_[0];
-        // In the particle's own row, only what follows it in cell order.
-        const std::uint32_t begin =
-            kz == cz && ky == cy ? static_cast<std::uint32_t>(k0 + 1) : cell_start_[row + kx0];
-        scan(begin, cell_start_[row + kx1 + 1], xi, yi, zi, Hi, emit);
+        const std::uint32_t begin = cell_start_[row + kx0], end = cell_start_[row + kx1 + 1];
+        if (kz == cz && ky == cy) {
+          // The particle's own row: with half, only what follows it in cell
+          // order; otherwise all but itself.
+          if (!half) scan(begin, static_cast<std::uint32_t>(k0), xi, yi, zi, Hi, emit);
+          scan(static_cast<std::uint32_t>(k0 + 1), end, xi, yi, zi, Hi, emit);
+        } else {
+          scan(begin, end, xi, yi, zi, Hi, emit);
+        }
       }
   }
   out.size = m;
