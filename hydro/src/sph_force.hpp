@@ -86,147 +86,145 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
     // particles of each pair) or its full list (adding to its own sums only).
     auto particle_pass = [&]<bool Half>(std::size_t k) {
       NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      {
-        const std::uint32_t i = cells_.particle(k);
-        const std::size_t nj = cells_.gather(k, nb, Half);
-        const std::uint32_t* nb_j = nb.j.data();
-        const double *nb_dx = nb.dx.data(), *nb_dy = nb.dy.data(), *nb_dz = nb.dz.data(), *nb_r2 = nb.r2.data();
-        const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i], mi = m[i];
-        const double vxi = vx[i], vyi = vy[i], vzi = vz[i], hii = hinv[i];
-        double axi = 0, ayi = 0, azi = 0, drhoi = 0, dui = 0, mu_max = 0;
-        double sxi = 0, syi = 0, szi = 0;
-        // Solid: sigma_i/rho_i^2 and the velocity-gradient sums.
-        double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0;
-        double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
-        double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
-        double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
-        if constexpr (Solid > 0) {
-          const double* si = sig + 6 * i;
-          s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
+      const std::uint32_t i = cells_.particle(k);
+      const std::size_t nj = cells_.gather(k, nb, Half);
+      const std::uint32_t* nb_j = nb.j.data();
+      const double *nb_dx = nb.dx.data(), *nb_dy = nb.dy.data(), *nb_dz = nb.dz.data(), *nb_r2 = nb.r2.data();
+      const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), ci = c[i], mi = m[i];
+      const double vxi = vx[i], vyi = vy[i], vzi = vz[i], hii = hinv[i];
+      double axi = 0, ayi = 0, azi = 0, drhoi = 0, dui = 0, mu_max = 0;
+      double sxi = 0, syi = 0, szi = 0;
+      // Solid: sigma_i/rho_i^2 and the velocity-gradient sums.
+      double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0;
+      double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
+      double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
+      double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
+      if constexpr (Solid > 0) {
+        const double* si = sig + 6 * i;
+        s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
+      }
+      if constexpr (Solid == 2) {
+        const double* ri = R + 6 * i;
+        r0 = ri[0], r1 = ri[1], r2i = ri[2], r3 = ri[3], r4 = ri[4], r5 = ri[5];
+      }
+      for (std::size_t q = 0; q < nj; ++q) {
+        const std::uint32_t j = nb_j[q];
+        const double dx = nb_dx[q], dy = nb_dy[q], dz = nb_dz[q], r2 = nb_r2[q];
+        if constexpr (Half) ++count[j];
+        if (r2 == 0.0) continue;
+        const double r = std::sqrt(r2), rinv = 1.0 / r;
+        const double hj = h[j];
+        // Each particle's pressure term with its own kernel (Springel &
+        // Hernquist 2002, without grad-h terms); viscosity with the mean
+        // gradient.
+        const double hij = hinv[j];
+        const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
+        const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
+        const double g = 0.5 * (gi + gj);
+        const double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
+        const double vdotr = ux * dx + uy * dy + uz * dz;
+        double visc = 0.0;
+        if constexpr (Visc) {
+          // Only approaching pairs (v_ij . x_ij < 0); mu = 0 gives visc = 0
+          // exactly, without a branch that would mispredict half the time.
+          const double hbar = 0.5 * (hi + hj);
+          const double mu = hbar * std::min(vdotr, 0.0) / (r2 + 0.01 * hbar * hbar);
+          visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
+          if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
+          mu_max = std::max(mu_max, -mu);
+          if constexpr (Half) mu_of[j] = std::max(mu_of[j], -mu);
         }
-        if constexpr (Solid == 2) {
-          const double* ri = R + 6 * i;
-          r0 = ri[0], r1 = ri[1], r2i = ri[2], r3 = ri[3], r4 = ri[4], r5 = ri[5];
-        }
-        for (std::size_t q = 0; q < nj; ++q) {
-          const std::uint32_t j = nb_j[q];
-          const double dx = nb_dx[q], dy = nb_dy[q], dz = nb_dz[q], r2 = nb_r2[q];
-          if constexpr (Half) ++count[j];
-          if (r2 == 0.0) continue;
-          const double r = std::sqrt(r2), rinv = 1.0 / r;
-          const double hj = h[j];
-          // Each particle's pressure term with its own kernel (Springel &
-          // Hernquist 2002, without grad-h terms); viscosity with the mean
-          // gradient.
-          const double hij = hinv[j];
-          const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
-          const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
-          const double g = 0.5 * (gi + gj);
-          const double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
-          const double vdotr = ux * dx + uy * dy + uz * dz;
-          double visc = 0.0;
-          if constexpr (Visc) {
-            // Only approaching pairs (v_ij . x_ij < 0); mu = 0 gives visc = 0
-            // exactly, without a branch that would mispredict half the time.
-            const double hbar = 0.5 * (hi + hj);
-            const double mu = hbar * std::min(vdotr, 0.0) / (r2 + 0.01 * hbar * hbar);
-            visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-            if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
-            mu_max = std::max(mu_max, -mu);
-            if constexpr (Half) mu_of[j] = std::max(mu_of[j], -mu);
+        const double mj = m[j];
+        if constexpr (Solid == 0) {
+          const double Pj_rho2 = P[j] / (rho[j] * rho[j]);
+          const double f = Pi_rho2 * gi + Pj_rho2 * gj + visc * g;
+          const double fx = f * dx, fy = f * dy, fz = f * dz;
+          axi -= mj * fx, ayi -= mj * fy, azi -= mj * fz;
+          drhoi += mj * gi * vdotr;
+          dui += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
+          if constexpr (Half) {
+            ax[j] += mi * fx, ay[j] += mi * fy, az[j] += mi * fz;
+            drho[j] += mi * gj * vdotr;
+            du[j] += mi * (Pj_rho2 * gj + 0.5 * visc * g) * vdotr;
           }
-          const double mj = m[j];
-          if constexpr (Solid == 0) {
-            const double Pj_rho2 = P[j] / (rho[j] * rho[j]);
-            const double f = Pi_rho2 * gi + Pj_rho2 * gj + visc * g;
-            const double fx = f * dx, fy = f * dy, fz = f * dz;
-            axi -= mj * fx, ayi -= mj * fy, azi -= mj * fz;
-            drhoi += mj * gi * vdotr;
-            dui += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
-            if constexpr (Half) {
-              ax[j] += mi * fx, ay[j] += mi * fy, az[j] += mi * fz;
-              drho[j] += mi * gj * vdotr;
-              du[j] += mi * (Pj_rho2 * gj + 0.5 * visc * g) * vdotr;
-            }
-          } else {
-            // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
-            const double* sj = sig + 6 * j;
-            const double tix = s0 * dx + s3 * dy + s4 * dz, tiy = s3 * dx + s1 * dy + s5 * dz,
-                         tiz = s4 * dx + s5 * dy + s2 * dz;
-            const double tjx = sj[0] * dx + sj[3] * dy + sj[4] * dz, tjy = sj[3] * dx + sj[1] * dy + sj[5] * dz,
-                         tjz = sj[4] * dx + sj[5] * dy + sj[2] * dz;
-            double fx = tix * gi + tjx * gj - visc * g * dx, fy = tiy * gi + tjy * gj - visc * g * dy,
-                   fz = tiz * gi + tjz * gj - visc * g * dz;
-            // The work of the pair on each particle (x and v both change sign
-            // from j's side, so t_j . v_ij is j's own term).
-            const double shared = 0.5 * visc * g * vdotr;
-            double work_i = -gi * (tix * ux + tiy * uy + tiz * uz) + shared;
-            double work_j = -gj * (tjx * ux + tjy * uy + tjz * uz) + shared;
-            if constexpr (Solid == 2) {
-              // Artificial stress with the mean gradient; half of its work to each particle.
-              const double hbar_inv = 2.0 / (hi + hj);
-              const double f1 = K::w(r * hbar_inv) * wdp_inv;
-              const double fn = std::pow(f1, as_n);
-              const double* rj = R + 6 * j;
-              const double q0 = r0 + rj[0], q1 = r1 + rj[1], q2 = r2i + rj[2], q3 = r3 + rj[3], q4 = r4 + rj[4],
-                           q5 = r5 + rj[5];
-              const double ex = (q0 * dx + q3 * dy + q4 * dz) * fn * g, ey = (q3 * dx + q1 * dy + q5 * dz) * fn * g,
-                           ez = (q4 * dx + q5 * dy + q2 * dz) * fn * g;
-              fx += ex;
-              fy += ey;
-              fz += ez;
-              const double half_work = 0.5 * (ex * ux + ey * uy + ez * uz);
-              work_i -= half_work;
-              work_j -= half_work;
-            }
-            axi += mj * fx, ayi += mj * fy, azi += mj * fz;
-            dui += mj * work_i;
-            const double w = -mj * gi;
-            lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
-            lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
-            lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
-            cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
-            cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
-            drhoi += mj * gi * vdotr;
-            if constexpr (Half) {
-              ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
-              du[j] += mi * work_j;
-              const double wj = -mi * gj;
-              double* Lj = L + 9 * j;
-              Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
-              Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
-              Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
-              double* Cj = Cm + 6 * j;
-              Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
-              Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
-              drho[j] += mi * gj * vdotr;
-            }
+        } else {
+          // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
+          const double* sj = sig + 6 * j;
+          const double tix = s0 * dx + s3 * dy + s4 * dz, tiy = s3 * dx + s1 * dy + s5 * dz,
+                       tiz = s4 * dx + s5 * dy + s2 * dz;
+          const double tjx = sj[0] * dx + sj[3] * dy + sj[4] * dz, tjy = sj[3] * dx + sj[1] * dy + sj[5] * dz,
+                       tjz = sj[4] * dx + sj[5] * dy + sj[2] * dz;
+          double fx = tix * gi + tjx * gj - visc * g * dx, fy = tiy * gi + tjy * gj - visc * g * dy,
+                 fz = tiz * gi + tjz * gj - visc * g * dz;
+          // The work of the pair on each particle (x and v both change sign
+          // from j's side, so t_j . v_ij is j's own term).
+          const double shared = 0.5 * visc * g * vdotr;
+          double work_i = -gi * (tix * ux + tiy * uy + tiz * uz) + shared;
+          double work_j = -gj * (tjx * ux + tjy * uy + tjz * uz) + shared;
+          if constexpr (Solid == 2) {
+            // Artificial stress with the mean gradient; half of its work to each particle.
+            const double hbar_inv = 2.0 / (hi + hj);
+            const double f1 = K::w(r * hbar_inv) * wdp_inv;
+            const double fn = std::pow(f1, as_n);
+            const double* rj = R + 6 * j;
+            const double q0 = r0 + rj[0], q1 = r1 + rj[1], q2 = r2i + rj[2], q3 = r3 + rj[3], q4 = r4 + rj[4],
+                         q5 = r5 + rj[5];
+            const double ex = (q0 * dx + q3 * dy + q4 * dz) * fn * g, ey = (q3 * dx + q1 * dy + q5 * dz) * fn * g,
+                         ez = (q4 * dx + q5 * dy + q2 * dz) * fn * g;
+            fx += ex;
+            fy += ey;
+            fz += ez;
+            const double half_work = 0.5 * (ex * ux + ey * uy + ez * uz);
+            work_i -= half_work;
+            work_j -= half_work;
           }
-          if constexpr (Cond) {
-            const double rhobar = 0.5 * (rhoi + rho[j]);
-            const double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
-            const double cond = alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
-            dui += mj * cond;
-            if constexpr (Half) du[j] -= mi * cond;
-          }
-          if constexpr (Xsph) {
-            const double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) /
-                             (0.5 * (rhoi + rho[j]));
-            sxi -= mj * w * ux, syi -= mj * w * uy, szi -= mj * w * uz;
-            if constexpr (Half) sx[j] += mi * w * ux, sy[j] += mi * w * uy, sz[j] += mi * w * uz;
+          axi += mj * fx, ayi += mj * fy, azi += mj * fz;
+          dui += mj * work_i;
+          const double w = -mj * gi;
+          lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
+          lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
+          lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
+          cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
+          cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
+          drhoi += mj * gi * vdotr;
+          if constexpr (Half) {
+            ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
+            du[j] += mi * work_j;
+            const double wj = -mi * gj;
+            double* Lj = L + 9 * j;
+            Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
+            Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
+            Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
+            double* Cj = Cm + 6 * j;
+            Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
+            Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
+            drho[j] += mi * gj * vdotr;
           }
         }
-        ax[i] += axi, ay[i] += ayi, az[i] += azi, drho[i] += drhoi, du[i] += dui;
-        sx[i] += sxi, sy[i] += syi, sz[i] += szi;
-        mu_of[i] = std::max(mu_of[i], mu_max);
-        count[i] += static_cast<std::uint32_t>(nj);
-        if constexpr (Solid > 0) {
-          double* Li = L + 9 * i;
-          Li[0] += lxx, Li[1] += lxy, Li[2] += lxz, Li[3] += lyx, Li[4] += lyy, Li[5] += lyz;
-          Li[6] += lzx, Li[7] += lzy, Li[8] += lzz;
-          double* Ci = Cm + 6 * i;
-          Ci[0] += cxx, Ci[1] += cyy, Ci[2] += czz, Ci[3] += cxy, Ci[4] += cxz, Ci[5] += cyz;
+        if constexpr (Cond) {
+          const double rhobar = 0.5 * (rhoi + rho[j]);
+          const double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
+          const double cond = alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
+          dui += mj * cond;
+          if constexpr (Half) du[j] -= mi * cond;
         }
+        if constexpr (Xsph) {
+          const double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) /
+                           (0.5 * (rhoi + rho[j]));
+          sxi -= mj * w * ux, syi -= mj * w * uy, szi -= mj * w * uz;
+          if constexpr (Half) sx[j] += mi * w * ux, sy[j] += mi * w * uy, sz[j] += mi * w * uz;
+        }
+      }
+      ax[i] += axi, ay[i] += ayi, az[i] += azi, drho[i] += drhoi, du[i] += dui;
+      sx[i] += sxi, sy[i] += syi, sz[i] += szi;
+      mu_of[i] = std::max(mu_of[i], mu_max);
+      count[i] += static_cast<std::uint32_t>(nj);
+      if constexpr (Solid > 0) {
+        double* Li = L + 9 * i;
+        Li[0] += lxx, Li[1] += lxy, Li[2] += lxz, Li[3] += lyx, Li[4] += lyy, Li[5] += lyz;
+        Li[6] += lzx, Li[7] += lzy, Li[8] += lzz;
+        double* Ci = Cm + 6 * i;
+        Ci[0] += cxx, Ci[1] += cyy, Ci[2] += czz, Ci[3] += cxy, Ci[4] += cxz, Ci[5] += cyz;
       }
     };
     if (half) {
