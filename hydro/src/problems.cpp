@@ -294,15 +294,12 @@ double sedov_xi0(double gamma) { return std::pow(sedov_alpha(gamma), -0.2); }
 
 double sedov_density_l1(const Particles& p, const double* density, double gamma, double energy, double t) {
   const double R = sedov_xi0(gamma) * std::pow(energy * t * t, 0.2);
-  const SedovForm f(gamma);
   double sum = 0.0;
   std::size_t m = 0;
   for (std::size_t i = 0; i < p.n; ++i) {
     const double r = std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
     if (r >= 1.5 * R) continue;
-    const double xi = r / R;
-    const double exact = xi >= 1.0 ? 1.0 : (xi <= 0.0 ? 0.0 : f.at(f.V_of(xi), xi).density);
-    sum += std::fabs(density[i] - exact);
+    sum += std::fabs(density[i] - sedov_profile(gamma, r / R).density);
     ++m;
   }
   return m ? sum / static_cast<double>(m) : 0.0;

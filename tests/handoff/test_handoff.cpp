@@ -348,14 +348,18 @@ TEST(Handoff, BadInputGivesClearErrors) {
   const auto state = dir / "fluid.h5";
   write_state(state, {0, 0, 0, 1, 0, 0}, {1.0, 1.0}, {0, 0});
   Options o;
+  // The run refuses the file with a message holding every needle, and writes nothing.
+  auto refused = [&](const std::filesystem::path& in, std::initializer_list<const char*> needles) {
+    try {
+      run(in, o);
+      ADD_FAILURE() << "no error for " << in;
+    } catch (const InputError& e) {
+      for (const char* s : needles) EXPECT_NE(std::string(e.what()).find(s), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(o.fragments_out));
+  };
   o.fragments_out = dir / "f.h5";
-  try {
-    run(state, o);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--no-damage"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(o.fragments_out));
+  refused(state, {"--no-damage"});
   o.use_damage = false;
   auto s = run(state, o);  // every particle intact: the two link (1 m <= 1.5 h)
   EXPECT_EQ(s.fragments, 1u);
@@ -383,14 +387,7 @@ TEST(Handoff, BadInputGivesClearErrors) {
   const auto empty = dir / "empty.h5";
   write_state(empty, {}, {}, {});
   o.fragments_out = dir / "from_empty.h5";
-  try {
-    run(empty, o);
-    FAIL() << "no error for an empty state";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("holds no particles"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("empty.h5"), std::string::npos) << e.what();
-  }
-  EXPECT_FALSE(std::filesystem::exists(o.fragments_out));
+  refused(empty, {"holds no particles", "empty.h5"});
 }
 
 TEST(Handoff, MaterialMakeUpOfEachFragment) {

@@ -42,7 +42,7 @@ void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_
     std::sort(all.begin(), all.end());
     ASSERT_EQ(all, ref[i]) << "particle " << i << " (full list)";
     const std::size_t m = cl.gather(k, nb, true);
-    ASSERT_EQ(m, nb.size);
+    ASSERT_LE(m, nb.j.size());
     for (std::size_t q = 0; q < m; ++q) {
       const std::uint32_t j = nb.j[q];
       ASSERT_NE(j, i);

@@ -36,11 +36,11 @@ struct PositionView {
 };
 
 /// One particle's neighbours, structure of arrays (a per-thread scratch
-/// buffer: it grows to the largest neighbour count seen and is then reused).
+/// buffer: it grows to the largest neighbour count seen and is then reused;
+/// CellList::gather returns how many entries are valid).
 struct NeighbourList {
   std::vector<std::uint32_t> j;
   std::vector<double> dx, dy, dz, r2;
-  std::size_t size = 0;
   void grow(std::size_t capacity) {
     for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(capacity);
     j.resize(capacity);
@@ -287,7 +287,6 @@ inline std::size_t CellList::gather(std::size_t k0, NeighbourList& out, bool hal
         }
       }
   }
-  out.size = m;
   return m;
 }
 
