@@ -119,6 +119,8 @@ rubble_cli_test(hydro_solid_restart 0 "restart from .*with integrator state: con
                 --restart ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --until 0.3ms
                 --set "bodies.target.spacing=2 m" --set "bodies.impactor.spacing=0.7 m" --set "run.end_time=0.2 ms" --set "output.every=0.1 ms")
 set_tests_properties(cli.hydro_solid_restart PROPERTIES DEPENDS cli.hydro_solid_valid)
+rubble_cli_test(hydro_reconstruction_and_balsara 2 "physics.viscosity_reconstruction.*the Balsara switch and the reconstruction are alternatives"
+                ${RUBBLE} hydro run ${SCENES}/impact_fluid.toml --set physics.balsara=true --set physics.viscosity_reconstruction=true)
 rubble_cli_test(hydro_porous_summation 2 "material 'target' is porous, which needs numerics.density = \"continuity\""
                 ${RUBBLE} hydro run ${SCENES}/kinetic_impactor_porous.toml --set numerics.density=summation)
 rubble_cli_test(hydro_collins_bad_yield_max 2 "materials.target.strength.yield_max.*must exceed the cohesion"

@@ -26,17 +26,21 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   scale_ = scale;
   box_ = box;
   std::size_t n = support.size();
-  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, Hmax = 0.0;
+  levels_.clear();
+  double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, Hmax = 0.0, Hmin = 0.0;
   if (n > 0) {
     for (int d = 0; d < 3; ++d) lo[d] = hi[d] = p(0, d);
+    Hmin = scale * support[0];
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < 3; ++d) {
         lo[d] = std::min(lo[d], p(i, d));
         hi[d] = std::max(hi[d], p(i, d));
       }
       Hmax = std::max(Hmax, scale * support[i]);
+      Hmin = std::min(Hmin, scale * support[i]);
     }
   }
+  if (!box.any() && Hmin > 0.0 && build_levels(p, support, scale, Hmin)) return;
   for (int d = 0; d < 3; ++d)
     if (box.periodic[d]) {
       if (box.length(d) < 3.0 * Hmax)
@@ -105,6 +109,89 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   slab_start_.resize(slabs + 1);
   for (std::size_t s = 0; s < slabs; ++s) slab_start_[s] = cell_start_[s * thick * plane];
   slab_start_[slabs] = static_cast<std::uint32_t>(n);
+  copy_in_cell_order(p, support, scale);
+}
+
+int CellList::level_of(double H) const {
+  const int b = std::ilogb(H * inv_hmin_);  // floor(log2(H / Hmin))
+  return b < 0 ? 0 : (b >= max_levels ? max_levels - 1 : b);
+}
+
+bool CellList::build_levels(const PositionView& p, std::span<const double> support, double scale, double Hmin) {
+  const std::size_t n = support.size();
+  inv_hmin_ = 1.0 / Hmin;
+  std::size_t hist[max_levels] = {};
+  for (std::size_t i = 0; i < n; ++i) ++hist[level_of(scale * support[i])];
+  int median = 0, top = 0;
+  for (std::size_t below = hist[0]; 2 * below < n; below += hist[++median]) {
+  }
+  for (int b = 0; b < max_levels; ++b)
+    if (hist[b] > 0) top = b;
+  // One grid unless the largest H's level lies two or more above the
+  // median's (the largest H over about 2 to 4 times the median).
+  if (top < median + 2) return false;
+  levels_.assign(static_cast<std::size_t>(top) + 1, Level{});
+  for (std::size_t i = 0; i < n; ++i) {
+    Level& L = levels_[static_cast<std::size_t>(level_of(scale * support[i]))];
+    for (int d = 0; d < 3; ++d) {
+      const double x = p(i, d);
+      if (L.count == 0 || x < L.lo[d]) L.lo[d] = x;
+      if (L.count == 0 || x > L.hi[d]) L.hi[d] = x;
+    }
+    L.Hmax = std::max(L.Hmax, scale * support[i]);
+    ++L.count;
+  }
+  // Each level's grid: cell edge half its largest H (grown, as for one grid,
+  // if that would give far more cells than its particles).
+  std::size_t ncell = 0;
+  cell_ = 0.0;
+  for (Level& L : levels_) {
+    L.first_cell = ncell;
+    if (L.count == 0) continue;
+    double cell = L.Hmax / 2.0;
+    const double max_cells = 2.0 * static_cast<double>(L.count) + 64.0;
+    for (;;) {
+      double cells = 1.0;
+      for (int d = 0; d < 3; ++d) cells *= std::floor((L.hi[d] - L.lo[d]) / cell) + 1.0;
+      if (cells <= max_cells) break;
+      cell *= std::cbrt(cells / max_cells) * 1.0001;
+    }
+    if (cell_ == 0.0) cell_ = cell;
+    for (int d = 0; d < 3; ++d) {
+      L.origin[d] = L.lo[d];
+      L.inv_cell[d] = 1.0 / cell;
+      L.dims[d] = static_cast<int>(std::floor((L.hi[d] - L.lo[d]) / cell)) + 1;
+    }
+    ncell += static_cast<std::size_t>(L.dims[0]) * L.dims[1] * L.dims[2];
+  }
+  auto cell_of = [&](std::size_t i) {
+    return levels_[static_cast<std::size_t>(level_of(scale * support[i]))].cell_of(p(i, 0), p(i, 1), p(i, 2));
+  };
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of(i) + 1];
+  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  order_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) order_[cell_start_[cell_of(i)]++] = static_cast<std::uint32_t>(i);
+  for (std::size_t c = ncell; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
+  cell_start_[0] = 0;
+  slab_start_ = {0, static_cast<std::uint32_t>(n)};  // no half lists: one slab
+  copy_in_cell_order(p, support, scale);
+  return true;
+}
+
+std::size_t CellList::gather_levels(std::size_t k0, NeighbourList& out) const {
+  std::size_t m = 0;
+  scan_levels(px_[k0], py_[k0], pz_[k0], pH_[k0], [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
+    if (k == k0) return;
+    if (m == out.j.size()) out.grow(2 * m + 128);
+    out.j[m] = order_[k], out.dx[m] = dx, out.dy[m] = dy, out.dz[m] = dz, out.r2[m] = r2;
+    ++m;
+  });
+  return m;
+}
+
+void CellList::copy_in_cell_order(const PositionView& p, std::span<const double> support, double scale) {
+  const std::size_t n = support.size();
   px_.resize(n);
   py_.resize(n);
   pz_.resize(n);

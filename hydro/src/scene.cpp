@@ -401,6 +401,9 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     sc.sph.alpha = phys->get_or<double>("viscosity_alpha", 1.0);
     sc.sph.beta = phys->get_or<double>("viscosity_beta", 2.0);
     sc.sph.balsara = phys->get_or<bool>("balsara", false);
+    sc.sph.reconstruction = phys->get_or<bool>("viscosity_reconstruction", false);
+    if (sc.sph.balsara && sc.sph.reconstruction)
+      phys->fail("viscosity_reconstruction", "the Balsara switch and the reconstruction are alternatives: set one");
     sc.sph.xsph = phys->get_or<double>("xsph", 0.0);
     sc.sph.conductivity = phys->get_or<double>("conductivity", 0.0);
     sc.sph.artificial_stress = phys->get_or<double>("artificial_stress", 0.0);

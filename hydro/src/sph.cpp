@@ -9,12 +9,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sph_force.hpp"  // corrected_gradient
+
 namespace rubble::hydro {
 
 std::string Effects::describe() const {
   std::string s = "hydrodynamics";
   if (viscosity) s += ", artificial viscosity";
   if (balsara) s += " (Balsara switch)";
+  if (reconstruction) s += " (reconstructed velocity jump)";
   if (xsph) s += ", XSPH";
   if (conductivity) s += ", artificial conductivity";
   s += density_summation ? ", density summation" : ", continuity equation";
@@ -49,6 +52,9 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
   Effects e;
   e.viscosity = s.alpha != 0.0 || s.beta != 0.0;
   e.balsara = e.viscosity && s.balsara;
+  e.reconstruction = e.viscosity && s.reconstruction;
+  if (e.balsara && e.reconstruction)
+    throw std::invalid_argument("the Balsara switch and the viscosity reconstruction are alternatives: choose one");
   e.xsph = s.xsph != 0.0;
   e.conductivity = s.conductivity != 0.0;
   e.density_summation = s.density_summation;
@@ -98,6 +104,7 @@ void Sph::resize(std::size_t n) {
   // Only what an effect needs.
   if (effects_.density_summation) summed_density_.resize(n);
   if (effects_.balsara) balsara_.resize(n);
+  if (effects_.reconstruction) strain_rate_.resize(6 * n);
   if (effects_.strength) {
     sigma_.resize(6 * n);
     gradv_.resize(9 * n);
@@ -116,8 +123,8 @@ double Sph::bytes_per_particle() const {
   std::size_t n = hinv_.size();
   if (n == 0) return 0.0;
   std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
-                   balsara_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() + positions_.size() +
-                   gravity_acc_.size() + potential_.size()) * sizeof(double) +
+                   balsara_.size() + strain_rate_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() +
+                   positions_.size() + gravity_acc_.size() + potential_.size()) * sizeof(double) +
                   neighbours_.size() * sizeof(std::uint32_t) + tree_.bytes();
   return static_cast<double>(b) / static_cast<double>(n);
 }
@@ -161,6 +168,40 @@ void Sph::balsara_loop(const Particles& p, const double* y) {
     double rho = density_[i];
     double adiv = std::fabs(div) / rho, acurl = std::sqrt(cx * cx + cy * cy + cz * cz) / rho;
     balsara_[i] = adiv / (adiv + acurl + 1e-4 * sound_speed_[i] / hi);
+  }
+}
+
+template <class K>
+void Sph::strain_rate_loop(const Particles& p, const double* y) {
+  const std::size_t n = p.n;
+  const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n;
+  const double* m = p.mass.data();
+  const bool correct = settings_.gradient_correction;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t k = 0; k < n; ++k) {
+    NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    const std::uint32_t i = cells_.particle(k);
+    const std::size_t nj = cells_.gather(k, nb, false);
+    const double hii = hinv_[i];
+    std::array<double, 9> L{};
+    std::array<double, 6> C{};
+    for (std::size_t q = 0; q < nj; ++q) {
+      const double r2 = nb.r2[q];
+      if (r2 == 0.0) continue;
+      const std::uint32_t j = nb.j[q];
+      const double r = std::sqrt(r2), dx = nb.dx[q], dy = nb.dy[q], dz = nb.dz[q];
+      const double w = -m[j] * K::sigma * hii * hii * hii * hii * K::dw(r * hii) / r;
+      const double ux = vx[i] - vx[j], uy = vy[i] - vy[j], uz = vz[i] - vz[j];
+      L[0] += w * ux * dx, L[1] += w * ux * dy, L[2] += w * ux * dz;
+      L[3] += w * uy * dx, L[4] += w * uy * dy, L[5] += w * uy * dz;
+      L[6] += w * uz * dx, L[7] += w * uz * dy, L[8] += w * uz * dz;
+      C[0] += w * dx * dx, C[1] += w * dy * dy, C[2] += w * dz * dz;
+      C[3] += w * dx * dy, C[4] += w * dx * dz, C[5] += w * dy * dz;
+    }
+    corrected_gradient(L.data(), C.data(), density_[i], correct);
+    double* E = strain_rate_.data() + 6 * i;
+    E[0] = L[0], E[1] = L[4], E[2] = L[8];
+    E[3] = 0.5 * (L[1] + L[3]), E[4] = 0.5 * (L[2] + L[6]), E[5] = 0.5 * (L[5] + L[7]);
   }
 }
 
@@ -750,6 +791,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     }
     if (effects_.strength) stress_pass(p, y);
     if (effects_.balsara) balsara_loop<K>(p, y);
+    if (effects_.reconstruction) strain_rate_loop<K>(p, y);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
     if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
     if (effects_.self_gravity) gravity_pass(p, y, dydt, limit);

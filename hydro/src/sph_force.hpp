@@ -25,6 +25,34 @@ inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i)
   }
 }
 
+// grad v = L_raw C^-1 (Randles & Libersky 1996), in place of the raw sums
+// L_raw = -sum_j m_j g_i v_ij x_ij^T (row-major) with C = -sum_j m_j g_i
+// x_ij x_ij^T (xx yy zz xy xz yz): exact for any linear velocity field, at
+// free surfaces too (a rigid rotation has no strain rate). Without the
+// correction, or where C is near singular (a particle with few, one-sided
+// neighbours), L_raw / rho_i.
+inline void corrected_gradient(double* Li, const double* Ci, double rhoi, bool correct) {
+  const double cxx = Ci[0], cyy = Ci[1], czz = Ci[2], cxy = Ci[3], cxz = Ci[4], cyz = Ci[5];
+  const double lxx = Li[0], lxy = Li[1], lxz = Li[2], lyx = Li[3], lyy = Li[4], lyz = Li[5], lzx = Li[6], lzy = Li[7],
+               lzz = Li[8];
+  const double a00 = cyy * czz - cyz * cyz, a01 = cxz * cyz - cxy * czz, a02 = cxy * cyz - cxz * cyy;
+  const double det = cxx * a00 + cxy * a01 + cxz * a02, tr = (cxx + cyy + czz) / 3.0;
+  if (correct && det > 1e-3 * tr * tr * tr) {
+    const double a11 = cxx * czz - cxz * cxz, a12 = cxy * cxz - cxx * cyz, a22 = cxx * cyy - cxy * cxy;
+    const double k = 1.0 / det;
+    const double i00 = a00 * k, i01 = a01 * k, i02 = a02 * k, i11 = a11 * k, i12 = a12 * k, i22 = a22 * k;
+    Li[0] = lxx * i00 + lxy * i01 + lxz * i02, Li[1] = lxx * i01 + lxy * i11 + lxz * i12,
+    Li[2] = lxx * i02 + lxy * i12 + lxz * i22;
+    Li[3] = lyx * i00 + lyy * i01 + lyz * i02, Li[4] = lyx * i01 + lyy * i11 + lyz * i12,
+    Li[5] = lyx * i02 + lyy * i12 + lyz * i22;
+    Li[6] = lzx * i00 + lzy * i01 + lzz * i02, Li[7] = lzx * i01 + lzy * i11 + lzz * i12,
+    Li[8] = lzx * i02 + lzy * i12 + lzz * i22;
+  } else {
+    const double k = 1.0 / rhoi;
+    for (int e = 0; e < 9; ++e) Li[e] *= k;
+  }
+}
+
 // Each pair is computed once (the half lists of CellList) and added to both
 // particles (with few slabs, once from each side: see `half` below): the
 // terms are written for i, and j's follow from the symmetry of the pair
@@ -35,7 +63,7 @@ inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i)
 // concurrently, odd ones after their even neighbours (see CellList::slabs),
 // so no two threads add to one particle, and the order of the additions does
 // not depend on the thread count.
-template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond, int Solid>
+template <class K, bool Visc, int Limiter, bool Xsph, bool Cond, int Solid>
 TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt) {
   const std::size_t n = p.n;
   const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n, *h = y + H * n;
@@ -50,6 +78,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double alpha = settings_.alpha, beta = settings_.beta, eps = settings_.xsph, alpha_u = settings_.conductivity;
   const double wdp_inv = Solid == 2 ? 1.0 / K::w(1.0 / settings_.eta) : 0.0, as_n = settings_.artificial_stress_n;
   const double* u = y + U * n;
+  const double* E = Limiter == 2 ? strain_rate_.data() : nullptr;
+  const double eta_crit = 1.0 / settings_.eta;  // r/h of neighbours one mean spacing apart
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
   const double* hinv = hinv_.data();
@@ -59,12 +89,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   double *sx = dydt + X * n, *sy = dydt + Y * n, *sz = dydt + Z * n, *mu_of = dydt + H * n;
   std::uint32_t* count = neighbours_.data();
   const std::size_t slabs = cells_.slabs();
-  // Half lists need slabs to share among threads. Where one slab holds more
-  // than a sixth of the particles (a few large cells: a smoothing length that
-  // varies strongly, as in a blast), each particle gathers its full list
-  // instead: every pair is computed twice, but the threads share particles.
-  // The choice depends on the state only, never on the thread count.
-  const bool half = cells_.largest_slab() * 6 <= n;
+  // Half lists need one grid (no smoothing-length levels) and slabs to share
+  // among threads. Where the grid has levels, or one slab holds more than a
+  // sixth of the particles (a few large cells), each particle gathers its
+  // full list instead: every pair is computed twice, but the threads share
+  // particles. The choice depends on the state only, never on the thread
+  // count.
+  const bool half = cells_.half_lists() && cells_.largest_slab() * 6 <= n;
   slab_tokens_.resize(slabs);
   char* tok = slab_tokens_.data();  // task dependencies, one address per slab
   TimestepLimit best;
@@ -99,6 +130,11 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
       double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
       double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
+      double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;            // reconstruction: sym(grad v)_i
+      if constexpr (Limiter == 2) {
+        const double* ei = E + 6 * i;
+        e0 = ei[0], e1 = ei[1], e2 = ei[2], e3 = 2 * ei[3], e4 = 2 * ei[4], e5 = 2 * ei[5];
+      }
       if constexpr (Solid > 0) {
         const double* si = sig + 6 * i;
         s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
@@ -128,9 +164,29 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           // Only approaching pairs (v_ij . x_ij < 0); mu = 0 gives visc = 0
           // exactly, without a branch that would mispredict half the time.
           const double hbar = 0.5 * (hi + hj);
-          const double mu = hbar * std::min(vdotr, 0.0) / (r2 + 0.01 * hbar * hbar);
+          double jump = vdotr;
+          if constexpr (Limiter == 2) {
+            // The jump between the linear reconstructions of v from i and
+            // from j at the midpoint: v_ij.x_ij - phi (q_i + q_j)/2 with
+            // q = x_ij.sym(grad v).x_ij, so zero for a linear field. The van
+            // Leer limiter phi = 4 q_i q_j / (q_i + q_j)^2 (= 4A/(1+A)^2,
+            // A = q_i/q_j) falls to 0 where the two slopes disagree (a
+            // shock), and neighbours closer than a mean spacing get less
+            // reconstruction (exp(-((r/h - eta_crit)/0.2)^2)), so the full
+            // viscosity stops them interpenetrating (Rosswog 2020). The jump
+            // is never larger than v_ij.x_ij, so the heating stays >= 0.
+            const double* ej = E + 6 * j;
+            const double qi = e0 * dx * dx + e1 * dy * dy + e2 * dz * dz + e3 * dx * dy + e4 * dx * dz + e5 * dy * dz;
+            const double qj = ej[0] * dx * dx + ej[1] * dy * dy + ej[2] * dz * dz +
+                              2.0 * (ej[3] * dx * dy + ej[4] * dx * dz + ej[5] * dy * dz);
+            const double qs = qi + qj;
+            const double close = std::min(r * std::min(hii, hij) - eta_crit, 0.0);
+            const double phi = std::max(4.0 * qi * qj, 0.0) / (qs * qs + 1e-300) * std::exp(-25.0 * close * close);
+            jump = std::max(vdotr - 0.5 * phi * qs, vdotr);
+          }
+          const double mu = hbar * std::min(jump, 0.0) / (r2 + 0.01 * hbar * hbar);
           visc = (-alpha * 0.5 * (ci + c[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-          if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
+          if constexpr (Limiter == 1) visc *= 0.5 * (balsara_[i] + balsara_[j]);
           mu_max = std::max(mu_max, -mu);
           if constexpr (Half) mu_of[j] = std::max(mu_of[j], -mu);
         }
@@ -259,31 +315,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       pairs += count[i];
       const double hi = h[i], rhoi = rho[i], ci = c[i];
       if constexpr (Solid > 0) {
-        // grad v = L_raw C^-1 (Randles & Libersky 1996): exact for any linear
-        // velocity field, at free surfaces too (a rigid rotation has no strain
-        // rate). Without the correction, or where C is near singular (a
-        // particle with few, one-sided neighbours), L_raw / rho_i.
-        double* Li = L + 9 * i;
-        const double* Ci = Cm + 6 * i;
-        const double cxx = Ci[0], cyy = Ci[1], czz = Ci[2], cxy = Ci[3], cxz = Ci[4], cyz = Ci[5];
-        const double lxx = Li[0], lxy = Li[1], lxz = Li[2], lyx = Li[3], lyy = Li[4], lyz = Li[5], lzx = Li[6],
-                     lzy = Li[7], lzz = Li[8];
-        const double a00 = cyy * czz - cyz * cyz, a01 = cxz * cyz - cxy * czz, a02 = cxy * cyz - cxz * cyy;
-        const double det = cxx * a00 + cxy * a01 + cxz * a02, tr = (cxx + cyy + czz) / 3.0;
-        if (correct && det > 1e-3 * tr * tr * tr) {
-          const double a11 = cxx * czz - cxz * cxz, a12 = cxy * cxz - cxx * cyz, a22 = cxx * cyy - cxy * cxy;
-          const double k = 1.0 / det;
-          const double i00 = a00 * k, i01 = a01 * k, i02 = a02 * k, i11 = a11 * k, i12 = a12 * k, i22 = a22 * k;
-          Li[0] = lxx * i00 + lxy * i01 + lxz * i02, Li[1] = lxx * i01 + lxy * i11 + lxz * i12,
-          Li[2] = lxx * i02 + lxy * i12 + lxz * i22;
-          Li[3] = lyx * i00 + lyy * i01 + lyz * i02, Li[4] = lyx * i01 + lyy * i11 + lyz * i12,
-          Li[5] = lyx * i02 + lyy * i12 + lyz * i22;
-          Li[6] = lzx * i00 + lzy * i01 + lzz * i02, Li[7] = lzx * i01 + lzy * i11 + lzz * i12,
-          Li[8] = lzx * i02 + lzy * i12 + lzz * i22;
-        } else {
-          const double k = 1.0 / rhoi;
-          for (int e = 0; e < 9; ++e) Li[e] *= k;
-        }
+        corrected_gradient(L + 9 * i, Cm + 6 * i, rhoi, correct);
       }
       const double mu_max = mu_of[i];
       dydt[X * n + i] = vx[i] + (Xsph ? eps * sx[i] : 0.0);
@@ -312,19 +344,22 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
 // made once per evaluation, never per pair.
 template <class K>
 TimestepLimit Sph::dispatch(const Particles& p, const double* y, double* dydt) {
-  const unsigned key = (effects_.viscosity ? 1u : 0u) | (effects_.balsara ? 2u : 0u) | (effects_.xsph ? 4u : 0u) |
-                       (effects_.conductivity ? 8u : 0u);
+  // Limiter of the viscosity: 0 none, 1 Balsara, 2 reconstruction.
+  const unsigned limiter = effects_.balsara ? 1u : (effects_.reconstruction ? 2u : 0u);
+  const unsigned key = (effects_.viscosity ? 1u : 0u) | 2u * limiter | (effects_.xsph ? 8u : 0u) |
+                       (effects_.conductivity ? 16u : 0u);
   const int solid = effects_.strength ? (effects_.artificial_stress ? 2 : 1) : 0;
-  switch (key + 16u * static_cast<unsigned>(solid)) {
-#define RUBBLE_CASE(k, s) \
-  case k + 16 * s: return force_loop<K, (k & 1) != 0, (k & 2) != 0, (k & 4) != 0, (k & 8) != 0, s>(p, y, dydt);
-#define RUBBLE_CASES(s)                                                                                        \
-  RUBBLE_CASE(0, s) RUBBLE_CASE(1, s) RUBBLE_CASE(3, s) RUBBLE_CASE(4, s) RUBBLE_CASE(5, s) RUBBLE_CASE(7, s) \
-  RUBBLE_CASE(8, s) RUBBLE_CASE(9, s) RUBBLE_CASE(11, s) RUBBLE_CASE(12, s) RUBBLE_CASE(13, s) RUBBLE_CASE(15, s)
+  switch (key + 32u * static_cast<unsigned>(solid)) {
+#define RUBBLE_CASE(k, s)                                                                                         \
+  case (k) + 32 * (s):                                                                                            \
+    return force_loop<K, ((k) & 1) != 0, ((k) >> 1) & 3, ((k) & 8) != 0, ((k) & 16) != 0, s>(p, y, dydt);
+#define RUBBLE_LIMITERS(k, s) RUBBLE_CASE(k, s) RUBBLE_CASE(k + 1, s) RUBBLE_CASE(k + 3, s) RUBBLE_CASE(k + 5, s)
+#define RUBBLE_CASES(s) RUBBLE_LIMITERS(0, s) RUBBLE_LIMITERS(8, s) RUBBLE_LIMITERS(16, s) RUBBLE_LIMITERS(24, s)
     RUBBLE_CASES(0) RUBBLE_CASES(1) RUBBLE_CASES(2)
 #undef RUBBLE_CASES
+#undef RUBBLE_LIMITERS
 #undef RUBBLE_CASE
-    default: throw std::logic_error("no pair loop for this effect set (Balsara needs viscosity)");
+    default: throw std::logic_error("no pair loop for this effect set (the viscosity limiters need viscosity)");
   }
 }
 

@@ -96,9 +96,62 @@ TEST(Conservation, MomentumAndAngularMomentumToRoundOff) {
   s.xsph = 0.0;
   s.kernel = KernelKind::wendland_c4;
   check_conservation(s, "viscosity+Balsara+conductivity, summation, Wendland C4");
+  SphSettings recon;
+  recon.reconstruction = true;
+  recon.conductivity = 1.0;
+  check_conservation(recon, "viscosity on the reconstructed jump+conductivity");
   SphSettings inviscid;
   inviscid.alpha = inviscid.beta = 0.0;
   check_conservation(inviscid, "inviscid");
+}
+
+// The reconstructed viscosity acts on the jump between the linear
+// reconstructions of v at the pair's midpoint, which is zero for a linear
+// velocity field (the corrected gradient is exact for one, at the surface
+// too): a homologously compressing lattice (v = -x/2) is heated by the
+// standard viscosity but not by the reconstructed one, whose rates equal
+// the inviscid ones to round-off.
+TEST(Conservation, ReconstructedViscosityVanishesInALinearFlow) {
+  const double dx = 0.1;
+  auto pts = cubic_lattice({-0.5, -0.5, -0.5}, {0.5, 0.5, 0.5}, dx);
+  Particles p;
+  p.resize(pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    for (int d = 0; d < 3; ++d) {
+      p.var(X + d)[k] = pts[k][static_cast<size_t>(d)];
+      p.var(VX + d)[k] = -0.5 * pts[k][static_cast<size_t>(d)];
+    }
+    p.var(RHO)[k] = 1.0;
+    p.var(U)[k] = 1.0;
+    p.var(H)[k] = 1.3 * dx;
+    p.mass[k] = dx * dx * dx;
+    p.id[k] = static_cast<std::int64_t>(k);
+  }
+  auto rates = [&](const SphSettings& s) {
+    Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
+    std::vector<double> dydt(p.state.size());
+    sph.derivatives(p, p.state.data(), dydt.data());
+    return dydt;
+  };
+  SphSettings standard, recon, inviscid;
+  recon.reconstruction = true;
+  inviscid.alpha = inviscid.beta = 0.0;
+  const auto a = rates(standard), b = rates(recon), c = rates(inviscid);
+  double heat_standard = 0, heat_recon = 0, force_recon = 0, scale = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    heat_standard = std::max(heat_standard, a[U * p.n + i] - c[U * p.n + i]);
+    heat_recon = std::max(heat_recon, std::fabs(b[U * p.n + i] - c[U * p.n + i]));
+    scale = std::max(scale, std::fabs(c[U * p.n + i]));
+    for (int d = 0; d < 3; ++d) {
+      const std::size_t k = static_cast<std::size_t>(VX + d) * p.n + i;
+      force_recon = std::max(force_recon, std::fabs(b[k] - c[k]));
+    }
+  }
+  std::printf("linear flow, N = %zu: viscous heating %.3e (standard), %.3e (reconstructed); du/dt scale %.3e\n", p.n,
+              heat_standard, heat_recon, scale);
+  EXPECT_GT(heat_standard, 1e-2 * scale);
+  EXPECT_LT(heat_recon, 1e-12 * scale);
+  EXPECT_LT(force_recon, 1e-12 * scale);
 }
 
 TEST(Conservation, GalileanInvariance) {

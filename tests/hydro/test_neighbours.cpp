@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Cell-list neighbour search against the O(N^2) brute-force search, for
-// uniform, strongly varying and sparse smoothing lengths; and the Morton
-// order is a permutation that keeps keys sorted.
+// uniform, strongly varying (one grid per smoothing-length level) and sparse
+// smoothing lengths; and the Morton order is a permutation that keeps keys
+// sorted.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -19,8 +20,30 @@ namespace {
 // particles' half lists, and a half list reaches only its own slab and the
 // next (the last slab reaches the first when the slab axis is periodic), which
 // is what lets the pair loop run the even slabs, then the odd ones,
-// concurrently.
+// concurrently. With smoothing-length levels only the full lists.
+void compare_full(const CellList& cl, const std::vector<std::vector<std::uint32_t>>& ref) {
+  NeighbourList nb;
+  std::vector<bool> seen(ref.size(), false);
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const std::uint32_t i = cl.particle(k);
+    ASSERT_FALSE(seen[i]) << "particle " << i << " twice in the cell order";
+    seen[i] = true;
+    const std::size_t m = cl.gather(k, nb, false);
+    for (std::size_t q = 0; q < m; ++q)
+      ASSERT_NEAR(nb.r2[q], nb.dx[q] * nb.dx[q] + nb.dy[q] * nb.dy[q] + nb.dz[q] * nb.dz[q], 1e-12);
+    std::vector<std::uint32_t> all(nb.j.begin(), nb.j.begin() + static_cast<std::ptrdiff_t>(m));
+    std::sort(all.begin(), all.end());
+    ASSERT_EQ(all, ref[i]) << "particle " << i << " (full list)";
+  }
+}
+
 void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_t>>& ref, bool wrap) {
+  compare_full(cl, ref);
+  if (!cl.half_lists()) {
+    NeighbourList scratch;
+    EXPECT_THROW(cl.gather(0, scratch, true), std::logic_error);
+    return;
+  }
   const std::size_t n = ref.size(), slabs = cl.slabs();
   ASSERT_GE(slabs, 1u);
   ASSERT_EQ(cl.slab_begin(0), 0u);
@@ -37,10 +60,6 @@ void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_
   std::size_t total = 0;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = cl.particle(k);
-    // The full list: every neighbour, as the brute-force search.
-    std::vector<std::uint32_t> all(nb.j.begin(), nb.j.begin() + static_cast<std::ptrdiff_t>(cl.gather(k, nb, false)));
-    std::sort(all.begin(), all.end());
-    ASSERT_EQ(all, ref[i]) << "particle " << i << " (full list)";
     const std::size_t m = cl.gather(k, nb, true);
     ASSERT_LE(m, nb.j.size());
     for (std::size_t q = 0; q < m; ++q) {
@@ -64,9 +83,11 @@ void compare_half(const CellList& cl, const std::vector<std::vector<std::uint32_
   EXPECT_EQ(2 * total, full);
 }
 
-void compare(const std::vector<double>& x, const std::vector<double>& H) {
+void compare(const std::vector<double>& x, const std::vector<double>& H, std::size_t levels) {
   CellList cl;
   cl.build(x, H);
+  EXPECT_EQ(cl.levels(), levels);
+  EXPECT_EQ(cl.half_lists(), levels == 1);
   auto ref = brute_force_neighbours(x, H);
   std::size_t total = 0;
   for (std::size_t i = 0; i < H.size(); ++i) {
@@ -93,7 +114,7 @@ TEST(Neighbours, UniformSmoothingLengthsMatchBruteForce) {
     for (int d = 0; d < 3; ++d) x.push_back(s.uniform(-1, 1));
     H.push_back(0.2);
   }
-  compare(x, H);
+  compare(x, H, 1);
 }
 
 TEST(Neighbours, VariableSmoothingLengthsMatchBruteForce) {
@@ -105,7 +126,9 @@ TEST(Neighbours, VariableSmoothingLengthsMatchBruteForce) {
     x.insert(x.end(), {r * std::sin(th) * std::cos(ph), r * std::sin(th) * std::sin(ph), r * std::cos(th)});
     H.push_back(0.02 + 0.3 * r * s.uniform());  // h varies by more than 10x
   }
-  compare(x, H);
+  // Levels by floor(log2(H / H_min)), the median H in level 0 or 1.
+  const auto [lo, hi] = std::minmax_element(H.begin(), H.end());
+  compare(x, H, static_cast<std::size_t>(std::ilogb(*hi / *lo)) + 1);
 }
 
 TEST(Neighbours, SparseCloudKeepsTheGridSmall) {
@@ -120,7 +143,7 @@ TEST(Neighbours, SparseCloudKeepsTheGridSmall) {
   CellList cl;
   cl.build(x, H);
   EXPECT_LE(cl.cells(), 2 * 400u + 64u);
-  compare(x, H);
+  compare(x, H, 1);
 }
 
 TEST(SpaceFillingCurve, MortonOrderIsASortedPermutation) {

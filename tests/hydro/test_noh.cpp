@@ -2,12 +2,19 @@
 // Noh's implosion in 3-D (gamma = 5/3), a hard case. Reference: the shocked
 // gas has density ((gamma+1)/(gamma-1))^3 = 64 behind the shock at r = t/3
 // (Noh 1987).
-//  - NohStability (default suite): the run reaches t = 0.6 without blowing up
-//    at the centre: finite values, no time-step collapse, density bounded.
-//  - NohDensity (label `validation`): the mean density between a quarter and
-//    three quarters of the shock radius must be within 15 % of 64. It does
-//    not pass yet: SPH's wall heating and shock smearing leave the shocked gas
-//    under-compressed at affordable resolutions (docs/hydro.md has the figures).
+//  - NohStability (default suite): with the standard viscosity the run
+//    reaches t = 0.6 without blowing up at the centre: finite values, no
+//    time-step collapse, density bounded.
+//  - NohReconstructedStability (default suite): the same with the viscosity
+//    on the reconstructed velocity jump and artificial conductivity (Price
+//    2008, alpha_u = 1), the scheme for implosions: no viscous heating of the
+//    infalling gas, and conduction spreads the wall heating. Its mean shell
+//    density at 20 cells per radius (49.2 when written) must stay above 45.
+//  - NohDensity (label `validation`): with that scheme, 40 cells per radius
+//    (268k particles), the mean density between a quarter and three quarters
+//    of the shock radius must be within 15 % of 64. Measured: 49.2 (20
+//    cells), 53.4 (30), 55.8 (40); the standard viscosity gives 20.7 (20) and
+//    32.7 (30), heating the infalling gas (docs/hydro.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,9 +32,13 @@ struct NohResult {
   int steps;
 };
 
-NohResult run_noh(int cells) {
+NohResult run_noh(int cells, bool reconstruction) {
   // Radius 1.2: the free outer edge is at 0.6 at the end, well outside the shock.
   auto b = problems::noh(cells, 1.2, 5.0 / 3.0);
+  if (reconstruction) {
+    b.settings.reconstruction = true;
+    b.settings.conductivity = 1.0;
+  }
   Sph sph(b.settings, b.materials);
   Leapfrog lf(sph, b.particles);
   lf.start();
@@ -54,21 +65,29 @@ NohResult run_noh(int cells) {
     }
   }
   res.mean_shell_density = res.shell ? sum / res.shell : 0.0;
-  std::printf("Noh: N = %zu, %d steps, dt %.2e -> min %.2e; mean density in 0.25-0.75 r_shock = %.2f (exact 64) "
+  std::printf("Noh%s: N = %zu, %d steps, dt %.2e -> min %.2e; mean density in 0.25-0.75 r_shock = %.2f (exact 64) "
               "from %zu particles, max %.1f\n",
-              res.n, res.steps, res.dt_first, res.dt_min, res.mean_shell_density, res.shell, res.max_density);
+              reconstruction ? " (reconstructed viscosity, conductivity)" : "", res.n, res.steps, res.dt_first,
+              res.dt_min, res.mean_shell_density, res.shell, res.max_density);
   return res;
 }
 }  // namespace
 
 TEST(Noh, NohStability) {
-  NohResult r = run_noh(20);  // spacing 0.06
+  NohResult r = run_noh(20, false);  // spacing 0.06
   EXPECT_LT(r.max_density, 2.0 * 64.0);
   EXPECT_GT(r.dt_min, 1e-2 * r.dt_first);
 }
 
+TEST(Noh, NohReconstructedStability) {
+  NohResult r = run_noh(20, true);
+  EXPECT_LT(r.max_density, 2.0 * 64.0);
+  EXPECT_GT(r.dt_min, 1e-2 * r.dt_first);
+  EXPECT_GT(r.mean_shell_density, 45.0);
+}
+
 TEST(NohValidation, NohDensity) {
-  NohResult r = run_noh(30);  // spacing 0.04
+  NohResult r = run_noh(40, true);  // spacing 0.03
   ASSERT_GT(r.shell, 100u);
   EXPECT_NEAR(r.mean_shell_density, 64.0, 0.15 * 64.0);
 }

@@ -25,8 +25,9 @@ struct SodErrors {
   std::size_t n;
 };
 
-SodErrors run_sod(double dx) {
+SodErrors run_sod(double dx, bool reconstruction = false) {
   auto st = problems::sod(dx);
+  st.settings.reconstruction = reconstruction;
   Sph sph(st.settings, st.materials);
   Leapfrog lf(sph, st.particles);
   lf.start();
@@ -58,8 +59,9 @@ SodErrors run_sod(double dx) {
   e.p /= e.n;
   e.p_plateau = sp / np;
   e.u_plateau = su / np;
-  std::printf("Sod dx = 1/%.0f: N = %zu, L1(rho) = %.4f, L1(v) = %.4f, L1(p) = %.4f, plateau p = %.5f, u = %.5f\n",
-              1.0 / dx, p.n, e.rho, e.v, e.p, e.p_plateau, e.u_plateau);
+  std::printf("Sod dx = 1/%.0f%s: N = %zu, L1(rho) = %.4f, L1(v) = %.4f, L1(p) = %.4f, plateau p = %.5f, u = %.5f\n",
+              1.0 / dx, reconstruction ? " (reconstructed viscosity)" : "", p.n, e.rho, e.v, e.p, e.p_plateau,
+              e.u_plateau);
   return e;
 }
 }  // namespace
@@ -87,4 +89,15 @@ TEST(Sod, ProfilesMatchTheExactSolutionAndConverge) {
   EXPECT_LT(fine.p, 0.047);
   EXPECT_NEAR(fine.p_plateau, 0.30313, 0.05 * 0.30313);
   EXPECT_NEAR(fine.u_plateau, 0.92745, 0.05 * 0.92745);
+}
+
+// The viscosity on the reconstructed velocity jump (Rosswog 2020) keeps the
+// shock: the same bounds as the standard viscosity at dx = 1/40.
+TEST(Sod, ReconstructedViscosityKeepsTheProfiles) {
+  SodErrors e = run_sod(1.0 / 40.0, true);
+  EXPECT_LT(e.rho, 0.035);
+  EXPECT_LT(e.v, 0.06);
+  EXPECT_LT(e.p, 0.047);
+  EXPECT_NEAR(e.p_plateau, 0.30313, 0.05 * 0.30313);
+  EXPECT_NEAR(e.u_plateau, 0.92745, 0.05 * 0.92745);
 }

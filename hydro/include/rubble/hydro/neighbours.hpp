@@ -4,12 +4,18 @@
 // radius), the symmetric gather-scatter criterion, so that every pair term is
 // seen from both particles. The grid's cell edge is at least half the largest
 // H (the largest H with periodic axes), so the 5^3 (3^3) cells around a
-// particle hold all its neighbours.
+// particle hold all its neighbours. Where H spreads widely (the largest more
+// than four times the median, as in a blast or an implosion), one grid sized
+// by the largest H would put thousands of candidates around each small
+// particle; the particles are then split into levels by H (factors of 2),
+// each with its own grid sized by its own largest H, and a particle searches
+// every level within max(H_i, that level's largest H).
 #pragma once
 
 #include <algorithm>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 namespace rubble::hydro {
@@ -73,8 +79,14 @@ class CellList {
   /// with half, only those that belong to it (each pair is in exactly one of
   /// its particles' half lists), otherwise all. A pair loop over the list
   /// keeps its sums in registers, which a loop body called per neighbour
-  /// cannot.
+  /// cannot. Half lists exist only on a single grid (half_lists()).
   std::size_t gather(std::size_t k, NeighbourList& out, bool half) const;
+  /// Whether gather(k, out, true) is available: one grid for all particles
+  /// (with levels, a large particle's list reaches far across the grid of
+  /// the small ones, so the slabs could not keep threads apart).
+  bool half_lists() const { return levels_.empty(); }
+  /// The number of smoothing-length levels (1: a single grid).
+  std::size_t levels() const { return levels_.empty() ? 1 : levels_.size(); }
   /// Slabs: bands of whole planes of cells across the slowest grid axis, slab
   /// s holding cell positions [slab_begin(s), slab_begin(s + 1)). A half list
   /// reaches only its own slab and the next (along a periodic axis the last
@@ -107,6 +119,28 @@ class CellList {
   /// the half-shell.
   template <class F>
   void scan_periodic(std::size_t k0, bool half, F&& f) const;
+  /// Levels: calls f(k, dx, dy, dz, r2) for every particle k (itself
+  /// included) within max(Hi, H_k) of (x, y, z), level by level.
+  template <class F>
+  void scan_levels(double x, double y, double z, double Hi, F&& f) const;
+  /// gather's full list with levels (out of line: inlined, it kept the
+  /// compiler from inlining the single grid's scans into gather).
+  std::size_t gather_levels(std::size_t k0, NeighbourList& out) const;
+  /// A level's grid: its own cells (first_cell .. in cell_start_), spatial
+  /// axes in order (x fastest), cell edge half its largest H.
+  struct Level {
+    double origin[3] = {0, 0, 0}, inv_cell[3] = {0, 0, 0}, lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    double Hmax = 0.0;
+    int dims[3] = {1, 1, 1};
+    std::size_t first_cell = 0, count = 0;
+    std::size_t cell_of(double x, double y, double z) const;
+  };
+  static constexpr int max_levels = 12;
+  int level_of(double H) const;
+  bool build_levels(const PositionView& p, std::span<const double> support, double scale, double Hmin);
+  void copy_in_cell_order(const PositionView& p, std::span<const double> support, double scale);
+  std::vector<Level> levels_;  // empty: one grid (the members below)
+  double inv_hmin_ = 0.0;
   PositionView p_{nullptr, nullptr, nullptr, 1};
   std::span<const double> H_;
   double scale_ = 1.0;
@@ -226,6 +260,40 @@ void CellList::scan_periodic(std::size_t k0, bool half, F&& f) const {
   }
 }
 
+inline std::size_t CellList::Level::cell_of(double x, double y, double z) const {
+  const double q[3] = {x, y, z};
+  std::size_t c[3];
+  for (int d = 0; d < 3; ++d) {
+    const int k = static_cast<int>((q[d] - origin[d]) * inv_cell[d]);
+    c[d] = static_cast<std::size_t>(k < 0 ? 0 : (k >= dims[d] ? dims[d] - 1 : k));
+  }
+  return first_cell + (c[2] * static_cast<std::size_t>(dims[1]) + c[1]) * static_cast<std::size_t>(dims[0]) + c[0];
+}
+
+template <class F>
+void CellList::scan_levels(double xi, double yi, double zi, double Hi, F&& f) const {
+  const double q[3] = {xi, yi, zi};
+  for (const Level& L : levels_) {
+    if (L.count == 0) continue;
+    const double R = Hi > L.Hmax ? Hi : L.Hmax;
+    int c0[3], c1[3];
+    bool apart = false;
+    for (int d = 0; d < 3 && !apart; ++d) {
+      // The cells overlapping [q - R, q + R] (none if the level's particles lie beyond).
+      apart = q[d] + R < L.lo[d] || q[d] - R > L.hi[d];
+      const double a = (q[d] - R - L.origin[d]) * L.inv_cell[d], b = (q[d] + R - L.origin[d]) * L.inv_cell[d];
+      c0[d] = a <= 0.0 ? 0 : std::min(static_cast<int>(a), L.dims[d] - 1);
+      c1[d] = b <= 0.0 ? 0 : std::min(static_cast<int>(b), L.dims[d] - 1);
+    }
+    if (apart) continue;
+    for (int kz = c0[2]; kz <= c1[2]; ++kz)
+      for (int ky = c0[1]; ky <= c1[1]; ++ky) {
+        const std::size_t row = L.first_cell + (static_cast<std::size_t>(kz) * L.dims[1] + ky) * L.dims[0];
+        scan(cell_start_[row + c0[0]], cell_start_[row + c1[0] + 1], xi, yi, zi, Hi, f);
+      }
+  }
+}
+
 template <class F>
 void CellList::for_each_neighbour(std::size_t i, F&& f) const {
   if (box_.any()) {
@@ -238,6 +306,13 @@ void CellList::for_each_neighbour(std::size_t i, F&& f) const {
     return;
   }
   const double xi = p_(i, 0), yi = p_(i, 1), zi = p_(i, 2), Hi = scale_ * H_[i];
+  if (!levels_.empty()) {
+    scan_levels(xi, yi, zi, Hi, [&](std::uint32_t k, double dx, double dy, double dz, double r2) {
+      const std::uint32_t j = order_[k];
+      if (j != i) f(j, dx, dy, dz, r2);
+    });
+    return;
+  }
   const int r = reach_;
   int cx, cy, cz;  // grid axes 0, 1, 2
   cell_coords(xi, yi, zi, cx, cy, cz);
@@ -268,6 +343,9 @@ inline std::size_t CellList::gather(std::size_t k0, NeighbourList& out, bool hal
   };
   if (box_.any()) {
     scan_periodic(k0, half, emit);
+  } else if (!levels_.empty()) {
+    if (half) throw std::logic_error("CellList::gather: no half lists with smoothing-length levels");
+    return gather_levels(k0, out);
   } else {
     const double xi = px_[k0], yi = py_[k0], zi = pz_[k0], Hi = pH_[k0];
     int cx, cy, cz;  // grid axes 0, 1, 2

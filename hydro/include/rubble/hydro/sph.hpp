@@ -54,6 +54,9 @@ struct SphSettings {
   double alpha = 1.0;  ///< artificial viscosity, linear term (0 with beta = 0: off)
   double beta = 2.0;   ///< artificial viscosity, quadratic term
   bool balsara = false;
+  /// Viscosity on the slope-limited reconstructed velocity jump at the pair's
+  /// midpoint (Rosswog 2020, MAGMA2): none in smooth flow, full at shocks.
+  bool reconstruction = false;
   double xsph = 0.0;   ///< XSPH epsilon (0: off)
   double conductivity = 0.0;  ///< artificial conductivity alpha_u (Price 2008; 0: off)
   bool density_summation = false;
@@ -76,6 +79,7 @@ struct SphSettings {
 struct Effects {
   bool viscosity = false;
   bool balsara = false;
+  bool reconstruction = false;     ///< viscosity on the reconstructed velocity jump (strain-rate pre-pass)
   bool xsph = false;
   bool conductivity = false;
   bool density_summation = false;
@@ -192,7 +196,9 @@ class Sph {
   TimestepLimit dispatch(const Particles& p, const double* y, double* dydt);
   template <class K>
   void balsara_loop(const Particles& p, const double* y);
-  template <class K, bool Visc, bool Balsara, bool Xsph, bool Cond, int Solid>
+  template <class K>
+  void strain_rate_loop(const Particles& p, const double* y);
+  template <class K, bool Visc, int Limiter, bool Xsph, bool Cond, int Solid>
   TimestepLimit force_loop(const Particles& p, const double* y, double* dydt);
   void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
   void stress_pass(const Particles& p, const double* y);
@@ -205,6 +211,7 @@ class Sph {
   std::vector<SolidModel> solids_;
   CellList cells_;
   std::vector<double> support_, hinv_, pressure_, sound_speed_, summed_density_, balsara_;
+  std::vector<double> strain_rate_;  // reconstruction only: sym(grad v) (xx yy zz xy xz yz)
   // Solid effects only: sigma/rho^2 (xx yy zz xy xz yz), grad v (row-major 3x3),
   // the artificial stress R (xx yy zz xy xz yz).
   std::vector<double> sigma_, gradv_, astress_;
