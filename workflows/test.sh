@@ -18,4 +18,8 @@ while [ $# -gt 0 ]; do
 done
 "$root/workflows/setup.sh"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+# CTest runs tests side by side, each with its OpenMP threads: with more
+# threads than cores, libgomp's default spin-waiting burns the cores the other
+# tests need (two copies of one test: 35.8 s spinning, 14.9 s passive).
+export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-PASSIVE}"
 exec ctest --test-dir "$build" --output-on-failure -j"${RUBBLE_JOBS:-$(nproc)}" "${select[@]}" "${extra[@]}"

@@ -52,6 +52,8 @@ class Arkode : public Integrator {
     if (l.damage >= 0) per_var[static_cast<std::size_t>(l.damage)] = s_.atol_damage;
     if (l.damage_tensor >= 0)
       for (int c = 0; c < 6; ++c) per_var[static_cast<std::size_t>(l.damage_tensor + c)] = s_.atol_damage;
+    if (l.plastic_strain >= 0)
+      for (int c = 0; c < 5; ++c) per_var[static_cast<std::size_t>(l.plastic_strain + c)] = s_.atol_strain;
     if (l.distention >= 0) per_var[static_cast<std::size_t>(l.distention)] = s_.atol_distention;
     if (l.volumetric_strain >= 0) per_var[static_cast<std::size_t>(l.volumetric_strain)] = s_.atol_distention;
     for (int v = 0; v < l.nvar; ++v)

@@ -13,6 +13,7 @@ Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_s
   if (distention) l.distention = l.nvar, l.nvar += 1;
   if (volumetric_strain) l.volumetric_strain = l.nvar, l.nvar += 1;
   if (damage_tensor) l.damage_tensor = l.nvar, l.nvar += 6;
+  if (damage_tensor) l.plastic_strain = l.nvar, l.nvar += 5;
   if (reference_density) l.reference_density = l.nvar, l.nvar += 1;
   return l;
 }
@@ -29,6 +30,8 @@ std::string var_name(const Layout& l, int v) {
   static const char* sym[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
   if (l.damage_tensor >= 0 && v >= l.damage_tensor && v < l.damage_tensor + 6)
     return std::string("damage tensor (cube root) ") + sym[v - l.damage_tensor];
+  if (l.plastic_strain >= 0 && v >= l.plastic_strain && v < l.plastic_strain + 5)
+    return std::string("pseudo-plastic strain ") + stress[v - l.plastic_strain];
   return "?";
 }
 

@@ -381,6 +381,7 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
       sc.arkode.atol_smoothing_length = a.quantity_or("atol_smoothing_length", units::length, 1e-6);
       sc.arkode.atol_stress = a.quantity_or("atol_stress", units::pressure, 1e3);
       sc.arkode.atol_damage = a.get_or<double>("atol_damage", 1e-4);
+      sc.arkode.atol_strain = a.get_or<double>("atol_strain", 1e-6);
       sc.arkode.atol_distention = a.get_or<double>("atol_distention", 1e-4);
     }
     sc.sph.courant = num->get_or<double>("courant", 0.3);

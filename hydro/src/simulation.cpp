@@ -59,16 +59,21 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
   auto d = [](const std::vector<double>& a) { return std::span<const double>(a); };
   // The solid fields, only for the effects a scene has.
   const Layout& l = p.layout;
-  std::vector<double> stress, damage, alpha;
+  std::vector<double> damage, alpha;
   std::vector<std::int32_t> total_flaws;
-  if (l.stress >= 0) {
-    stress.resize(6 * p.n);
+  // A traceless tensor of 5 blocks (xx yy xy xz yz) as N x 6 (xx yy zz xy xz yz).
+  auto traceless = [&](int b) {
+    std::vector<double> t;
+    if (b < 0) return t;
+    t.resize(6 * p.n);
     for (std::size_t i = 0; i < p.n; ++i) {
-      double sxx = p.var(l.stress)[i], syy = p.var(l.stress + 1)[i];
-      double c[6] = {sxx, syy, -(sxx + syy), p.var(l.stress + 2)[i], p.var(l.stress + 3)[i], p.var(l.stress + 4)[i]};
-      std::copy(c, c + 6, stress.begin() + static_cast<std::ptrdiff_t>(6 * i));
+      double xx = p.var(b)[i], yy = p.var(b + 1)[i];
+      double c[6] = {xx, yy, -(xx + yy), p.var(b + 2)[i], p.var(b + 3)[i], p.var(b + 4)[i]};
+      std::copy(c, c + 6, t.begin() + static_cast<std::ptrdiff_t>(6 * i));
     }
-  }
+    return t;
+  };
+  const std::vector<double> stress = traceless(l.stress), plastic_strain = traceless(l.plastic_strain);
   if (sph.effects().fracture || sph.effects().compaction_damage) {
     damage.resize(p.n);
     for (std::size_t i = 0; i < p.n; ++i) damage[i] = sph.damage(p, p.state.data(), i);
@@ -109,6 +114,7 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
   if (!stress.empty()) columns.push_back(Column{"DeviatoricStress", "Pa", 6, d(stress), ""});
   if (!damage.empty()) columns.push_back(Column{"Damage", "1", 1, d(damage), ""});
   if (!damage_tensor.empty()) columns.push_back(Column{"DamageTensor", "1", 6, d(damage_tensor), ""});
+  if (!plastic_strain.empty()) columns.push_back(Column{"PseudoPlasticStrain", "1", 6, d(plastic_strain), ""});
   if (p.has_flaws()) {
     columns.push_back(Column{"ActiveFlaws", "1", 1, std::span<const std::int32_t>(p.active_flaws), ""});
     columns.push_back(Column{"TotalFlaws", "1", 1, std::span<const std::int32_t>(total_flaws), ""});

@@ -41,7 +41,7 @@ std::string Effects::fields() const {
                   "MaterialIDs BodyIDs";
   if (strength) s += " DeviatoricStress";
   if (fracture || compaction_damage) s += " Damage";
-  if (tensor_damage) s += " DamageTensor";
+  if (tensor_damage) s += " DamageTensor PseudoPlasticStrain";
   if (fracture) s += " ActiveFlaws TotalFlaws";
   if (porosity || filling_factor) s += " Distention";
   if (self_gravity) s += " Potential";
@@ -266,25 +266,29 @@ double scalar_strain(const SolidState& ls, const SolidModel& s) {
   return ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * s.youngs_modulus()) : 0.0;
 }
 
-// Tensor damage: the principal directions e of the undamaged stress -p I + S
-// in tension that are not yet broken (e.D.e < 1), with their strains
-// sigma_e / ((1 - e.D.e) E). Returns how many were written to out.
+// Tensor damage: the principal directions e of the strain that activates
+// flaws, eps = E_pp/2 - p/(3K) I (the deviatoric strain from the
+// pseudo-plastic strain E_pp, whose elastic value is S/G, and the volumetric
+// elastic strain of the undamaged pressure), that are in tension and not yet
+// broken (e.D.e < 1), with their strains. Returns how many were written.
 struct TensileDirection {
   Eigen::Vector3d e;
   double strain;
 };
-int tensile_directions(const SolidState& ls, const SolidModel& s, const Eigen::Matrix3d& D, TensileDirection out[3]) {
-  Sym su = ls.S;
-  for (std::size_t k = 0; k < 3; ++k) su[k] -= ls.eos.pressure;
+int tensile_directions(const Particles& p, const double* y, std::size_t i, const SolidState& ls,
+                       const SolidModel& s, const Eigen::Matrix3d& D, TensileDirection out[3]) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.plastic_strain);
+  const double xx = y[b * n + i], yy = y[(b + 1) * n + i], vol = -ls.eos.pressure / (3.0 * s.bulk_modulus);
+  const Sym eps = {0.5 * xx + vol, 0.5 * yy + vol, -0.5 * (xx + yy) + vol, 0.5 * y[(b + 2) * n + i],
+                   0.5 * y[(b + 3) * n + i], 0.5 * y[(b + 4) * n + i]};
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(to_matrix(su));
+  es.computeDirect(to_matrix(eps));
   int m = 0;
   for (int k = 0; k < 3; ++k) {
-    const double sig = es.eigenvalues()(k);
+    const double strain = es.eigenvalues()(k);
     const Eigen::Vector3d e = es.eigenvectors().col(k);
-    const double dk = e.dot(D * e);
-    if (sig <= 0.0 || dk >= 1.0) continue;
-    out[m++] = {e, sig / ((1.0 - dk) * s.youngs_modulus())};
+    if (strain <= 0.0 || e.dot(D * e) >= 1.0) continue;
+    out[m++] = {e, strain};
   }
   return m;
 }
@@ -437,6 +441,28 @@ void Sph::stress_pass(const Particles& p, const double* y) {
   }
 }
 
+namespace {
+
+// The Jaumann rate of a traceless symmetric tensor A (xx yy xy xz yz, zz =
+// -xx - yy) under the velocity gradient L (row-major, L_ab = dv_a/dx_b):
+// dA/dt = c (eps - tr(eps)/3 I) + W A - A W, with eps and W the symmetric and
+// antisymmetric parts of L; written to out[0], out[stride], ... (5 values).
+void jaumann_rate(const double* L, double c, double Axx, double Ayy, double Axy, double Axz, double Ayz, double* out,
+                  std::size_t stride) {
+  const double exx = L[0], eyy = L[4], ezz = L[8];
+  const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
+  const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
+  const double tr = (exx + eyy + ezz) / 3.0, Azz = -Axx - Ayy;
+  // (W A - A W) with W = [[0, wxy, wxz], [-wxy, 0, wyz], [-wxz, -wyz, 0]].
+  out[0] = c * (exx - tr) + 2.0 * (wxy * Axy + wxz * Axz);
+  out[stride] = c * (eyy - tr) + 2.0 * (-wxy * Axy + wyz * Ayz);
+  out[2 * stride] = c * exy + wxy * (Ayy - Axx) + wxz * Ayz + wyz * Axz;
+  out[3 * stride] = c * exz + wxz * (Azz - Axx) + wxy * Ayz - wyz * Axy;
+  out[4 * stride] = c * eyz + wyz * (Azz - Ayy) - wxy * Axz - wxz * Axy;
+}
+
+}  // namespace
+
 // Rates of the solid variables: Hooke's law in Jaumann form for S, crack
 // growth for the damage, P-alpha for the distention.
 void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
@@ -452,25 +478,8 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     if (l.stress >= 0) {
       double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
       if (s.strength()) {
-        const double* L = gradv_.data() + 9 * i;
-        const double mu2 = 2.0 * shear_modulus_at(s, rho);
-        const double exx = L[0], eyy = L[4], ezz = L[8];
-        const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
-        const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
-        const double tr = (exx + eyy + ezz) / 3.0;
         const auto& S = ls.S;
-        const double Sxx = S[0], Syy = S[1], Szz = S[2], Sxy = S[3], Sxz = S[4], Syz = S[5];
-        // (W S - S W) with W antisymmetric: W = [[0, wxy, wxz], [-wxy, 0, wyz], [-wxz, -wyz, 0]].
-        const double rxx = 2.0 * (wxy * Sxy + wxz * Sxz);
-        const double ryy = 2.0 * (-wxy * Sxy + wyz * Syz);
-        const double rxy = wxy * (Syy - Sxx) + wxz * Syz + wyz * Sxz;
-        const double rxz = wxz * (Szz - Sxx) + wxy * Syz - wyz * Sxy;
-        const double ryz = wyz * (Szz - Syy) - wxy * Sxz - wxz * Sxy;
-        dS[0] = mu2 * (exx - tr) + rxx;
-        dS[n] = mu2 * (eyy - tr) + ryy;
-        dS[2 * n] = mu2 * exy + rxy;
-        dS[3 * n] = mu2 * exz + rxz;
-        dS[4 * n] = mu2 * eyz + ryz;
+        jaumann_rate(gradv_.data() + 9 * i, 2.0 * shear_modulus_at(s, rho), S[0], S[1], S[3], S[4], S[5], dS, n);
       } else {
         for (int c = 0; c < 5; ++c) dS[static_cast<std::size_t>(c) * n] = 0.0;
       }
@@ -497,7 +506,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
         const Eigen::Matrix3d T = cube_root_damage(p, y, i);
         const double nf = p.flaw_count(i), rate = crack_rate(s, ls.damage, rho, y[H * n + i]);
         TensileDirection dirs[3];
-        const int m = tensile_directions(ls, s, to_matrix(ls.damage_tensor), dirs);
+        const int m = tensile_directions(p, y, i, ls, s, to_matrix(ls.damage_tensor), dirs);
         Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
         for (int k = 0; k < m; ++k) {
           const auto& [e, strain] = dirs[k];
@@ -506,6 +515,19 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
         }
         const double v[6] = {r(0, 0), r(1, 1), r(2, 2), r(0, 1), r(0, 2), r(1, 2)};
         for (std::size_t c = 0; c < 6; ++c) dT[c * n] = v[c];
+      }
+    }
+    if (l.plastic_strain >= 0) {
+      // Spheral's pseudo-plastic strain (seed 002 eq. 4): its Jaumann rate is
+      // (1/G) dS/dt of Hooke's law before the yield limiter, twice the
+      // deviatoric strain rate, so it grows on where the yield caps S.
+      const std::size_t b = static_cast<std::size_t>(l.plastic_strain);
+      double* dE = dydt + b * n + i;
+      if (s.tensor_damage() && s.strength()) {
+        const double* E = y + b * n + i;
+        jaumann_rate(gradv_.data() + 9 * i, 2.0, E[0], E[n], E[2 * n], E[3 * n], E[4 * n], dE, n);
+      } else {
+        for (std::size_t c = 0; c < 5; ++c) dE[c * n] = 0.0;
       }
     }
     if (l.reference_density >= 0) dydt[static_cast<std::size_t>(l.reference_density) * n + i] = 0.0;
@@ -679,7 +701,7 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
     }
     if (s.tensor_damage() && p.has_flaws()) {  // activated flaws: the most along any direction
       TensileDirection dirs[3];
-      const int m = tensile_directions(ls, s, to_matrix(ls.damage_tensor), dirs);
+      const int m = tensile_directions(p, y, i, ls, s, to_matrix(ls.damage_tensor), dirs);
       for (int k = 0; k < m; ++k)
         p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened_flaws(p, i, dirs[k].strain)));
     }

@@ -41,10 +41,15 @@ std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
 
 // Contact history (tangential springs) and cohesive springs of the soft model.
 struct System::Contacts {
-  std::unordered_map<std::uint64_t, Vec> tangential;  // by body-id pair
+  struct Tangential {
+    Vec xi;     // the spring's stretch
+    double kt;  // its stiffness (for the energy it holds)
+  };
+  std::unordered_map<std::uint64_t, Tangential> tangential;  // by body-id pair
   struct Spring {
     std::uint32_t i, j;
     double length0, k, c;
+    double energy = 0.0;  // held at the last evaluation (dissipated when it breaks)
   };
   std::vector<Spring> springs;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
@@ -123,7 +128,12 @@ void System::forces(double contact_dt) {
 // Soft-sphere contacts: a linear spring-dashpot along the normal and a
 // tangential spring limited by Coulomb friction (Cundall & Strack 1979, as in
 // pkdgrav's soft-sphere code, Schwartz et al. 2012), plus cohesive springs.
-// `dt` advances the tangential springs (0 for the first evaluation).
+// `dt` advances the tangential springs (0 for the first evaluation). The
+// energy the model removes besides the dashpots' work (counted in the kicks)
+// goes to the dissipated energy here: a tangential spring's energy lost when
+// it is turned into the new tangent plane, cut back to the Coulomb limit
+// (friction) or released when its contact ends, and a cohesive spring's
+// energy when it breaks.
 void System::contact_forces(double dt) {
   Contacts& C = *contacts_;
   const auto& cs = s_.collisions;
@@ -132,7 +142,7 @@ void System::contact_forces(double dt) {
   if (s_.gravity != GravityMethod::tree) tree_.build(b_.x, {}, {}, b_.r);
   else tree_.set_reach(b_.r);
   tree_.close_pairs(C.pairs);
-  std::unordered_map<std::uint64_t, Vec> next;
+  std::unordered_map<std::uint64_t, Contacts::Tangential> next;
   next.reserve(C.pairs.size());
   C.elastic = 0;
   C.dampers.clear();
@@ -164,18 +174,26 @@ void System::contact_forces(double dt) {
     // current tangent plane, stretched by the tangential contact velocity
     const std::uint64_t key = pair_key(b_.id[i], b_.id[j]);
     Vec xi = Vec::Zero();
-    if (auto it = C.tangential.find(key); it != C.tangential.end()) xi = it->second - it->second.dot(nrm) * nrm;
+    if (auto it = C.tangential.find(key); it != C.tangential.end()) {
+      const Vec& old = it->second.xi;
+      xi = old - old.dot(nrm) * nrm;
+      dissipated_ += 0.5 * kt * (old.squaredNorm() - xi.squaredNorm());
+    }
     xi += ut * dt;
     Vec ft = -kt * xi;
     const double limit = cs.friction * std::max(fn, 0.0);  // no friction while the dashpot pulls
     if (ft.norm() > limit) {  // sliding: the spring is cut back to the Coulomb limit
+      const double stretched = xi.norm();
       ft *= ft.norm() > 0 ? limit / ft.norm() : 0.0;
       xi = -ft / kt;
+      dissipated_ += limit * (stretched - xi.norm());  // the Coulomb force over the slip
     }
-    next[key] = xi;
+    next[key] = {xi, kt};
     C.elastic += 0.5 * kn * overlap * overlap + 0.5 * kt * xi.squaredNorm();
     apply(i, j, fn * nrm + ft, si, sj);
   }
+  for (const auto& [key, t] : C.tangential)  // contacts that ended release their springs
+    if (!next.count(key)) dissipated_ += 0.5 * t.kt * t.xi.squaredNorm();
   C.tangential.swap(next);
   // cohesive springs: broken beyond the maximum strain
   std::size_t k = 0;
@@ -186,6 +204,7 @@ void System::contact_forces(double dt) {
     const double L = d.norm(), strain = (L - sp.length0) / sp.length0;
     if (std::abs(strain) > cs.cohesion_max_strain || !(L > 0)) {
       ++C.broken;
+      dissipated_ += sp.energy;
       continue;
     }
     const Vec nrm = d / L;
@@ -194,8 +213,9 @@ void System::contact_forces(double dt) {
     if (sp.c > 0) C.dampers.push_back({sp.i, sp.j, -sp.c * un * nrm});
     add(a_, sp.j, Fj / b_.m[sp.j]);
     add(a_, sp.i, -Fj / b_.m[sp.i]);
-    C.elastic += 0.5 * sp.k * (L - sp.length0) * (L - sp.length0);
-    C.springs[k++] = sp;
+    C.springs[k] = sp;
+    C.springs[k].energy = 0.5 * sp.k * (L - sp.length0) * (L - sp.length0);
+    C.elastic += C.springs[k++].energy;
   }
   C.springs.resize(k);
 }
@@ -217,8 +237,15 @@ double System::next_dt() const {
     // contact duration of the stiffest, lightest pair: π sqrt(μ / k_n)
     const double m_min = *std::min_element(b_.m.begin(), b_.m.end()), r_max = *std::max_element(b_.r.begin(), b_.r.end());
     dt = std::min(dt, M_PI * std::sqrt(0.5 * m_min / (s_.collisions.youngs_modulus * 0.5 * r_max)) / 20);
-    for (const auto& sp : contacts_->springs)
+    for (const auto& sp : contacts_->springs) {
       dt = std::min(dt, 2 * M_PI * std::sqrt(0.5 * m_min / sp.k) / 20);
+      // a spring stretches by at most eta_c of its breaking stretch per step,
+      // so that it breaks near its maximum strain and the energy it held then
+      // is what the budget counts as dissipated
+      const double un = std::abs((get(b_.v, sp.j) - get(b_.v, sp.i)).dot(get(b_.x, sp.j) - get(b_.x, sp.i))) /
+                        std::max((get(b_.x, sp.j) - get(b_.x, sp.i)).norm(), 1e-300);
+      if (un > 0) dt = std::min(dt, s_.eta_collision * s_.collisions.cohesion_max_strain * sp.length0 / un);
+    }
   }
   if (s_.dt_max > 0) dt = std::min(dt, s_.dt_max);
   return dt;

@@ -547,8 +547,72 @@ TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
   dxx /= p.n, dlat /= p.n;
   std::printf("tensor damage after uniaxial stretch: mean D_xx %.3f, mean lateral %.3f, %zu of %zu broken across x\n", dxx,
               dlat, broken, p.n);
-  EXPECT_GT(dxx, 0.5);
+  // Regression guard: 0.466 since the flaws see the strain from the
+  // pseudo-plastic strain (seed 002 eq. 4); 0.51 when they saw the principal
+  // stress over E, which overstates uniaxial-strain tension by
+  // (K + 4G/3)/E (1.2 for basalt) and more as the damage grows.
+  EXPECT_GT(dxx, 0.45);
   EXPECT_LT(dlat, 0.2 * dxx);
+}
+
+// Seed 002 eq. 4: the pseudo-plastic strain E_pp has the Jaumann rate
+// (1/G) dS/dt of Hooke's law. A block in shear and rotation (v = (20 y, -5 x
+// + 10 z, 8 x)) with a von Mises yield far above its stresses stays elastic,
+// so E_pp = S/G at every particle and step to round-off (both start at zero
+// and follow the same objective rate); with a yield 100 times lower S is
+// capped (sqrt(3 J2) <= Y) while E_pp grows on past Y/G, and flaws keep
+// activating from it.
+TEST(Strength, PseudoPlasticStrainIsTheUnlimitedHookeStrain) {
+  auto run = [](const char* yield, double& worst, double& e_ratio) {
+    std::string text = expanding_block(0.0);
+    text.replace(text.find("model = \"grady_kipp\""), 20, "model = \"tensor\"");
+    text.replace(text.find("model = \"collins\""), 17, "model = \"von_mises\"");
+    text.replace(text.find("cohesion = \"10 MPa\""), 19, std::string("cohesion = \"") + yield + "\"");
+    Scene sc = scene_of(text);
+    Sph sph = make_sph(sc);
+    Particles p = initial_particles(sc, sph);
+    const Layout& l = p.layout;
+    EXPECT_GE(l.plastic_strain, 0);
+    for (std::size_t i = 0; i < p.n; ++i) {
+      p.var(VX)[i] = 20.0 * p.var(Y)[i];
+      p.var(VY)[i] = -5.0 * p.var(X)[i] + 10.0 * p.var(Z)[i];
+      p.var(VZ)[i] = 8.0 * p.var(X)[i];
+    }
+    const double G = sc.materials[0].solid.shear_modulus, Y = sc.materials[0].solid.cohesion;
+    LeapfrogIntegrator in(sph, p);
+    in.start(0.0);
+    worst = 0.0;
+    double t = 0, t_end = 5e-5, e_max = 0.0;
+    while (t < t_end) {
+      t += in.step(t_end - t, Criterion::end_time).dt;
+      for (std::size_t i = 0; i < p.n; ++i) {
+        double scale = 0.0, diff = 0.0, e2 = 0.0;
+        for (int c = 0; c < 5; ++c) {
+          const double S = p.var(l.stress + c)[i] / G, E = p.var(l.plastic_strain + c)[i];
+          scale = std::max(scale, std::fabs(S));
+          diff = std::max(diff, std::fabs(S - E));
+          e2 += (c < 2 ? 1.0 : 2.0) * E * E;
+        }
+        const double exx = p.var(l.plastic_strain)[i], eyy = p.var(l.plastic_strain + 1)[i];
+        e2 += (exx + eyy) * (exx + eyy);                   // zz
+        e_max = std::max(e_max, std::sqrt(1.5 * e2) * G);  // "von Mises" of G E_pp
+        if (scale > 0) worst = std::max(worst, diff / scale);
+      }
+    }
+    e_ratio = e_max / Y;
+    std::printf("yield %s: max |E_pp - S/G| / |S/G| = %.2e, max sqrt(3/2 E:E) G / Y = %.3g\n", yield, worst, e_ratio);
+    return p;
+  };
+  double worst = 0, ratio = 0;
+  run("1 GPa", worst, ratio);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(ratio, 1.0);  // elastic throughout
+  Particles p = run("10 MPa", worst, ratio);
+  EXPECT_GT(worst, 0.5);  // S capped, E_pp not
+  EXPECT_GT(ratio, 3.0);
+  std::size_t active = 0;
+  for (std::size_t i = 0; i < p.n; ++i) active += p.active_flaws[i] > 0 ? 1 : 0;
+  EXPECT_GT(active, p.n / 2);
 }
 
 // The shipped dust-aggregate collision (seed 004 set-up, filling-factor

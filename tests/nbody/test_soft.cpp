@@ -2,7 +2,9 @@
 // Soft-sphere contacts and cohesive springs: the linear spring-dashpot's
 // coefficient of restitution and contact time (exact for the linear model),
 // energy conservation without damping, Coulomb friction, spring breaking, and
-// a self-gravitating rubble pile that settles.
+// a self-gravitating rubble pile that settles; in each, the energy budget
+// E + D = E0 with D the dashpots' work, the friction's (Coulomb force over
+// the slip) and the energy of springs that break.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,7 +118,15 @@ TEST(Soft, SlidingContactObeysCoulombFriction) {
   Settings s = soft(1e5, 1.0);
   s.collisions.friction = 0.3;
   System sys(std::move(b), s);
+  const double E0 = sys.totals().energy();
   while (sys.time() < 1.0) sys.step(1e30);
+  // Budget: without a dashpot, friction (the tangential spring cut back to
+  // the Coulomb limit) is what dissipates.
+  const double E = sys.totals().energy(), D = sys.dissipated();
+  std::printf("sliding contact: friction dissipated %.4f of E0, |E + D - E0|/E0 = %.2e\n", D / E0,
+              std::abs(E + D - E0) / E0);
+  EXPECT_GT(D, 0.01 * E0);
+  EXPECT_LT(std::abs(E + D - E0), 1e-3 * E0);
   const double dvx = sys.bodies().v[3] - (-0.5), dvy = sys.bodies().v[4] - 3.0;
   EXPECT_GT(dvx, 0);                                 // pushed back
   EXPECT_LT(dvy, 0);                                 // slowed by friction
@@ -140,8 +150,16 @@ TEST(Soft, CohesiveSpringHoldsBelowItsStrainAndBreaksAbove) {
     s.collisions.cohesion_damping = 0.0;
     System sys(std::move(b), s);
     ASSERT_EQ(sys.springs(), 1u);
+    const double E0 = sys.totals().energy();
     while (sys.time() < 0.5) sys.step(1e30);
     const double gap = sys.bodies().x[3] - sys.bodies().x[0] - 2.0;
+    // Budget: a broken spring's energy is dissipated.
+    const double E = sys.totals().energy(), D = sys.dissipated();
+    std::printf("u = %.1f: dissipated %.4f of E0, |E + D - E0|/E0 = %.2e\n", u, D / E0, std::abs(E + D - E0) / E0);
+    // Breaking is a jump the leapfrog resolves to first order (the step keeps
+    // a spring's stretch per step under eta_c of its breaking stretch): 4.8e-2
+    // measured; uncounted, the spring's energy would leave 0.49 of E0 open.
+    EXPECT_LT(std::abs(E + D - E0), (u < 1 ? 1e-2 : 0.1) * E0);
     if (u < 1) {
       EXPECT_EQ(sys.springs(), 1u);
       EXPECT_LT(std::abs(gap), 0.02 * 1.01);
@@ -167,6 +185,7 @@ TEST(Soft, SelfGravitatingRubblePileSettles) {
   s.collisions.restitution_normal = 0.3;
   s.collisions.friction = 0.6;
   System sys(std::move(b), s);
+  const double E0 = sys.totals().energy();
   double peak_ke = 0;
   const double t_end = 1200;
   while (sys.time() < t_end) {
@@ -181,6 +200,9 @@ TEST(Soft, SelfGravitatingRubblePileSettles) {
   aggregates(bb, -0.02, count);  // pairs overlapping by more than 2 % of the contact distance
   std::printf("%zu bodies, %lld steps, peak kinetic %.3e J, final %.3e J, outermost centre %.1f m\n", n,
               static_cast<long long>(sys.steps()), peak_ke, sys.totals().kinetic, rmax);
+  const double budget = std::abs(sys.totals().energy() + sys.dissipated() - E0) / std::abs(E0);
+  std::printf("pile: |E + D - E0|/|E0| = %.2e (dissipated %.3e J, E0 %.3e J)\n", budget, sys.dissipated(), E0);
+  EXPECT_LT(budget, 2e-3);  // dashpots and friction (5.0e-4 measured)
   EXPECT_GT(n, 300u);
   EXPECT_LT(sys.totals().kinetic, 0.05 * peak_ke);
   EXPECT_LT(rmax, 50.0);

@@ -55,6 +55,7 @@ struct ArkodeSettings {
   double atol_smoothing_length = 1e-6;  ///< m
   double atol_stress = 1e3;             ///< Pa (deviatoric stress)
   double atol_damage = 1e-4;            ///< cube root of the damage
+  double atol_strain = 1e-6;            ///< pseudo-plastic strain (tensor damage)
   double atol_distention = 1e-4;        ///< alpha
   long max_steps_between_outputs = 1000000;
 };

@@ -27,6 +27,7 @@ struct Layout {
   int distention = -1;  ///< 1 block: porosity distention alpha
   int volumetric_strain = -1;  ///< 1 block: eps_v = -ln(rho/rho_init) (epsilon-alpha)
   int damage_tensor = -1;      ///< 6 blocks: T (xx yy zz xy xz yz), the tensor damage D = T^3
+  int plastic_strain = -1;     ///< 5 blocks (with the damage tensor): pseudo-plastic strain, as the stress
   int reference_density = -1;  ///< 1 block: the zero-pressure density of the filling-factor model
   /// The layout with the blocks the flags ask for, in this order.
   static Layout with(bool stress, bool damage, bool distention, bool volumetric_strain = false,

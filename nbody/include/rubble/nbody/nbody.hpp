@@ -103,7 +103,9 @@ struct Settings {
   double softening_length = -1.0;        ///< Plummer ε or spline support [m]; < 0: each body's radius
   double dt = 0.0;                       ///< fixed time step [s]; 0: automatic
   double eta = 0.03;                     ///< automatic step: dt = η min(1/sqrt(G ρ_max), sqrt(ℓ_i/|a_i|)), and the contact time / 20 (soft)
-  double eta_collision = 0.1;            ///< automatic step: at most η_c × (smaller radius / closing speed) of approaching neighbours
+  /// automatic step: at most η_c × (smaller radius / closing speed) of approaching neighbours, and of a
+  /// cohesive spring's breaking stretch / stretch rate
+  double eta_collision = 0.1;
   double dt_max = 0.0;                   ///< cap on the automatic step [s] (0: none)
   CollisionSettings collisions;
 };
