@@ -271,6 +271,7 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
   if (has_reach_ && reach.size() != n_) throw std::invalid_argument("octree: reach and positions differ in count");
 
   // Morton order in the bounding cube (sfc::morton_keys uses the same cube).
+  keys_ = {};  // the last build's keys go before the new ones are made
   keys_ = sfc::morton_keys(x);
   order_.resize(n_);
   std::iota(order_.begin(), order_.end(), 0u);
@@ -281,19 +282,20 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
   };
 #if defined(__GLIBCXX__) && defined(_OPENMP)
   if (n_ > 65536)
-    __gnu_parallel::sort(order_.begin(), order_.end(), before);
+    __gnu_parallel::sort(order_.begin(), order_.end(), before, __gnu_parallel::balanced_quicksort_tag());
   else
 #endif
     std::sort(order_.begin(), order_.end(), before);
-  std::vector<std::uint64_t> sorted(n_);
-#pragma omp parallel for schedule(static) if (n_ > parallel_threshold)
-  for (std::size_t k = 0; k < n_; ++k) sorted[k] = keys_[order_[k]];
-  keys_.swap(sorted);
+  sfc::morton_keys(x, order_, keys_);  // the keys in tree order, recomputed in place
 
   // Masses and softenings only exist for gravity trees (a clustering tree
   // of 1e7 particles saves 160 MB of arrays, and their first touch).
   const bool keep_eps = has_mass_ || !eps.empty();
-  for (auto* v : {&px_, &py_, &pz_, &preach_}) v->resize(n_);
+  // The reach is held apart only where it differs from the softening.
+  reach_is_eps_ = has_reach_ && keep_eps && !eps.empty() && n_ > 0 && std::equal(reach.begin(), reach.end(), eps.begin());
+  for (auto* v : {&px_, &py_, &pz_}) v->resize(n_);
+  if (has_reach_ && !reach_is_eps_) preach_.resize(n_);
+  else preach_ = {};
   pm_.resize(has_mass_ ? n_ : 0);
   peps_.resize(keep_eps ? n_ : 0);
 #pragma omp parallel for schedule(static) if (n_ > parallel_threshold)
@@ -304,7 +306,7 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
     pz_[k] = x[3 * i + 2];
     if (has_mass_) pm_[k] = m[i];
     if (keep_eps) peps_[k] = eps.empty() ? 0.0 : eps[i];
-    preach_[k] = has_reach_ ? reach[i] : 0.0;
+    if (!preach_.empty()) preach_[k] = reach[i];
   }
 
   for (auto* v : {&node_first_, &node_count_, &node_next_}) v->clear();
@@ -314,7 +316,31 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
                   &node_reach_})
     v->clear();
   if (n_ == 0) return;
+  // The node arrays at their exact size (grown by doubling they would hold up
+  // to twice the nodes, the largest part of the tree's memory).
+  const std::size_t nodes = count_nodes(0, 0, static_cast<std::uint32_t>(n_));
+  for (auto* v : {&node_first_, &node_count_, &node_next_}) v->reserve(nodes);
+  node_leaf_.reserve(nodes);
+  for (auto* v : {&node_lo_, &node_hi_, &node_com_}) v->reserve(3 * nodes);
+  node_quad_.reserve(6 * nodes);
+  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_}) v->reserve(nodes);
+  if (!reach_is_eps_) node_reach_.reserve(nodes);
   build_node(0, 0, static_cast<std::uint32_t>(n_), std::numeric_limits<std::uint32_t>::max());
+}
+
+std::size_t Octree::count_nodes(int level, std::uint32_t first, std::uint32_t last) const {
+  if (last - first <= leaf_size_ || level == max_level) return 1;
+  std::size_t total = 1;
+  const int shift = 3 * (max_level - 1 - level);
+  std::uint32_t begin = first;
+  for (std::uint64_t octant = 0; octant < 8 && begin < last; ++octant) {
+    const auto it = std::partition_point(keys_.begin() + begin, keys_.begin() + last,
+                                         [&](std::uint64_t k) { return ((k >> shift) & 7u) <= octant; });
+    const auto end = static_cast<std::uint32_t>(it - keys_.begin());
+    if (end > begin) total += count_nodes(level + 1, begin, end);
+    begin = end;
+  }
+  return total;
 }
 
 std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count) {
@@ -327,7 +353,8 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
   node_leaf_.push_back(leaf ? 1 : 0);
   for (auto* v : {&node_lo_, &node_hi_, &node_com_}) v->insert(v->end(), 3, 0.0);
   node_quad_.insert(node_quad_.end(), 6, 0.0);
-  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_, &node_reach_}) v->push_back(0.0);
+  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_}) v->push_back(0.0);
+  if (!reach_is_eps_) node_reach_.push_back(0.0);
 
   std::uint32_t children[8];
   int nchildren = 0;
@@ -376,7 +403,7 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
         for (int d = 0; d < 3; ++d) com[d] += pm_[k] * p[d];
       }
       if (!peps_.empty()) eps = std::max(eps, peps_[k]);
-      reach = std::max(reach, preach_[k]);
+      if (!preach_.empty()) reach = std::max(reach, preach_[k]);
     }
   } else {
     for (int c = 0; c < nchildren; ++c) {
@@ -385,7 +412,7 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
       mass += node_mass_[ch];
       for (int d = 0; d < 3; ++d) com[d] += node_mass_[ch] * node_com_[3 * ch + d];
       eps = std::max(eps, node_eps_[ch]);
-      reach = std::max(reach, node_reach_[ch]);
+      if (!reach_is_eps_) reach = std::max(reach, node_reach_[ch]);
     }
   }
   for (int d = 0; d < 3; ++d) com[d] = mass > 0 ? com[d] / mass : 0.5 * (lo[d] + hi[d]);
@@ -418,7 +445,7 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
   node_size_[node] = size;
   node_offset_[node] = std::sqrt(off2);
   node_eps_[node] = eps;
-  node_reach_[node] = reach;
+  if (!reach_is_eps_) node_reach_[node] = reach;
 
   // Walk groups: the root if it is small; a big leaf (coincident points) on
   // its own; otherwise runs of consecutive small children of a big node,
@@ -572,7 +599,24 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
 
 void Octree::set_reach(std::span<const double> reach) {
   if (reach.size() != n_) throw std::invalid_argument("octree: reach and points differ in count");
-  for (std::size_t k = 0; k < n_; ++k) preach_[k] = reach[order_[k]];
+  has_reach_ = true;
+  bool same = !peps_.empty();
+  for (std::size_t k = 0; k < n_ && same; ++k) same = reach[order_[k]] == peps_[k];
+  reach_is_eps_ = same;
+  if (same) {
+    preach_ = {};
+    node_reach_ = {};
+    return;
+  }
+  set_reach([&](std::uint32_t i) { return reach[i]; });
+}
+
+void Octree::set_reach(const std::function<double(std::uint32_t)>& reach_of) {
+  has_reach_ = true;
+  reach_is_eps_ = false;
+  preach_.resize(n_);
+  node_reach_.resize(node_first_.size());
+  for (std::size_t k = 0; k < n_; ++k) preach_[k] = reach_of(order_[k]);
   // children follow their parent in depth-first order: bottom-up is backwards
   for (std::size_t ii = node_first_.size(); ii-- > 0;) {
     const auto i = static_cast<std::uint32_t>(ii);
@@ -584,7 +628,6 @@ void Octree::set_reach(std::span<const double> reach) {
     }
     node_reach_[i] = r;
   }
-  has_reach_ = true;
 }
 
 double Octree::box_distance2(std::uint32_t node, const double p[3]) const {
@@ -601,7 +644,8 @@ double Octree::box_distance2(std::uint32_t node, const double p[3]) const {
 template <class F>
 void Octree::partners_of(std::uint32_t k, F&& found) const {
   const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
-  const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach_[k];
+  const double *preach = reach_of_points(), *node_reach = reach_of_nodes();
+  const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach[k];
   std::uint32_t i = 0;
   while (i < nnodes) {
     const std::uint32_t f = node_first_[i], cnt = node_count_[i];
@@ -609,12 +653,12 @@ void Octree::partners_of(std::uint32_t k, F&& found) const {
       i = node_next_[i];
       continue;
     }
-    const double d2 = box_distance2(i, x), lim = rk + node_reach_[i];
+    const double d2 = box_distance2(i, x), lim = rk + node_reach[i];
     if (d2 > lim * lim) {
       i = node_next_[i];
     } else if (node_leaf_[i]) {
       for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
-        const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach_[j];
+        const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach[j];
         if (dx * dx + dy * dy + dz * dz <= l * l) found(j);
       }
       i = node_next_[i];
@@ -724,15 +768,16 @@ std::vector<std::int64_t> rank_by_mass(const std::vector<std::uint32_t>& label, 
 void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>& out) const {
   if (!has_reach_) throw std::logic_error("octree: built without reach");
   const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+  const double *preach = reach_of_points(), *node_reach = reach_of_nodes();
   std::uint32_t i = 0;
   while (i < nnodes) {
-    const double d2 = box_distance2(i, p), lim = radius + node_reach_[i];
+    const double d2 = box_distance2(i, p), lim = radius + node_reach[i];
     if (d2 > lim * lim) {
       i = node_next_[i];
     } else if (node_leaf_[i]) {
       const std::uint32_t f = node_first_[i], cnt = node_count_[i];
       for (std::uint32_t j = f; j < f + cnt; ++j) {
-        const double dx = px_[j] - p[0], dy = py_[j] - p[1], dz = pz_[j] - p[2], l = radius + preach_[j];
+        const double dx = px_[j] - p[0], dy = py_[j] - p[1], dz = pz_[j] - p[2], l = radius + preach[j];
         if (dx * dx + dy * dy + dz * dz <= l * l) out.push_back(order_[j]);
       }
       i = node_next_[i];

@@ -311,12 +311,17 @@ void System::drift(double dt, StepReport& rep) {
   // left alone, and merge or bounce once gravity turns them round
   // b_.x holds each body's line origin x0 (x(τ) = x0 + v τ) during the drift
   std::vector<double>& x0 = b_.x;
-  std::vector<double> reach(n);
-  for (std::size_t i = 0; i < n; ++i) reach[i] = b_.r[i] + get(b_.v, i).norm() * dt;
-  // the gravity tree of these positions (built by the last force evaluation), or a fresh one
+  auto reach = [&](std::uint32_t i) { return b_.r[i] + get(b_.v, i).norm() * dt; };
+  // the gravity tree of these positions (built by the last force evaluation,
+  // given the reach without an array of it here), or a fresh one
   octree::Octree& tree = tree_;
-  if (s_.gravity != GravityMethod::tree) tree.build(b_.x, {}, {}, reach);
-  else tree.set_reach(reach);
+  if (s_.gravity != GravityMethod::tree) {
+    std::vector<double> r(n);
+    for (std::uint32_t i = 0; i < n; ++i) r[i] = reach(i);
+    tree.build(b_.x, {}, {}, r);
+  } else {
+    tree.set_reach(reach);
+  }
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   tree.close_pairs(pairs);
 

@@ -90,6 +90,9 @@ class Octree {
   /// without rebuilding: O(N), for a tree built for gravity that is then
   /// used for neighbour queries at the same positions.
   void set_reach(std::span<const double> reach);
+  /// The same with the reach of point i (original index) from a function, so
+  /// that the caller needs no array of its own.
+  void set_reach(const std::function<double(std::uint32_t)>& reach_of);
 
   /// All pairs (i < j, original indices) with |x_i - x_j| ≤ reach_i + reach_j,
   /// sorted; the tree must have been built with reach.
@@ -117,6 +120,8 @@ class Octree {
  private:
   struct Scratch;
   std::uint32_t build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
+  /// The number of nodes build_node makes for [first, last) (the same splits).
+  std::size_t count_nodes(int level, std::uint32_t first, std::uint32_t last) const;
   void add_group(std::uint32_t first_node, std::uint32_t last_node);
   /// Squared distance from p to a node's box (0 inside).
   double box_distance2(std::uint32_t node, const double p[3]) const;
@@ -126,6 +131,12 @@ class Octree {
   std::size_t leaf_size_, group_size_;
   std::size_t n_ = 0;
   bool has_mass_ = false, has_reach_ = false;
+  // Where the reach equals the softening (an N-body tree: both are the
+  // radii) the softening arrays serve as the reach too (8 B per point and per
+  // node fewer).
+  bool reach_is_eps_ = false;
+  const double* reach_of_points() const { return reach_is_eps_ ? peps_.data() : preach_.data(); }
+  const double* reach_of_nodes() const { return reach_is_eps_ ? node_eps_.data() : node_reach_.data(); }
   // particles in tree order
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> keys_;
