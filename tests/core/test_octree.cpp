@@ -252,6 +252,21 @@ TEST(Octree, ClosePairsMatchBruteForce) {
   });
   std::sort(visited.begin(), visited.end());
   EXPECT_EQ(visited, brute);
+  // a tree whose softening is the reach (an N-body tree: both the radii)
+  // shares one array for both, built with it or given it afterwards
+  Octree stree;
+  stree.build(x, m, reach, reach);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> shared;
+  stree.close_pairs(shared);
+  EXPECT_EQ(shared, brute);
+  stree.build(x, m, reach);
+  stree.set_reach(reach);
+  stree.close_pairs(shared);
+  EXPECT_EQ(shared, brute);
+  // and a function for the reach answers as the array
+  stree.set_reach([&](std::uint32_t i) { return reach[i]; });
+  stree.close_pairs(shared);
+  EXPECT_EQ(shared, brute);
 
   // point queries against the same brute force
   for (std::uint32_t i = 0; i < n; i += 97) {
