@@ -328,18 +328,23 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
   build_node(0, 0, static_cast<std::uint32_t>(n_), std::numeric_limits<std::uint32_t>::max());
 }
 
-std::size_t Octree::count_nodes(int level, std::uint32_t first, std::uint32_t last) const {
-  if (last - first <= leaf_size_ || level == max_level) return 1;
-  std::size_t total = 1;
+template <class F>
+void Octree::for_each_child(int level, std::uint32_t first, std::uint32_t last, F&& child) const {
   const int shift = 3 * (max_level - 1 - level);
   std::uint32_t begin = first;
   for (std::uint64_t octant = 0; octant < 8 && begin < last; ++octant) {
     const auto it = std::partition_point(keys_.begin() + begin, keys_.begin() + last,
                                          [&](std::uint64_t k) { return ((k >> shift) & 7u) <= octant; });
     const auto end = static_cast<std::uint32_t>(it - keys_.begin());
-    if (end > begin) total += count_nodes(level + 1, begin, end);
+    if (end > begin) child(begin, end);
     begin = end;
   }
+}
+
+std::size_t Octree::count_nodes(int level, std::uint32_t first, std::uint32_t last) const {
+  if (last - first <= leaf_size_ || level == max_level) return 1;
+  std::size_t total = 1;
+  for_each_child(level, first, last, [&](std::uint32_t b, std::uint32_t e) { total += count_nodes(level + 1, b, e); });
   return total;
 }
 
@@ -358,17 +363,10 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
 
   std::uint32_t children[8];
   int nchildren = 0;
-  if (!leaf) {
-    const int shift = 3 * (max_level - 1 - level);
-    std::uint32_t begin = first;
-    for (std::uint64_t octant = 0; octant < 8 && begin < last; ++octant) {
-      const auto it = std::partition_point(keys_.begin() + begin, keys_.begin() + last,
-                                           [&](std::uint64_t k) { return ((k >> shift) & 7u) <= octant; });
-      const auto end = static_cast<std::uint32_t>(it - keys_.begin());
-      if (end > begin) children[nchildren++] = build_node(level + 1, begin, end, count);
-      begin = end;
-    }
-  }
+  if (!leaf)
+    for_each_child(level, first, last, [&](std::uint32_t b, std::uint32_t e) {
+      children[nchildren++] = build_node(level + 1, b, e, count);
+    });
   node_next_[node] = static_cast<std::uint32_t>(node_first_.size());
 
   // Moments: leaves from their particles, cells from their children (parallel-axis theorem).

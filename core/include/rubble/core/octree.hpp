@@ -122,6 +122,9 @@ class Octree {
   std::uint32_t build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
   /// The number of nodes build_node makes for [first, last) (the same splits).
   std::size_t count_nodes(int level, std::uint32_t first, std::uint32_t last) const;
+  /// Calls child(begin, end) for each non-empty octant of [first, last) at level.
+  template <class F>
+  void for_each_child(int level, std::uint32_t first, std::uint32_t last, F&& child) const;
   void add_group(std::uint32_t first_node, std::uint32_t last_node);
   /// Squared distance from p to a node's box (0 inside).
   double box_distance2(std::uint32_t node, const double p[3]) const;
