@@ -242,6 +242,7 @@ double System::next_dt() const {
       // a spring stretches by at most eta_c of its breaking stretch per step,
       // so that it breaks near its maximum strain and the energy it held then
       // is what the budget counts as dissipated
+      if (sp.i >= n || sp.j >= n) continue;
       const double un = std::abs((get(b_.v, sp.j) - get(b_.v, sp.i)).dot(get(b_.x, sp.j) - get(b_.x, sp.i))) /
                         std::max((get(b_.x, sp.j) - get(b_.x, sp.i)).norm(), 1e-300);
       if (un > 0) dt = std::min(dt, s_.eta_collision * s_.collisions.cohesion_max_strain * sp.length0 / un);

@@ -4,12 +4,13 @@
 // radius), the symmetric gather-scatter criterion, so that every pair term is
 // seen from both particles. The grid's cell edge is at least half the largest
 // H (the largest H with periodic axes), so the 5^3 (3^3) cells around a
-// particle hold all its neighbours. Where H spreads widely (the largest more
-// than four times the median, as in a blast or an implosion), one grid sized
-// by the largest H would put thousands of candidates around each small
-// particle; the particles are then split into levels by H (factors of 2),
-// each with its own grid sized by its own largest H, and a particle searches
-// every level within max(H_i, that level's largest H).
+// particle hold all its neighbours. Where H spreads widely (the largest H's
+// level, floor(log2(H/H_min)), two or more above the median's: a blast's hot
+// core, ejecta), one grid sized by the largest H would put thousands of
+// candidates around each small particle; the particles are then split into
+// levels by H (factors of 2), each with its own grid sized by its own largest
+// H, and a particle searches every level within max(H_i, that level's
+// largest H).
 #pragma once
 
 #include <algorithm>
