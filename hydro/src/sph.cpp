@@ -104,12 +104,9 @@ void Sph::resize(std::size_t n) {
   // Only what an effect needs.
   if (effects_.density_summation) summed_density_.resize(n);
   if (effects_.balsara) balsara_.resize(n);
-  if (effects_.reconstruction) strain_rate_.resize(6 * n);
-  if (effects_.strength) {
-    sigma_.resize(6 * n);
-    gradv_.resize(9 * n);
-    corr_.resize(6 * n);
-  }
+  if (effects_.strength) sigma_.resize(6 * n);
+  if (effects_.strength || effects_.reconstruction) gradv_.resize(9 * n);
+  if (effects_.strength && !effects_.reconstruction) corr_.resize(6 * n);  // the pair loop's own gradient sums
   if (effects_.artificial_stress) astress_.resize(6 * n);
   if (effects_.self_gravity) {
     support_.resize(n);
@@ -123,7 +120,7 @@ double Sph::bytes_per_particle() const {
   std::size_t n = hinv_.size();
   if (n == 0) return 0.0;
   std::size_t b = (support_.size() + hinv_.size() + pressure_.size() + sound_speed_.size() + summed_density_.size() +
-                   balsara_.size() + strain_rate_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() +
+                   balsara_.size() + sigma_.size() + gradv_.size() + corr_.size() + astress_.size() +
                    positions_.size() + gravity_acc_.size() + potential_.size()) * sizeof(double) +
                   neighbours_.size() * sizeof(std::uint32_t) + tree_.bytes();
   return static_cast<double>(b) / static_cast<double>(n);
@@ -171,8 +168,11 @@ void Sph::balsara_loop(const Particles& p, const double* y) {
   }
 }
 
+// The corrected velocity gradient before the pair loop, for the viscosity
+// reconstruction (the loop needs both particles' gradients); with strength the
+// pair loop then uses it instead of summing its own.
 template <class K>
-void Sph::strain_rate_loop(const Particles& p, const double* y) {
+void Sph::gradient_loop(const Particles& p, const double* y) {
   const std::size_t n = p.n;
   const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n;
   const double* m = p.mass.data();
@@ -199,9 +199,7 @@ void Sph::strain_rate_loop(const Particles& p, const double* y) {
       C[3] += w * dx * dy, C[4] += w * dx * dz, C[5] += w * dy * dz;
     }
     corrected_gradient(L.data(), C.data(), density_[i], correct);
-    double* E = strain_rate_.data() + 6 * i;
-    E[0] = L[0], E[1] = L[4], E[2] = L[8];
-    E[3] = 0.5 * (L[1] + L[3]), E[4] = 0.5 * (L[2] + L[6]), E[5] = 0.5 * (L[5] + L[7]);
+    std::copy(L.begin(), L.end(), gradv_.begin() + static_cast<std::ptrdiff_t>(9 * i));
   }
 }
 
@@ -813,7 +811,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     }
     if (effects_.strength) stress_pass(p, y);
     if (effects_.balsara) balsara_loop<K>(p, y);
-    if (effects_.reconstruction) strain_rate_loop<K>(p, y);
+    if (effects_.reconstruction) gradient_loop<K>(p, y);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
     if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
     if (effects_.self_gravity) gravity_pass(p, y, dydt, limit);

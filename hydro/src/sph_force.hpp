@@ -73,12 +73,14 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double* c = sound_speed_.data();
   const double* sig = Solid ? sigma_.data() : nullptr;
   const double* R = Solid == 2 ? astress_.data() : nullptr;
-  double* L = Solid ? gradv_.data() : nullptr;
-  double* Cm = Solid ? corr_.data() : nullptr;
+  // The velocity gradient: summed here for strength, unless the
+  // reconstruction's pass before this loop has it already (the same sums).
+  constexpr bool SumGradient = Solid > 0 && Limiter != 2;
+  double* L = (Solid > 0 || Limiter == 2) ? gradv_.data() : nullptr;
+  double* Cm = SumGradient ? corr_.data() : nullptr;
   const double alpha = settings_.alpha, beta = settings_.beta, eps = settings_.xsph, alpha_u = settings_.conductivity;
   const double wdp_inv = Solid == 2 ? 1.0 / K::w(1.0 / settings_.eta) : 0.0, as_n = settings_.artificial_stress_n;
   const double* u = y + U * n;
-  const double* E = Limiter == 2 ? strain_rate_.data() : nullptr;
   const double eta_crit = 1.0 / settings_.eta;  // r/h of neighbours one mean spacing apart
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
@@ -108,7 +110,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       ax[i] = ay[i] = az[i] = drho[i] = du[i] = mu_of[i] = 0.0;
       sx[i] = sy[i] = sz[i] = 0.0;
       count[i] = 0;
-      if constexpr (Solid > 0) {
+      if constexpr (SumGradient) {
         for (int k = 0; k < 9; ++k) L[9 * i + k] = 0.0;
         for (int k = 0; k < 6; ++k) Cm[6 * i + k] = 0.0;
       }
@@ -130,10 +132,10 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
       double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
       double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
-      double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;            // reconstruction: sym(grad v)_i
+      double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;  // reconstruction: x.(grad v)_i.x coefficients
       if constexpr (Limiter == 2) {
-        const double* ei = E + 6 * i;
-        e0 = ei[0], e1 = ei[1], e2 = ei[2], e3 = 2 * ei[3], e4 = 2 * ei[4], e5 = 2 * ei[5];
+        const double* gi = L + 9 * i;
+        e0 = gi[0], e1 = gi[4], e2 = gi[8], e3 = gi[1] + gi[3], e4 = gi[2] + gi[6], e5 = gi[5] + gi[7];
       }
       if constexpr (Solid > 0) {
         const double* si = sig + 6 * i;
@@ -168,17 +170,17 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           if constexpr (Limiter == 2) {
             // The jump between the linear reconstructions of v from i and
             // from j at the midpoint: v_ij.x_ij - phi (q_i + q_j)/2 with
-            // q = x_ij.sym(grad v).x_ij, so zero for a linear field. The van
+            // q = x_ij.(grad v).x_ij, so zero for a linear field. The van
             // Leer limiter phi = 4 q_i q_j / (q_i + q_j)^2 (= 4A/(1+A)^2,
             // A = q_i/q_j) falls to 0 where the two slopes disagree (a
             // shock), and neighbours closer than a mean spacing get less
             // reconstruction (exp(-((r/h - eta_crit)/0.2)^2)), so the full
             // viscosity stops them interpenetrating (Rosswog 2020). The jump
             // is never larger than v_ij.x_ij, so the heating stays >= 0.
-            const double* ej = E + 6 * j;
+            const double* lj = L + 9 * j;
             const double qi = e0 * dx * dx + e1 * dy * dy + e2 * dz * dz + e3 * dx * dy + e4 * dx * dz + e5 * dy * dz;
-            const double qj = ej[0] * dx * dx + ej[1] * dy * dy + ej[2] * dz * dz +
-                              2.0 * (ej[3] * dx * dy + ej[4] * dx * dz + ej[5] * dy * dz);
+            const double qj = lj[0] * dx * dx + lj[4] * dy * dy + lj[8] * dz * dz + (lj[1] + lj[3]) * dx * dy +
+                              (lj[2] + lj[6]) * dx * dz + (lj[5] + lj[7]) * dy * dz;
             const double qs = qi + qj;
             const double close = std::min(r * std::min(hii, hij) - eta_crit, 0.0);
             const double phi = std::max(4.0 * qi * qj, 0.0) / (qs * qs + 1e-300) * std::exp(-25.0 * close * close);
@@ -236,24 +238,28 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
           }
           axi += mj * fx, ayi += mj * fy, azi += mj * fz;
           dui += mj * work_i;
-          const double w = -mj * gi;
-          lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
-          lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
-          lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
-          cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
-          cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
+          if constexpr (SumGradient) {
+            const double w = -mj * gi;
+            lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
+            lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
+            lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
+            cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
+            cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
+          }
           drhoi += mj * gi * vdotr;
           if constexpr (Half) {
             ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
             du[j] += mi * work_j;
-            const double wj = -mi * gj;
-            double* Lj = L + 9 * j;
-            Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
-            Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
-            Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
-            double* Cj = Cm + 6 * j;
-            Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
-            Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
+            if constexpr (SumGradient) {
+              const double wj = -mi * gj;
+              double* Lj = L + 9 * j;
+              Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
+              Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
+              Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
+              double* Cj = Cm + 6 * j;
+              Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
+              Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
+            }
             drho[j] += mi * gj * vdotr;
           }
         }
@@ -275,7 +281,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       sx[i] += sxi, sy[i] += syi, sz[i] += szi;
       mu_of[i] = std::max(mu_of[i], mu_max);
       count[i] += static_cast<std::uint32_t>(nj);
-      if constexpr (Solid > 0) {
+      if constexpr (SumGradient) {
         double* Li = L + 9 * i;
         Li[0] += lxx, Li[1] += lxy, Li[2] += lxz, Li[3] += lyx, Li[4] += lyy, Li[5] += lyz;
         Li[6] += lzx, Li[7] += lzy, Li[8] += lzz;
@@ -314,9 +320,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
     for (std::size_t i = 0; i < n; ++i) {
       pairs += count[i];
       const double hi = h[i], rhoi = rho[i], ci = c[i];
-      if constexpr (Solid > 0) {
-        corrected_gradient(L + 9 * i, Cm + 6 * i, rhoi, correct);
-      }
+      if constexpr (SumGradient) corrected_gradient(L + 9 * i, Cm + 6 * i, rhoi, correct);
       const double mu_max = mu_of[i];
       dydt[X * n + i] = vx[i] + (Xsph ? eps * sx[i] : 0.0);
       dydt[Y * n + i] = vy[i] + (Xsph ? eps * sy[i] : 0.0);

@@ -14,6 +14,7 @@
 
 #include "../support/step_log.hpp"
 #include "../support/temp_dir.hpp"
+#include "rubble/core/random.hpp"
 #include "rubble/hydro/problems.hpp"
 #include "rubble/hydro/scene.hpp"
 #include "rubble/hydro/simulation.hpp"
@@ -553,6 +554,44 @@ TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
   // (K + 4G/3)/E (1.2 for basalt) and more as the damage grows.
   EXPECT_GT(dxx, 0.45);
   EXPECT_LT(dlat, 0.2 * dxx);
+}
+
+// With the viscosity reconstruction the velocity gradient comes from the pass
+// before the pair loop instead of the pair loop's own sums: Hooke's rates,
+// which depend on the gradient and S only, must be the same to round-off
+// (the sums run in another order), while the viscosity changes dv/dt.
+TEST(Strength, ReconstructionPassGivesThePairLoopsVelocityGradient) {
+  Scene sc = scene_of(expanding_block(0.0));
+  auto rates = [&](bool reconstruction) {
+    sc.sph.reconstruction = reconstruction;
+    Sph sph = make_sph(sc);
+    Particles p = initial_particles(sc, sph);
+    RandomStreams rs(5);
+    for (std::size_t i = 0; i < p.n; ++i) {
+      auto r = rs.stream("v", p.id[i]);
+      p.var(VX)[i] = 30.0 * p.var(Y)[i] - 10.0 * p.var(X)[i] + r.normal();
+      p.var(VY)[i] = 20.0 * p.var(Z)[i] + r.normal();
+      p.var(VZ)[i] = -15.0 * p.var(X)[i] + r.normal();
+    }
+    std::vector<double> dydt(p.state.size());
+    sph.derivatives(p, p.state.data(), dydt.data());
+    return std::make_pair(p, dydt);
+  };
+  const auto [p, a] = rates(false);
+  const auto [q, b] = rates(true);
+  ASSERT_EQ(p.n, q.n);
+  const std::size_t n = p.n, s0 = static_cast<std::size_t>(p.layout.stress) * n;
+  double scale = 0, diff = 0, dv = 0;
+  for (std::size_t k = s0; k < s0 + 5 * n; ++k) {
+    scale = std::max(scale, std::fabs(a[k]));
+    diff = std::max(diff, std::fabs(a[k] - b[k]));
+  }
+  for (std::size_t k = VX * n; k < (VZ + 1) * n; ++k) dv = std::max(dv, std::fabs(a[k] - b[k]));
+  std::printf("dS/dt with and without the reconstruction: max difference %.2e of %.2e; dv/dt differs by %.2e\n", diff,
+              scale, dv);
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(diff, 1e-12 * scale);
+  EXPECT_GT(dv, 0.0);
 }
 
 // Seed 002 eq. 4: the pseudo-plastic strain E_pp has the Jaumann rate

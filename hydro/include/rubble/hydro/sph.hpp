@@ -79,7 +79,7 @@ struct SphSettings {
 struct Effects {
   bool viscosity = false;
   bool balsara = false;
-  bool reconstruction = false;     ///< viscosity on the reconstructed velocity jump (strain-rate pre-pass)
+  bool reconstruction = false;     ///< viscosity on the reconstructed velocity jump (velocity-gradient pre-pass)
   bool xsph = false;
   bool conductivity = false;
   bool density_summation = false;
@@ -197,7 +197,7 @@ class Sph {
   template <class K>
   void balsara_loop(const Particles& p, const double* y);
   template <class K>
-  void strain_rate_loop(const Particles& p, const double* y);
+  void gradient_loop(const Particles& p, const double* y);
   template <class K, bool Visc, int Limiter, bool Xsph, bool Cond, int Solid>
   TimestepLimit force_loop(const Particles& p, const double* y, double* dydt);
   void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
@@ -211,9 +211,8 @@ class Sph {
   std::vector<SolidModel> solids_;
   CellList cells_;
   std::vector<double> support_, hinv_, pressure_, sound_speed_, summed_density_, balsara_;
-  std::vector<double> strain_rate_;  // reconstruction only: sym(grad v) (xx yy zz xy xz yz)
-  // Solid effects only: sigma/rho^2 (xx yy zz xy xz yz), grad v (row-major 3x3),
-  // the artificial stress R (xx yy zz xy xz yz).
+  // Solid effects only: sigma/rho^2 (xx yy zz xy xz yz), grad v (row-major 3x3;
+  // also for the viscosity reconstruction), the artificial stress R (xx yy zz xy xz yz).
   std::vector<double> sigma_, gradv_, astress_;
   std::vector<double> corr_;  // strength only: the correction-matrix sums (xx yy zz xy xz yz)
   std::vector<std::uint32_t> neighbours_;
