@@ -5,6 +5,7 @@
 add_library(rubble_core
   src/atomic_write.cpp
   src/config.cpp
+  src/ellipsoid.cpp
   src/formats.cpp
   src/h5.cpp
   src/log.cpp
@@ -22,4 +23,4 @@ add_dependencies(rubble_core rubble_version_stamp)
 target_include_directories(rubble_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(rubble_core
   PUBLIC rubble_options tomlplusplus::tomlplusplus Eigen3::Eigen
-  PRIVATE HDF5::HDF5 MPI::MPI_CXX)
+  PRIVATE HDF5::HDF5 MPI::MPI_CXX Boost::headers)

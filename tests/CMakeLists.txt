@@ -10,6 +10,7 @@ target_link_libraries(rubble_test_support PUBLIC rubble_core)
 add_executable(rubble_core_tests
   core/test_config.cpp
   core/test_dependencies.cpp
+  core/test_ellipsoid.cpp
   core/test_formats.cpp
   core/test_h5.cpp
   core/test_octree.cpp

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "rubble/core/constants.hpp"
+#include "rubble/core/ellipsoid.hpp"
 #include "rubble/core/formats.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
@@ -35,8 +36,99 @@ bool Shape::contains(const Vec3& x) const {
       for (const auto& p : parts)
         if (p.contains(d)) return true;  // parts are placed relative to the union's centre
       return false;
+    case ShapeKind::contact_binary: return binary.layer(d) != ContactBinary::outside;
   }
   return false;
+}
+
+// ------------------------------------------------------------------ contact binary
+
+Vec3 ContactBinary::core_frame(int k, const Vec3& d) const {
+  // Core k's axes: major u = (s c, 0, n), y, third w = (-s n, 0, c), with s = -1
+  // for the core at -x and +1 for the one at +x, c = cos(cant), n = sin(cant).
+  const double sg = k == 0 ? -1.0 : 1.0, c = std::cos(cant), n = std::sin(cant);
+  const Vec3 r{d[0] - sg * 0.5 * separation, d[1], d[2]};
+  return {sg * c * r[0] + n * r[2], r[1], -sg * n * r[0] + c * r[2]};
+}
+
+Vec3 ContactBinary::core_top(int k) const {
+  // The highest point of {q : sum (q_i / a_i)^2 <= 1}: z = sqrt(sum a_i^2 e_iz^2),
+  // at sum_i a_i^2 e_iz e_i / z, with e_iz the frame axes' z components (n, 0, c).
+  const double sg = k == 0 ? -1.0 : 1.0, c = std::cos(cant), n = std::sin(cant);
+  const double a1 = semi_axes[0] * semi_axes[0] * n, a3 = semi_axes[2] * semi_axes[2] * c;
+  const double z = std::sqrt(a1 * n + a3 * c);
+  return {sg * 0.5 * separation + (a1 * sg * c - a3 * sg * n) / z, 0.0, z};
+}
+
+double ContactBinary::potential(const Vec3& d) const {
+  const Vec3 inner{inner_scale * semi_axes[0], inner_scale * semi_axes[1], inner_scale * semi_axes[2]};
+  double phi = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 q = core_frame(k, d);
+    phi += ellipsoid_potential(q, semi_axes, core_density);
+    if (inner_density != core_density) phi += ellipsoid_potential(q, inner, inner_density - core_density);
+  }
+  return phi;
+}
+
+ContactBinary::Layer ContactBinary::layer(const Vec3& d) const {
+  Layer l = outside;
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 q = core_frame(k, d);
+    double r = 0.0;
+    for (int i = 0; i < 3; ++i) r += q[i] * q[i] / (semi_axes[i] * semi_axes[i]);
+    if (r < inner_scale * inner_scale) return inner_core;
+    if (r < 1.0) l = core;
+  }
+  if (l == core) return core;
+  return potential(d) < level ? regolith : outside;
+}
+
+bool ContactBinary::resolve() {
+  Vec3 top = core_top(1);
+  top[2] += regolith_depth;
+  level = potential(top);
+  // The cores' box, then one that the regolith surface does not cross: no
+  // sample on its faces is below the level (the potential rises outwards).
+  const double c = std::cos(cant), n = std::sin(cant);
+  const double ax = std::sqrt(semi_axes[0] * semi_axes[0] * c * c + semi_axes[2] * semi_axes[2] * n * n);
+  const double az = std::sqrt(semi_axes[0] * semi_axes[0] * n * n + semi_axes[2] * semi_axes[2] * c * c);
+  const Vec3 chi{0.5 * separation + ax, semi_axes[1], az};
+  auto face_outside = [&](int axis, double at) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    constexpr int m = 32;
+    for (int i = 0; i <= m; ++i)
+      for (int j = 0; j <= m; ++j) {
+        Vec3 q;
+        q[axis] = at;
+        q[u] = lo[u] + (hi[u] - lo[u]) * i / m;
+        q[v] = lo[v] + (hi[v] - lo[v]) * j / m;
+        if (potential(q) < level) return false;
+      }
+    return true;
+  };
+  auto all_faces_outside = [&] {
+    for (int k = 0; k < 3; ++k)
+      if (!face_outside(k, lo[k]) || !face_outside(k, hi[k])) return false;
+    return true;
+  };
+  const double size = std::max({chi[0], chi[1], chi[2]});
+  for (double pad = std::max(regolith_depth, 0.1 * size);; pad *= 2) {
+    if (pad > 100 * size) return false;  // no closed surface at that level
+    for (int k = 0; k < 3; ++k) lo[k] = -chi[k] - pad, hi[k] = chi[k] + pad;
+    if (all_faces_outside()) break;
+  }
+  for (int k = 0; k < 3; ++k)  // the faces pulled in to the surface (bisection to 1e-4 of the size)
+    for (int side = 0; side < 2; ++side) {
+      double& face = side ? hi[k] : lo[k];
+      double in = side ? chi[k] : -chi[k], out = face;
+      while (std::fabs(out - in) > 1e-4 * size) {
+        face = 0.5 * (in + out);
+        (face_outside(k, face) ? out : in) = face;
+      }
+      face = out + (side ? 0.01 : -0.01) * size;
+    }
+  return true;
 }
 
 void Shape::bounds(Vec3& lo, Vec3& hi) const {
@@ -62,6 +154,9 @@ void Shape::bounds(Vec3& lo, Vec3& hi) const {
       }
       return;
     }
+    case ShapeKind::contact_binary:
+      for (int k = 0; k < 3; ++k) lo[k] = center[k] + binary.lo[k], hi[k] = center[k] + binary.hi[k];
+      return;
   }
 }
 
@@ -87,6 +182,25 @@ double Shape::top() const {
       Vec3 lo, hi;
       bounds(lo, hi);
       return hi[2] - center[2];
+    }
+    case ShapeKind::contact_binary: {
+      // The surface on the vertical through the centre (the top of the box
+      // when no material is there).
+      const int steps = 1000;
+      double out = binary.hi[2];
+      for (int i = 1; i <= steps; ++i) {
+        double in = binary.hi[2] + (binary.lo[2] - binary.hi[2]) * i / steps;
+        if (binary.layer({0.0, 0.0, in}) == ContactBinary::outside) {
+          out = in;
+          continue;
+        }
+        for (int it = 0; it < 50; ++it) {
+          const double mid = 0.5 * (in + out);
+          (binary.layer({0.0, 0.0, mid}) == ContactBinary::outside ? out : in) = mid;
+        }
+        return in;
+      }
+      return binary.hi[2];
     }
   }
   return 0.0;
@@ -200,7 +314,7 @@ std::vector<std::pair<Vec3, double>> place_boulders(const Shape& shape, const co
 
 Shape read_shape(const config::Table& t, bool in_union) {
   Shape s;
-  std::string kind = t.choice("shape", {"sphere", "half_sphere", "box", "ellipsoid", "union"});
+  std::string kind = t.choice("shape", {"sphere", "half_sphere", "box", "ellipsoid", "union", "contact_binary"});
   s.center = vec3(t, "center", units::length, {0, 0, 0});
   if (kind == "sphere" || kind == "half_sphere") {
     s.kind = kind == "sphere" ? ShapeKind::sphere : ShapeKind::half_sphere;
@@ -221,6 +335,20 @@ Shape read_shape(const config::Table& t, bool in_union) {
     s.semi_axes = vec3(t, "semi_axes", units::length, {0, 0, 0}, true);
     for (double c : s.semi_axes)
       if (!(c > 0)) t.fail("semi_axes", "every semi-axis must be positive");
+  } else if (kind == "contact_binary") {
+    if (in_union) t.fail("shape", "a union cannot contain a contact binary");
+    s.kind = ShapeKind::contact_binary;
+    ContactBinary& cb = s.binary;
+    cb.semi_axes = vec3(t, "semi_axes", units::length, {0, 0, 0}, true);
+    for (double c : cb.semi_axes)
+      if (!(c > 0)) t.fail("semi_axes", "every semi-axis of the cores must be positive");
+    cb.cant = t.quantity("cant", units::dimensionless);
+    if (!(cb.cant >= 0 && cb.cant <= 0.5 * constants::pi)) t.fail("cant", "expected 0 <= cant <= 90 deg");
+    cb.separation = t.quantity("separation", units::length);
+    if (!(cb.separation >= 0)) t.fail("separation", "must be >= 0 (the distance between the core centres)");
+    cb.inner_scale = t.get_or<double>("inner_scale", std::cbrt(0.5));
+    if (!(cb.inner_scale > 0 && cb.inner_scale <= 1)) t.fail("inner_scale", "expected 0 < inner_scale <= 1");
+    cb.regolith_depth = positive(t, "regolith_depth", units::length);
   } else {
     if (in_union) t.fail("shape", "a union cannot contain another union");
     s.kind = ShapeKind::union_of;
@@ -235,6 +363,36 @@ std::size_t material_index(Scene& scene, const std::string& name) {
   for (std::size_t k = 0; k < scene.materials.size(); ++k)
     if (scene.materials[k].name == name) return k;
   return scene.materials.size();
+}
+
+// The scene's material `name` (given by `key` of t), taken from the library
+// into the scene on first use.
+std::size_t body_material(Scene& sc, const config::Table& t, const char* key, const std::string& name) {
+  const std::size_t mi = material_index(sc, name);
+  if (mi < sc.materials.size()) return mi;
+  const MaterialEntry* e = find_material(name);
+  if (!e) {
+    std::vector<std::string> cands;
+    for (const auto& m : sc.materials) cands.push_back(m.name);
+    for (const auto& m : material_library()) cands.push_back(m.name);
+    std::string hint = config::closest_match(name, cands);
+    t.fail(key, "no material '" + name + "' in [materials] or the library" +
+                    (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
+  }
+  sc.materials.push_back({name, name, e->source, e->eos, {}});
+  return mi;
+}
+
+// A bulk density (`key` of t), by default the material's: rho0, rho0 / alpha0
+// when porous, phi0 times the matrix density for the filling-factor model.
+double bulk_density(const Scene& sc, const config::Table& t, const char* key, std::size_t mi) {
+  const SceneMaterial& m = sc.materials[mi];
+  double rho_ref = reference_density(m.eos);
+  if (m.solid.porous()) rho_ref /= m.solid.alpha0;
+  if (m.solid.filling()) rho_ref = m.solid.phi0 * m.solid.matrix_density;
+  const double rho = rho_ref > 0 ? t.quantity_or(key, units::density, rho_ref) : t.quantity(key, units::density);
+  if (!(rho > 0)) t.fail(key, "must be positive");
+  return rho;
 }
 
 // [materials.<name>.strength|fracture|porosity]: each model is off unless its
@@ -557,20 +715,7 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     SceneBody b;
     b.name = name;
     b.shape = read_shape(t, false);
-    std::string mat = t.get<std::string>("material");
-    std::size_t mi = material_index(sc, mat);
-    if (mi == sc.materials.size()) {
-      const MaterialEntry* e = find_material(mat);
-      if (!e) {
-        std::vector<std::string> cands;
-        for (const auto& m : sc.materials) cands.push_back(m.name);
-        for (const auto& m : material_library()) cands.push_back(m.name);
-        std::string hint = config::closest_match(mat, cands);
-        t.fail("material", "no material '" + mat + "' in [materials] or the library" +
-                               (hint.empty() ? "" : " (did you mean '" + hint + "'?)"));
-      }
-      sc.materials.push_back({mat, mat, e->source, e->eos, {}});
-    }
+    const std::size_t mi = body_material(sc, t, "material", t.get<std::string>("material"));
     b.material = mi;
     b.lattice = t.choice_or("lattice", {"cubic", "hcp"}, "cubic") == "hcp" ? LatticeKind::hcp : LatticeKind::cubic;
     bool has_spacing = t.has("spacing"), has_count = t.has("particles");
@@ -583,12 +728,19 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     }
     b.jitter = t.get_or<double>("jitter", 0.0);
     if (b.jitter < 0 || b.jitter >= 0.5) t.fail("jitter", "expected 0 <= jitter < 0.5 (fraction of the spacing)");
-    // A porous body's bulk density defaults to rho0 / alpha0.
-    double rho_ref = reference_density(sc.materials[mi].eos);
-    if (sc.materials[mi].solid.porous()) rho_ref /= sc.materials[mi].solid.alpha0;
-    if (sc.materials[mi].solid.filling()) rho_ref = sc.materials[mi].solid.phi0 * sc.materials[mi].solid.matrix_density;
-    b.density = rho_ref > 0 ? t.quantity_or("density", units::density, rho_ref) : t.quantity("density", units::density);
-    if (!(b.density > 0)) t.fail("density", "must be positive");
+    b.density = bulk_density(sc, t, "density", mi);
+    if (b.shape.kind == ShapeKind::contact_binary) {
+      // The body's material is the regolith's; the cores' have their own keys.
+      ContactBinary& cb = b.shape.binary;
+      b.core_material = body_material(sc, t, "core_material", t.get<std::string>("core_material"));
+      b.inner_core_material = body_material(sc, t, "inner_core_material",
+                                            t.get_or<std::string>("inner_core_material", sc.materials[b.core_material].name));
+      cb.core_density = bulk_density(sc, t, "core_density", b.core_material);
+      cb.inner_density = bulk_density(sc, t, "inner_core_density", b.inner_core_material);
+      if (t.has("sections")) t.fail("sections", "random sections are not combined with a contact binary");
+      if (!cb.resolve())
+        t.fail("regolith_depth", "no closed surface of constant potential lies that far above the cores; lower it");
+    }
     b.energy = t.quantity_or("energy", units::specific_energy, 0.0);
     b.angular_velocity = vec3(t, "angular_velocity", units::frequency, {0, 0, 0});
     if (auto sec = t.optional_table("sections")) {
@@ -791,8 +943,8 @@ Particles build_particles(const Scene& sc) {
     if (pts.empty())
       throw InputError(sc.file.string() + ": body '" + b.name + "' holds no particle at spacing " + std::to_string(dx) +
                        " m; reduce the spacing");
-    double m = b.density * volume_per_particle(b.lattice, dx);
-    double h = sc.eta * std::cbrt(volume_per_particle(b.lattice, dx));
+    const double volume = volume_per_particle(b.lattice, dx);
+    const double h = sc.eta * std::cbrt(volume);
     std::string purpose = "lattice_jitter/" + b.name;
     for (std::size_t k = 0; k < pts.size(); ++k) {
       Point q = pts[k];
@@ -804,12 +956,21 @@ Particles build_particles(const Scene& sc) {
       const Vec3& w = b.angular_velocity;
       vel.push_back({b.velocity[0] + w[1] * rel[2] - w[2] * rel[1], b.velocity[1] + w[2] * rel[0] - w[0] * rel[2],
                      b.velocity[2] + w[0] * rel[1] - w[1] * rel[0]});
-      all.push_back(q);
-      mass.push_back(m);
-      hs.push_back(h);
-      rho.push_back(b.density);
-      u.push_back(b.energy);
       std::size_t material = b.material;
+      double density = b.density;
+      if (b.shape.kind == ShapeKind::contact_binary) {  // the layer of the lattice point
+        const Vec3& c = b.shape.center;
+        switch (b.shape.binary.layer({pts[k][0] - c[0], pts[k][1] - c[1], pts[k][2] - c[2]})) {
+          case ContactBinary::inner_core: material = b.inner_core_material, density = b.shape.binary.inner_density; break;
+          case ContactBinary::core: material = b.core_material, density = b.shape.binary.core_density; break;
+          default: break;
+        }
+      }
+      all.push_back(q);
+      mass.push_back(density * volume);
+      hs.push_back(h);
+      rho.push_back(density);
+      u.push_back(b.energy);
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < b.section_seeds.size(); ++k) {  // the nearest section seed's material
         const Vec3& c = b.section_seeds[k];
@@ -843,23 +1004,39 @@ Particles build_particles(const Scene& sc) {
     p.material[i] = mat[i];
     p.body[i] = body[i];
   }
-  // Solid variables: S = 0, the initial damage, alpha0; Weibull flaws per body.
+  // Solid variables: S = 0, the initial damage, alpha0 of each particle's
+  // material. Weibull flaws per body, or per part of a body whose materials
+  // differ in their flaw distribution (a contact binary's layers; random
+  // sections share theirs).
   const std::size_t n = p.n;
   std::vector<FlawBody> flaw_bodies;
+  for (std::size_t i = 0; i < n; ++i) {
+    const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
+    if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
+    if (s.filling()) p.var(layout.reference_density)[i] = p.var(RHO)[i];  // unstressed at t = 0
+    if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
+    if (s.tensor_damage())
+      for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.initial_damage);
+  }
   for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
-    const SolidModel& s = sc.materials[sc.bodies[bi].material].solid;
-    FlawBody fb{&s, {}, 0.0, bi};
-    for (std::size_t i = 0; i < n; ++i)
-      if (p.body[i] == static_cast<std::int32_t>(bi)) {
-        fb.members.push_back(i);
-        fb.volume += p.mass[i] / p.var(RHO)[i];
-        if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
-        if (s.filling()) p.var(layout.reference_density)[i] = p.var(RHO)[i];  // unstressed at t = 0
-        if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
-        if (s.tensor_damage())
-          for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.initial_damage);
+    const std::size_t first = flaw_bodies.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      if (p.body[i] != static_cast<std::int32_t>(bi)) continue;
+      const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
+      if (!s.fractures()) continue;
+      auto it = std::find_if(flaw_bodies.begin() + static_cast<std::ptrdiff_t>(first), flaw_bodies.end(),
+                             [&](const FlawBody& f) {
+                               return f.model->weibull_k == s.weibull_k && f.model->weibull_m == s.weibull_m &&
+                                      f.model->flaws_per_particle == s.flaws_per_particle;
+                             });
+      if (it == flaw_bodies.end()) {  // the body's first part keeps the body's stream
+        const std::size_t part = flaw_bodies.size() - first;
+        flaw_bodies.push_back({&s, {}, 0.0, bi + part * sc.bodies.size()});
+        it = flaw_bodies.end() - 1;
       }
-    if (s.fractures()) flaw_bodies.push_back(std::move(fb));
+      it->members.push_back(i);
+      it->volume += p.mass[i] / p.var(RHO)[i];
+    }
   }
   if (!flaw_bodies.empty()) seed_flaws(flaw_bodies, sc.seed, p);
   p.sort_along_curve();

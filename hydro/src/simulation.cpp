@@ -306,6 +306,13 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
       throw InputError("energy source '" + e.name + "': no particle " +
                        (e.kind == EnergySource::Kind::standoff ? std::string("faces the device") : "lies inside its region") +
                        " at t = " + format_sim_time(t) + "; move its centre or enlarge its radius");
+    // A handful of particles cannot carry a source's energy: the few heated
+    // ones leave at the speed of their own vapour, and the deposit is not resolved.
+    constexpr std::size_t fewest = 8;
+    if (e.kind != EnergySource::Kind::standoff && a.shares.ids.size() < fewest)
+      throw InputError("energy source '" + e.name + "': only " + std::to_string(a.shares.ids.size()) +
+                       " particles receive its energy at t = " + format_sim_time(t) + " (at least " +
+                       std::to_string(fewest) + " are needed); enlarge its radius or refine the spacing of the body");
     a.fraction = std::accumulate(a.shares.share.begin(), a.shares.share.end(), 0.0);
     const std::string where = log::concat(" at (", e.center[0], ", ", e.center[1], ", ", e.center[2], ") m, ", e.energy,
                                           " J (", e.energy / constants::kiloton_tnt, " kt TNT), ");

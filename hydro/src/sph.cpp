@@ -582,6 +582,16 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
     double c = std::clamp(h[i], hmin, hmax);
     if (c != h[i]) h[i] = c, changed = true;
   }
+  // The continuity equation's density never falls below the particle's own
+  // kernel contribution m W(0, h), the kernel sum of a particle without
+  // neighbours: a particle leaving its neighbours (vapour, spall) keeps
+  // dρ/dt < 0 however small ρ is, and would reach ρ <= 0 in finite time.
+  if (!effects_.density_summation) {
+    const double w0 = kernel_self_weight(settings_.kernel);
+    double* rho = y + RHO * n;
+    for (std::size_t i = 0; i < n; ++i)
+      if (h[i] > 0.0) rho[i] = std::max(rho[i], p.mass[i] * w0 / (h[i] * h[i] * h[i]));  // h <= 0 is a fault
+  }
   return changed;
 }
 

@@ -86,6 +86,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
   const double* hinv = hinv_.data();
+  const double w0 = K::sigma * K::w(0.0);
   const bool summation = effects_.density_summation;
   const bool correct = settings_.gradient_correction;
   double *ax = dydt + VX * n, *ay = dydt + VY * n, *az = dydt + VZ * n, *drho = dydt + RHO * n, *du = dydt + U * n;
@@ -327,7 +328,9 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       dydt[Y * n + i] = vy[i] + (Xsph ? eps * sy[i] : 0.0);
       dydt[Z * n + i] = vz[i] + (Xsph ? eps * sz[i] : 0.0);
       const double d_rho = drho[i];
-      if (summation) drho[i] = 0.0;
+      // Held at the density floor m W(0, h) (Sph::wrap_and_clamp) while falling.
+      const bool floored = !summation && d_rho < 0.0 && rhoi <= (1.0 + 1e-12) * m[i] * w0 * hinv[i] * hinv[i] * hinv[i];
+      if (summation || floored) drho[i] = 0.0;
       double dh = -hi / (3.0 * rhoi) * d_rho;  // (h/3) div v
       if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0)) dh = 0.0;
       dydt[H * n + i] = dh;
@@ -336,7 +339,9 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       keep_min(local, C * hi / signal, Criterion::courant, i);
       double a = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
       if (a > 0.0) keep_min(local, fa * std::sqrt(hi / a), Criterion::acceleration, i);
-      if (dh != 0.0) keep_min(local, fh * hi / std::fabs(dh), Criterion::smoothing_length, i);
+      // dt <= f h / |dh/dt| = 3 f rho / |drho/dt|, also while h is held at a
+      // bound: the density then keeps changing at its own rate.
+      if (d_rho != 0.0 && !floored) keep_min(local, 3.0 * fh * rhoi / std::fabs(d_rho), Criterion::smoothing_length, i);
     }
 #pragma omp critical
     keep_min(best, local.dt, local.criterion, local.particle);

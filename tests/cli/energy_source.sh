@@ -77,6 +77,36 @@ with h5py.File(last) as f:
     assert hot.any(), f"no particle reached the expanded regime (max u {u.max():.3g} J/kg, E_cv {mat['E_cv']:.3g})"
     print(f"{hot.sum()} particles in Tillotson's expanded regime at t = {t} s; max u {u.max():.3g} J/kg")
 PY
+# The same burst followed to 3 ms with h held at 0.8 m: the vapour leaves its
+# neighbours and its densities fall to the floor m W(0, h) (the kernel sum of
+# a lone particle; without it they pass through zero before 1 ms); the run
+# finishes, and the budget closes.
+"$rubble" hydro run "$scenes/porous_vaporising_burst.toml" --out "$work/vapour_late" --set "run.end_time=3 ms" \
+  --set "output.every=1.5 ms" --set "numerics.h_max=0.8 m" > "$work/vapour_late.log" 2>&1 \
+  || { tail -20 "$work/vapour_late.log"; exit 1; }
+/usr/bin/python3 - "$work/vapour_late" <<'PY'
+import csv, glob, math, sys
+import h5py, numpy as np
+d = sys.argv[1]
+with h5py.File(sorted(glob.glob(d + "/state_*.h5"))[-1]) as f:
+    t = f["Header"].attrs["Time"]
+    p = f["PartType0"]
+    m, h, rho = p["Masses"][:], p["SmoothingLength"][:], p["Density"][:]
+    assert abs(t - 3e-3) < 1e-12, f"the run stopped at {t}"
+    for name in ("Coordinates", "Velocities", "Density", "InternalEnergy", "Pressure"):
+        assert np.isfinite(p[name][:]).all(), f"{name} not finite"
+floor = m * 21 / (16 * math.pi) / h**3  # m W(0, h) of the default kernel (Wendland C2)
+ratio = rho / floor
+assert ratio.min() > 1 - 1e-9, f"density below the floor: {ratio.min()}"
+held = int((ratio < 1 + 1e-6).sum())
+assert held > 0, "no particle reached the floor: the case does not test it"
+rows = list(csv.DictReader(open(d + "/steps.csv")))
+e0 = float(rows[0]["total_energy"]) - float(rows[0]["deposited_energy"])
+E = float(rows[-1]["deposited_energy"])
+worst = max(abs(float(r["total_energy"]) - float(r["deposited_energy"]) - e0) for r in rows) / E
+assert worst < 1e-3, f"budget off by {worst:.2e} of the deposit"
+print(f"vapour to 3 ms: {held} particles held at the density floor, budget within {worst:.1e} of the deposit")
+PY
 bad() {  # bad KEY=VALUE... EXPECTED: a scene with these source keys is refused with that message
   local expect=$1; shift
   { sed -n '1,/^\[sources.burst\]/p' "$scenes/subsurface_burst.toml" | sed '$d'; echo "[sources.burst]"; printf '%s\n' "$@"; } > "$work/bad.toml"
@@ -89,4 +119,9 @@ bad "distance" 'type = "standoff"' 'energy = "1 kt"' 'rise_time = "1 us"' 'body 
 bad "radius" 'type = "subsurface"' 'energy = "1 kt"' 'rise_time = "1 us"' 'center = ["0 m", "0 m", "0 m"]'
 bad "no body 'moon'" 'type = "subsurface"' 'radius = "1 m"' 'energy = "1 kt"' 'rise_time = "1 us"' 'body = "moon"' 'depth = "1 m"'
 bad "must end by run.end_time" 'type = "subsurface"' 'radius = "1 m"' 'energy = "1 kt"' 'rise_time = "1 s"' 'center = ["0 m", "0 m", "0 m"]'
-echo "energy_source: requested energy deposited to round-off on schedule; budget closes; vapour regime stable; bad keys refused"
+# A source that would heat fewer than 8 particles is refused when it starts.
+if "$rubble" hydro run "$scenes/subsurface_burst.toml" --out "$work/few" --set "sources.burst.radius=0.3 m" > "$work/few.log" 2>&1; then
+  echo "a source into a handful of particles was accepted"; exit 1
+fi
+grep -q "only [0-9]* particles receive its energy" "$work/few.log" || { cat "$work/few.log"; exit 1; }
+echo "energy_source: requested energy deposited to round-off on schedule; budget closes; vapour regime stable to 3 ms; bad keys refused"

@@ -4,9 +4,13 @@
 // and aims the impactor as documented, and rotation gives v = w x r.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
+#include <map>
+#include <random>
 
 #include "rubble/core/constants.hpp"
+#include "rubble/core/ellipsoid.hpp"
 #include "rubble/hydro/scene.hpp"
 #include "rubble/hydro/simulation.hpp"
 
@@ -309,4 +313,154 @@ spacing = "0.5 m"
   Built again = build(text(boulders));
   EXPECT_EQ(again.scene.bodies[0].boulders.size(), bs.size());
   EXPECT_EQ(again.scene.bodies[0].boulders[0].first[0], bs[0].first[0]);
+}
+
+// Seed 002's contact-binary target (docs/scenes.md "Contact binary") against
+// its geometry, computed here independently of the scene code (rotations
+// from Eigen, the potential from core/ellipsoid.hpp, which test_ellipsoid
+// checks against exact results): the cores' and inner cores' volumes (Monte
+// Carlo, 2e6 samples) and masses, the regolith depth above each core's
+// highest point, and the regolith surface: the top and bottom particle of
+// every lattice column lie within one spacing inside the surface of constant
+// potential, so the layer's depth follows that surface everywhere.
+TEST(Scene, ContactBinaryHasItsCoresRegolithAndEquipotentialSurface) {
+  const double dx = 1.0, cant = 45.0 * constants::pi / 180.0, sep = 30.0, depth = 2.0, scale = std::cbrt(0.5);
+  const double rho_o = 1910.0, rho_i = 2630.0, rho_r = 1578.0;
+  auto b = build(R"(
+[run]
+end_time = 1
+[bodies.target]
+shape = "contact_binary"
+semi_axes = ["25 m", "15 m", "15 m"]
+cant = "45 deg"
+separation = "30 m"
+regolith_depth = "2 m"
+material = "basalt"
+density = 1578
+core_material = "granite_core"
+core_density = 1910
+inner_core_material = "granite"
+inner_core_density = 2630
+spacing = "1 m"
+)");
+  const SceneBody& body = b.scene.bodies[0];
+  const Eigen::Vector3d a(25, 15, 15);
+  // Core k: centre (-/+ sep/2, 0, 0), major axis (-/+ cos, 0, sin): the x axis
+  // turned about y by pi + cant (k = 0) or -cant (k = 1).
+  const std::array<Eigen::Matrix3d, 2> R{Eigen::AngleAxisd(constants::pi + cant, Eigen::Vector3d::UnitY()).matrix(),
+                                         Eigen::AngleAxisd(-cant, Eigen::Vector3d::UnitY()).matrix()};
+  const std::array<Eigen::Vector3d, 2> c{Eigen::Vector3d(-sep / 2, 0, 0), Eigen::Vector3d(sep / 2, 0, 0)};
+  auto frame = [&](int k, const Eigen::Vector3d& x) -> Eigen::Vector3d { return R[k].transpose() * (x - c[k]); };
+  auto in_core = [&](const Eigen::Vector3d& x, double s) {
+    for (int k = 0; k < 2; ++k)
+      if ((frame(k, x).array() / (s * a.array())).square().sum() < 1) return true;
+    return false;
+  };
+  auto phi = [&](const Eigen::Vector3d& x) {
+    double sum = 0;
+    for (int k = 0; k < 2; ++k) {
+      const Eigen::Vector3d q = frame(k, x);
+      sum += ellipsoid_potential({q[0], q[1], q[2]}, {a[0], a[1], a[2]}, rho_o) +
+             ellipsoid_potential({q[0], q[1], q[2]}, {scale * a[0], scale * a[1], scale * a[2]}, rho_i - rho_o);
+    }
+    return sum;
+  };
+  // Highest point of core 1: x = c + A z / sqrt(z.A z), A = R diag(a^2) R^T.
+  const Eigen::Matrix3d A = R[1] * a.array().square().matrix().asDiagonal() * R[1].transpose();
+  const Eigen::Vector3d top = c[1] + A.col(2) / std::sqrt(A(2, 2));
+  const double level = phi(top + Eigen::Vector3d(0, 0, depth));
+  auto inside = [&](const Eigen::Vector3d& x) { return in_core(x, 1.0) || phi(x) < level; };
+
+  // Volumes and masses of the layers.
+  std::mt19937_64 rng(2002);
+  std::uniform_real_distribution<double> ux(-sep / 2 - 25, sep / 2 + 25), uyz(-25, 25);
+  const int samples = 2000000;
+  int cores = 0, inners = 0;
+  for (int s = 0; s < samples; ++s) {
+    const Eigen::Vector3d x(ux(rng), uyz(rng), uyz(rng));
+    cores += in_core(x, 1.0);
+    inners += in_core(x, scale);
+  }
+  const double box = (sep + 50) * 50 * 50;
+  const double v_core = box * cores / samples, v_inner = box * inners / samples;
+  double m_core = 0, m_inner = 0, m_regolith = 0;
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    const auto mat = static_cast<std::size_t>(b.p.material[i]);
+    (mat == body.inner_core_material ? m_inner : mat == body.core_material ? m_core : m_regolith) += b.p.mass[i];
+    EXPECT_EQ(b.p.var(RHO)[i], mat == body.inner_core_material ? rho_i : mat == body.core_material ? rho_o : rho_r);
+  }
+  const double p_core = m_core / rho_o + m_inner / rho_i, p_inner = m_inner / rho_i;
+  std::printf("core volume: particles %.0f m^3, Monte Carlo %.0f; inner cores %.0f, %.0f; regolith %.0f m^3\n", p_core,
+              v_core, p_inner, v_inner, m_regolith / rho_r);
+  // The lattice's surface error (measured below 0.3 %) and the Monte Carlo's
+  // (0.2 % at 2e6 samples, 1 sigma) within 1 %: a wrong semi-axis, cant or
+  // inner scale moves these by far more.
+  EXPECT_NEAR(p_core / v_core, 1.0, 0.01);
+  EXPECT_NEAR(p_inner / v_inner, 1.0, 0.01);
+  EXPECT_NEAR(m_core + m_inner, rho_o * (v_core - v_inner) + rho_i * v_inner, 0.01 * (m_core + m_inner));
+
+  // Every particle lies in its layer; every column reaches the surface.
+  struct Column {
+    double x, y, top = -1e9, bottom = 1e9, core_top = -1e9, core_bottom = 1e9;
+  };
+  std::map<std::pair<long long, long long>, Column> columns;
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    const Eigen::Vector3d x(b.p.var(X)[i], b.p.var(Y)[i], b.p.var(Z)[i]);
+    const auto mat = static_cast<std::size_t>(b.p.material[i]);
+    ASSERT_TRUE(mat == body.inner_core_material ? in_core(x, scale)
+                : mat == body.core_material     ? in_core(x, 1.0) && !in_core(x, scale)
+                                                : !in_core(x, 1.0) && phi(x) < level)
+        << "particle at " << x.transpose() << " is not in its layer";
+    Column& col = columns[{std::llround(x[0] * 1e3), std::llround(x[1] * 1e3)}];
+    col.x = x[0], col.y = x[1];
+    col.top = std::max(col.top, x[2]), col.bottom = std::min(col.bottom, x[2]);
+    if (mat != body.material) col.core_top = std::max(col.core_top, x[2]), col.core_bottom = std::min(col.core_bottom, x[2]);
+  }
+  // The surface on a vertical line: scanned inwards in steps of dx/2 from 5 dx
+  // beyond the column's last particle (which must be outside), then bisected.
+  auto surface = [&](double x, double y, double from, double to) {
+    const double step = (to > from ? 0.5 : -0.5) * dx;
+    EXPECT_FALSE(inside({x, y, from})) << "material 5 spacings beyond column (" << x << ", " << y << ")";
+    for (double z = from + step; (to - z) * step > 0; z += step)
+      if (inside({x, y, z})) {
+        double out = z - step, in = z;
+        for (int it = 0; it < 30; ++it) (inside({x, y, 0.5 * (in + out)}) ? in : out) = 0.5 * (in + out);
+        return in;
+      }
+    return std::nan("");
+  };
+  double deepest = 0, deepest_particles = 0, deepest_above = 0;
+  const Column* at_top = nullptr;
+  for (const auto& [key, col] : columns) {
+    const double zt = surface(col.x, col.y, col.top + 5 * dx, col.bottom), zb = surface(col.x, col.y, col.bottom - 5 * dx, col.top);
+    ASSERT_GE(col.top, zt - dx - 1e-9) << "column (" << col.x << ", " << col.y << ") stops short of the surface";
+    ASSERT_LE(col.bottom, zb + dx + 1e-9) << "column (" << col.x << ", " << col.y << ") stops short of the surface";
+    if (col.core_top > -1e9) {
+      // The cores' top on this line: the larger root of |diag(1/a) R^T (x + z e_z - c)|^2 = 1.
+      double core_top = -1e9, core_bottom = 1e9;
+      for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector3d q0 = (frame(k, {col.x, col.y, 0}).array() / a.array()).matrix();
+        const Eigen::Vector3d r = ((R[k].transpose() * Eigen::Vector3d::UnitZ()).array() / a.array()).matrix();
+        const double qa = r.squaredNorm(), qb = 2 * q0.dot(r), qc = q0.squaredNorm() - 1, disc = qb * qb - 4 * qa * qc;
+        if (disc > 0) {
+          core_top = std::max(core_top, (-qb + std::sqrt(disc)) / (2 * qa));
+          core_bottom = std::min(core_bottom, (-qb - std::sqrt(disc)) / (2 * qa));
+        }
+      }
+      if (core_top > -1e9) {
+        deepest = std::max({deepest, zt - core_top, core_bottom - zb});
+        deepest_above = std::max(deepest_above, zt - core_top);
+        deepest_particles = std::max({deepest_particles, col.top - col.core_top, col.core_bottom - col.bottom});
+      }
+    }
+    if (!at_top || std::hypot(col.x - top[0], col.y) < std::hypot(at_top->x - top[0], at_top->y)) at_top = &col;
+  }
+  ASSERT_NE(at_top, nullptr);
+  const double depth_at_top = at_top->top - at_top->core_top;
+  std::printf("regolith depth above the core's highest point: %.2f m (requested %.1f); deepest: %.2f m from the "
+              "particles, %.2f m from the surface (%.2f m above the cores)\n", depth_at_top, depth, deepest_particles, deepest,
+              deepest_above);
+  // Both ends are lattice points: within one spacing of the requested depth, the deepest within two.
+  EXPECT_NEAR(depth_at_top, depth, dx + 1e-9);
+  EXPECT_NEAR(deepest_particles, deepest, 2 * dx);
 }

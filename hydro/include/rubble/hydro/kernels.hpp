@@ -18,6 +18,8 @@ enum class KernelKind { cubic_spline, wendland_c2, wendland_c4, wendland_c6 };
 std::string_view kernel_name(KernelKind k);
 /// Parses a scene's kernel name; nullopt-like: returns false for an unknown name.
 bool parse_kernel(std::string_view name, KernelKind& out);
+/// sigma w(0): W(0, h) = kernel_self_weight / h^3.
+double kernel_self_weight(KernelKind k);
 
 struct CubicSpline {
   static constexpr KernelKind kind = KernelKind::cubic_spline;

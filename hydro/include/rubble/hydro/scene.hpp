@@ -27,7 +27,38 @@ struct SceneMaterial {
   SolidModel solid;  ///< strength, fracture, porosity (each off unless the scene asks)
 };
 
-enum class ShapeKind { sphere, half_sphere, box, ellipsoid, union_of };
+enum class ShapeKind { sphere, half_sphere, box, ellipsoid, union_of, contact_binary };
+
+/// Seed 002's contact-binary target (docs/scenes.md "Contact binary"): two
+/// mirror-image ellipsoidal cores centred at -/+ separation/2 along x, each
+/// canted in the x-z plane by `cant` with its outer end raised, each with an
+/// inner core (the same ellipsoid scaled by inner_scale) of its own density,
+/// inside a regolith layer whose outer surface is the surface of constant
+/// gravitational potential of the cores (the regolith's own mass left out)
+/// that lies regolith_depth vertically above each core's highest point.
+/// Positions are relative to the body's centre.
+struct ContactBinary {
+  enum Layer { outside = -1, regolith = 0, core = 1, inner_core = 2 };
+  Vec3 semi_axes{0, 0, 0};     ///< of each core: along its major axis, along y, along the third axis
+  double cant = 0.0;           ///< rad, the major axis above the horizontal
+  double separation = 0.0;     ///< between the core centres
+  double inner_scale = 0.0;    ///< inner-core semi-axes / core semi-axes
+  double regolith_depth = 0.0; ///< above each core's highest point
+  double core_density = 0.0, inner_density = 0.0;  ///< the cores' gravity comes from these
+  // resolved by resolve():
+  double level = 0.0;          ///< potential of the regolith surface [J/kg]
+  Vec3 lo{0, 0, 0}, hi{0, 0, 0};  ///< bounding box
+  Layer layer(const Vec3& d) const;
+  /// Gravitational potential of the two cores [J/kg].
+  double potential(const Vec3& d) const;
+  /// Highest point of core k (0: at -x, 1: at +x).
+  Vec3 core_top(int k) const;
+  /// Coordinates of d in core k's principal frame.
+  Vec3 core_frame(int k, const Vec3& d) const;
+  /// Sets `level` and the bounding box from the geometry; false when the
+  /// surface at that level does not close around the cores.
+  bool resolve();
+};
 
 struct Shape {
   ShapeKind kind = ShapeKind::sphere;
@@ -37,6 +68,7 @@ struct Shape {
   Vec3 size{0, 0, 0};            ///< box edges
   Vec3 semi_axes{0, 0, 0};       ///< ellipsoid
   std::vector<Shape> parts;      ///< union
+  ContactBinary binary;          ///< contact binary
   bool contains(const Vec3& x) const;
   /// Axis-aligned bounding box.
   void bounds(Vec3& lo, Vec3& hi) const;
@@ -67,6 +99,9 @@ struct SceneBody {
   /// structure): only the particles inside these non-overlapping spheres
   /// (centre, radius) are kept. Empty: the whole shape.
   std::vector<std::pair<Vec3, double>> boulders;
+  /// Contact binary: the materials of the cores (the body's own material is
+  /// the regolith's, its density the regolith's bulk density).
+  std::size_t core_material = 0, inner_core_material = 0;
 };
 
 /// An energy source (issue 9; docs/scenes.md "Energy sources"): energy
