@@ -259,6 +259,22 @@ add_test(NAME cli.hydro_energy_source
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/energy_source.sh ${RUBBLE} ${CMAKE_CURRENT_SOURCE_DIR}/hydro/scenes
                  ${CMAKE_CURRENT_BINARY_DIR}/energy_source_out)
 set_tests_properties(cli.hydro_energy_source PROPERTIES LABELS "cli")
+# Seed 002's contact-binary target under its three energy sources: each scene builds its initial state;
+# a cant outside 0-90 deg is refused with the key named.
+foreach(case subsurface surface standoff)
+  rubble_cli_test(hydro_contact_binary_${case} 0 "wrote the initial state of 'contact_binary_${case}'"
+                  ${RUBBLE} hydro init ${SCENES}/contact_binary/${case}.toml
+                  --out ${CMAKE_CURRENT_BINARY_DIR}/contact_binary_${case}.h5 --set "bodies.target.spacing=2 m")
+endforeach()
+rubble_cli_test(hydro_contact_binary_bad_cant 2 "bodies.target.cant.*expected 0 <= cant <= 90 deg"
+                ${RUBBLE} hydro init ${SCENES}/contact_binary/subsurface.toml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_cant.h5
+                "--set=bodies.target.cant=100 deg")
+# The three contact-binary scenes, a short run each (./workflows/test.sh --validation; figures in docs/scenes.md).
+add_test(NAME validation.contact_binary
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/contact_binary.sh ${RUBBLE} ${CMAKE_SOURCE_DIR}/workflows/scenes/contact_binary
+                 ${CMAKE_CURRENT_BINARY_DIR}/contact_binary_out)
+set_tests_properties(validation.contact_binary PROPERTIES LABELS "validation")
+
 # Seed 000's four target structures run to their end and their beta (./workflows/test.sh --validation).
 add_test(NAME validation.beta_structures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/beta_structures.sh ${RUBBLE} ${CMAKE_SOURCE_DIR}/workflows/scenes/beta_structures

@@ -45,8 +45,18 @@ void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
     }
 }
 
+// A limit may grow at most by settings().dt_growth over the one before: a
+// particle whose rates jumped (a pocket of vapour collapsing after a deposit)
+// takes a few growing steps rather than one long one that overshoots.
+void Leapfrog::cap_growth(TimestepLimit& next, double last) const {
+  const double cap = sph_.settings().dt_growth * last;
+  if (last > 0.0 && std::isfinite(last) && next.dt > cap) next = {cap, Criterion::growth, next.particle};
+}
+
 void Leapfrog::start() {
+  const double last = limit_.dt;  // kept across a restart from a changed state (energy sources)
   evaluate(p_.state.data(), d_old_, limit_);
+  cap_growth(limit_, last);
   if (sph_.fault().found) throw NumericalError("initial state: " + describe_fault(sph_.fault(), p_), sph_.fault().particle);
 }
 
@@ -58,10 +68,25 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
     r.dt = dt_max;
     r.limit.criterion = why_max;
   }
-  const double dt = r.dt;
+  backup_ = p_.state;
+  // A step whose result is impossible (h <= 0, a non-finite value: rates
+  // that jumped within the step) is retried at half its length, up to
+  // max_halvings times, before the fault stops the run.
+  constexpr int max_halvings = 10;
+  for (int halvings = 0;; ++halvings) {
+    const NumericalFault f = attempt(r.dt);
+    if (!f.found) break;
+    p_.state = backup_;
+    if (halvings == max_halvings) throw NumericalError(describe_fault(f, p_), f.particle);
+    r.dt *= 0.5;
+    r.limit.criterion = Criterion::retry;
+  }
+  return r;
+}
+
+NumericalFault Leapfrog::attempt(double dt) {
   const std::size_t n = p_.n;
   double* y = p_.state.data();
-  backup_ = p_.state;
   const double* d = d_old_.data();
   const int nvar = p_.layout.nvar;
   // Drift positions; predict the other variables.
@@ -74,10 +99,7 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
   sph_.wrap_and_clamp(p_, y);
   TimestepLimit next;
   evaluate(y, d_new_, next);
-  if (sph_.fault().found) {
-    p_.state = backup_;
-    throw NumericalError(describe_fault(sph_.fault(), p_), sph_.fault().particle);
-  }
+  if (sph_.fault().found) return sph_.fault();
   // Correct: q_{n+1} = q_pred + (dq_new - dq_old) dt/2.
   const double* dn = d_new_.data();
 #pragma omp parallel for schedule(static)
@@ -85,17 +107,15 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
     for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
   sph_.project(p_, y, backup_.data());
   for (std::size_t k = 0; k < p_.state.size(); ++k)
-    if (!std::isfinite(y[k])) {
-      NumericalFault f{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
-      p_.state = backup_;
-      throw NumericalError(describe_fault(f, p_), f.particle);
-    }
+    if (!std::isfinite(y[k]) || (k / n == H && !(y[k] > 0.0)))
+      return NumericalFault{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
   // As in every KDK scheme with prediction, the next step starts from the
   // derivatives evaluated at (x_{n+1}, q_pred); a restart must restore them
   // (they are written with each restartable state) to continue bit for bit.
   std::swap(d_old_, d_new_);
+  cap_growth(next, limit_.dt);
   limit_ = next;
-  return r;
+  return {};
 }
 
 }  // namespace rubble::hydro

@@ -640,6 +640,8 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
     if (!(sc.sph.courant > 0 && sc.sph.courant <= 1)) num->fail("courant", "expected 0 < courant <= 1");
     sc.sph.acceleration_factor = num->get_or<double>("acceleration_factor", 0.25);
     sc.sph.smoothing_factor = num->get_or<double>("smoothing_factor", 0.2);
+    sc.sph.dt_growth = num->get_or<double>("dt_growth", 2.0);
+    if (!(sc.sph.dt_growth > 1)) num->fail("dt_growth", "expected a factor > 1");
     sc.sph.h_min = num->quantity_or("h_min", units::length, 0.0);
     sc.sph.h_max = num->quantity_or("h_max", units::length, std::numeric_limits<double>::infinity());
     sc.dt_min = num->quantity_or("dt_min", units::time, 1e-12 * sc.end_time);

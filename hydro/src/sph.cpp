@@ -84,6 +84,8 @@ const char* criterion_name(Criterion c) {
     case Criterion::error_control: return "error_control";
     case Criterion::energy_source: return "energy_source";
     case Criterion::none: return "none";
+    case Criterion::growth: return "growth";
+    case Criterion::retry: return "retry";
   }
   return "?";
 }

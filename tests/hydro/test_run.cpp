@@ -169,3 +169,80 @@ TEST(Run, HardCaseImpactRunsStably) {
     for (double v : field<double>(dir / "state_0003.h5", name, 1)) ASSERT_TRUE(std::isfinite(v)) << name;
   fs::remove_all(dir);
 }
+
+namespace {
+// A periodic box of ideal gas at rest (uniform: every particle's limit is the Courant one).
+struct GasBox {
+  config::Document doc = config::Document::from_string(R"(
+[run]
+end_time = 1
+[boundaries]
+periodic_x = true
+periodic_y = true
+periodic_z = true
+box_min = [0, 0, 0]
+box_max = [1, 1, 1]
+[materials.gas]
+eos = "ideal_gas"
+gamma = 1.4
+[bodies.gas]
+shape = "box"
+size = [1, 1, 1]
+center = [0.5, 0.5, 0.5]
+material = "gas"
+spacing = 0.125
+density = 1
+energy = 2.5
+)", "gas.toml");
+  Scene scene = read_scene(doc, "gas.toml");
+  Sph sph = make_sph(scene);
+  Particles p = initial_particles(scene, sph);
+};
+}  // namespace
+
+// The step limit grows at most by numerics.dt_growth (2) over the last one,
+// also across a restart from a changed state (an energy source's deposit):
+// cooling the gas 100-fold makes the Courant limit 10 times longer, and the
+// next limits are 2, 4, 8 times the old one, then the Courant limit.
+TEST(Leapfrog, StepLimitGrowsAtMostByTheGrowthFactor) {
+  GasBox g;
+  Leapfrog lf(g.sph, g.p);
+  lf.start();
+  const double dt0 = lf.limit().dt;
+  ASSERT_EQ(lf.limit().criterion, Criterion::courant);
+  for (std::size_t i = 0; i < g.p.n; ++i) g.p.var(U)[i] /= 100.0;
+  lf.start();
+  EXPECT_DOUBLE_EQ(lf.limit().dt, 2 * dt0);
+  EXPECT_EQ(lf.limit().criterion, Criterion::growth);
+  std::vector<double> limits;
+  for (int k = 0; k < 3; ++k) {
+    lf.step(std::numeric_limits<double>::infinity());
+    limits.push_back(lf.limit().dt);
+  }
+  EXPECT_DOUBLE_EQ(limits[0], 4 * dt0);
+  EXPECT_DOUBLE_EQ(limits[1], 8 * dt0);
+  EXPECT_NEAR(limits[2] / dt0, 10.0, 0.05);  // the Courant limit of the cold gas
+  EXPECT_EQ(lf.limit().criterion, Criterion::courant);
+}
+
+// A step whose predictor would take a smoothing length through zero is
+// retried at half its length (criterion retry) instead of stopping the run;
+// the state it starts from is the one the full step started from.
+TEST(Leapfrog, ImpossibleStepIsRetriedAtHalfItsLength) {
+  GasBox g;
+  Leapfrog lf(g.sph, g.p);
+  lf.start();
+  const double dt = lf.limit().dt;
+  std::vector<double> d = lf.derivatives();
+  const std::size_t n = g.p.n, i = n / 2;
+  d[H * n + i] = -1.5 * g.p.var(H)[i] / dt;  // h + dt dh/dt < 0, h + dt/2 dh/dt > 0
+  lf.set_derivatives(d, lf.limit());
+  const double h0 = g.p.var(H)[i];
+  const StepReport r = lf.step(std::numeric_limits<double>::infinity());
+  EXPECT_DOUBLE_EQ(r.dt, 0.5 * dt);
+  EXPECT_EQ(r.limit.criterion, Criterion::retry);
+  // From h0: predicted h0 - (dt/2) 1.5 h0/dt, corrected by (dt/4)(0 + 1.5 h0/dt)
+  // (the gas is at rest, so the new dh/dt is 0): 0.625 h0.
+  EXPECT_NEAR(g.p.var(H)[i], 0.625 * h0, 1e-12 * h0);
+  for (double v : g.p.state) ASSERT_TRUE(std::isfinite(v));
+}

@@ -41,8 +41,10 @@ class Leapfrog {
   /// Evaluates the derivatives of the current state; call before the first
   /// step and whenever the state was changed from outside.
   void start();
-  /// One step of length min(limit, dt_max). On a numerical fault the state is
-  /// restored and NumericalError names the particle and the quantity.
+  /// One step of length min(limit, dt_max) (the report's dt: shorter, with
+  /// criterion `retry`, where an impossible result, h <= 0 or a non-finite
+  /// value, made it halve the step). When ten halvings do not help the state
+  /// is restored and NumericalError names the particle and the quantity.
   StepReport step(double dt_max, Criterion why_max = Criterion::output_time);
   /// The time-step limit of the current state.
   const TimestepLimit& limit() const { return limit_; }
@@ -61,6 +63,9 @@ class Leapfrog {
 
  private:
   void evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit);
+  void cap_growth(TimestepLimit& next, double last) const;
+  /// One step of length dt from the state in backup_; the fault if its result is impossible.
+  NumericalFault attempt(double dt);
   Sph& sph_;
   Particles& p_;
   std::vector<double> d_old_, d_new_, backup_;

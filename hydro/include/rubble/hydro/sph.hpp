@@ -65,6 +65,7 @@ struct SphSettings {
   double courant = 0.3;             ///< dt <= C h / (c + 0.6 (alpha c + beta mu_max))
   double acceleration_factor = 0.25;  ///< dt <= f sqrt(h / |a|)
   double smoothing_factor = 0.2;    ///< dt <= f h / |dh/dt|
+  double dt_growth = 2.0;           ///< leapfrog: a step at most this factor longer than the last step's limit
   double artificial_stress = 0.0;   ///< Monaghan (2000) epsilon (0: off; 0.3 in Gray et al. 2001)
   double artificial_stress_n = 4.0; ///< exponent n of f_ij
   double eta = 1.3;                 ///< h / particle spacing (the dp of the artificial stress)
@@ -103,7 +104,7 @@ struct Effects {
 };
 Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids = {});
 
-enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, energy_source, none };
+enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, energy_source, none, growth, retry };
 const char* criterion_name(Criterion c);
 
 /// What the solid models make of one particle in a state: its pressure,
