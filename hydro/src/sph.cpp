@@ -86,6 +86,7 @@ const char* criterion_name(Criterion c) {
     case Criterion::none: return "none";
     case Criterion::growth: return "growth";
     case Criterion::retry: return "retry";
+    case Criterion::energy: return "energy";
   }
   return "?";
 }

@@ -10,8 +10,8 @@
 # about its centre of mass (mode of a log histogram, median, 90th percentile;
 # seed 002: the subsurface burst's fragment speeds peak at 20-70 m/s), and the
 # lowest specific internal energy (a cold solid's is ~0, slightly negative in
-# tension; the penetrator's plasma in the surface case goes to -2e9 J/kg, a
-# known failure recorded in docs/scenes.md).
+# tension; without the energy step limit the surface case's penetrator plasma
+# went to -2e9 J/kg).
 #   subsurface, standoff: target spacing 2 m, to 20 ms
 #   surface: target 1 m, penetrator 0.5 m (its 1 m x 1.5 m body needs it), to 0.2 ms
 # Validation label: the figures go to docs/scenes.md.

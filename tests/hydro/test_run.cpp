@@ -246,3 +246,58 @@ TEST(Leapfrog, ImpossibleStepIsRetriedAtHalfItsLength) {
   EXPECT_NEAR(g.p.var(H)[i], 0.625 * h0, 1e-12 * h0);
   for (double v : g.p.state) ASSERT_TRUE(std::isfinite(v));
 }
+
+// Hard case: hot vapour expanding faster than it can push (a homologous flow
+// v = H r with H R = 40 c) with a stiff expanded-state EOS (gamma - 1 = 2.2,
+// Tillotson aluminium's a + b is 2.13). The density limit alone lets a step
+// take 60 % off the density, and u, which falls 2.2 times as fast, through
+// zero. Reference: adiabatic expansion, u/u0 = (rho/rho0)^(gamma - 1) for
+// every particle (pressure work only: no viscosity in an expanding flow),
+// here over a 20-fold fall in u; the energy limit must be what set the step.
+TEST(Leapfrog, ExpandingVapourCoolsAlongItsAdiabat) {
+  auto doc = config::Document::from_string(R"(
+[run]
+end_time = 1
+[materials.vapour]
+eos = "ideal_gas"
+gamma = 3.2
+[bodies.cloud]
+shape = "sphere"
+radius = 1
+material = "vapour"
+spacing = 0.1
+density = 1
+energy = 1
+)", "vapour.toml");
+  Scene scene = read_scene(doc, "vapour.toml");
+  Sph sph = make_sph(scene);
+  Particles p = initial_particles(scene, sph);
+  const double H = 100.0;  // c = sqrt(gamma (gamma - 1) u) = 2.65
+  for (std::size_t i = 0; i < p.n; ++i)
+    for (int d = 0; d < 3; ++d) p.var(VX + d)[i] = H * p.var(X + d)[i];
+  const std::vector<double> rho0(p.var(RHO), p.var(RHO) + p.n), u0(p.var(U), p.var(U) + p.n);
+  const std::vector<std::int64_t> id0(p.id.begin(), p.id.end());
+  Leapfrog lf(sph, p);
+  lf.start();
+  double t = 0.0;
+  int steps = 0, by_energy = 0;
+  while (t < 0.01) {
+    const StepReport r = lf.step(0.01 - t);
+    t += r.dt, ++steps, by_energy += r.limit.criterion == Criterion::energy;
+  }
+  double worst = 0.0, u_ratio = 0.0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const std::size_t k = static_cast<std::size_t>(std::find(id0.begin(), id0.end(), p.id[i]) - id0.begin());
+    ASSERT_GT(p.var(U)[i], 0.0);
+    const double adiabat = u0[k] * std::pow(p.var(RHO)[i] / rho0[k], 2.2);
+    worst = std::max(worst, std::fabs(p.var(U)[i] / adiabat - 1.0));
+    u_ratio = std::max(u_ratio, u0[k] / p.var(U)[i]);
+  }
+  std::printf("%d steps (%d set by the energy limit); u fell up to %.1f-fold; worst departure from the adiabat %.2e\n",
+              steps, by_energy, u_ratio, worst);
+  EXPECT_GT(u_ratio, 20.0);
+  EXPECT_GT(by_energy, steps / 2);
+  // Second-order steps each taking f_h = 20 % off u: 7.5 % from the adiabat
+  // after 21 steps (measured); without the energy limit u goes negative.
+  EXPECT_LT(worst, 0.1);
+}

@@ -104,7 +104,7 @@ struct Effects {
 };
 Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids = {});
 
-enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, energy_source, none, growth, retry };
+enum class Criterion { courant, acceleration, smoothing_length, output_time, end_time, error_control, energy_source, none, growth, retry, energy };
 const char* criterion_name(Criterion c);
 
 /// What the solid models make of one particle in a state: its pressure,
