@@ -107,8 +107,9 @@ NumericalFault Leapfrog::attempt(double dt) {
     for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
   sph_.project(p_, y, backup_.data());
   for (std::size_t k = 0; k < p_.state.size(); ++k)
-    if (!std::isfinite(y[k]) || (k / n == H && !(y[k] > 0.0)))
-      return NumericalFault{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
+    if (!std::isfinite(y[k])) return NumericalFault{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
+  for (std::size_t i = 0; i < n; ++i)
+    if (!(y[H * n + i] > 0.0)) return NumericalFault{true, i, var_name(p_.layout, H), y[H * n + i]};
   // As in every KDK scheme with prediction, the next step starts from the
   // derivatives evaluated at (x_{n+1}, q_pred); a restart must restore them
   // (they are written with each restartable state) to continue bit for bit.
