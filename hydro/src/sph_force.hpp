@@ -341,13 +341,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       if (a > 0.0) keep_min(local, fa * std::sqrt(hi / a), Criterion::acceleration, i);
       // dt <= f h / |dh/dt| = 3 f rho / |drho/dt|, also while h is held at a
       // bound: the density then keeps changing at its own rate.
+      if (d_rho != 0.0 && !floored) keep_min(local, 3.0 * fh * rhoi / std::fabs(d_rho), Criterion::smoothing_length, i);
       // Hot material cools by at most the fraction f_h of u (+ 1 % of c^2) per
       // step: an expanding vapour's u falls (a + b) times as fast as its
       // density (2.1 for Tillotson aluminium), so the density limit alone lets
       // it overshoot through zero. Cold states (u <= 0) are not limited.
       if (du[i] < 0.0 && u[i] > 0.0)
         keep_min(local, fh * (u[i] + 0.01 * ci * ci) / -du[i], Criterion::energy, i);
-      if (d_rho != 0.0 && !floored) keep_min(local, 3.0 * fh * rhoi / std::fabs(d_rho), Criterion::smoothing_length, i);
     }
 #pragma omp critical
     keep_min(best, local.dt, local.criterion, local.particle);
