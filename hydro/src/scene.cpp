@@ -739,7 +739,6 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
                                             t.get_or<std::string>("inner_core_material", sc.materials[b.core_material].name));
       cb.core_density = bulk_density(sc, t, "core_density", b.core_material);
       cb.inner_density = bulk_density(sc, t, "inner_core_density", b.inner_core_material);
-      if (t.has("sections")) t.fail("sections", "random sections are not combined with a contact binary");
       if (!cb.resolve())
         t.fail("regolith_depth", "no closed surface of constant potential lies that far above the cores; lower it");
     }
@@ -759,24 +758,45 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
       };
       const auto cohesion = range("cohesion", units::pressure), shear = range("shear_modulus", units::pressure);
       if (!cohesion && !shear) sec->fail("cohesion", "give a range for 'cohesion' and/or 'shear_modulus'");
-      if (!sc.materials[mi].solid.strength())
+      // A contact binary's sections are in its cores (seed 002: both parts of
+      // each core draw from the ranges); the regolith keeps its material.
+      const bool cores = b.shape.kind == ShapeKind::contact_binary;
+      auto strong = [&](std::size_t m) { return sc.materials[m].solid.strength(); };
+      if (!cores && !strong(mi))
         sec->fail("count", "the body's material '" + sc.materials[mi].name + "' has no [strength] to vary");
+      if (cores && !strong(b.core_material) && !strong(b.inner_core_material))
+        sec->fail("count", "the cores' materials have no [strength] to vary");
       Vec3 lo, hi;
       b.shape.bounds(lo, hi);
       RandomStream rng = RandomStreams(sc.seed).stream("sections/" + b.name);
       for (std::int64_t k = 0; k < count; ++k) {
         Vec3 q;
+        auto wanted = [&] {
+          return cores ? b.shape.binary.layer({q[0] - b.shape.center[0], q[1] - b.shape.center[1],
+                                               q[2] - b.shape.center[2]}) >= ContactBinary::core
+                       : b.shape.contains(q);
+        };
         do {
           for (int d = 0; d < 3; ++d) q[d] = rng.uniform(lo[d], hi[d]);
-        } while (!b.shape.contains(q));
-        SceneMaterial m = sc.materials[mi];
-        m.name = sc.materials[mi].name + "/section" + std::to_string(k);
-        if (cohesion) m.solid.cohesion = rng.uniform(cohesion->first, cohesion->second);
-        if (shear) m.solid.shear_modulus = rng.uniform(shear->first, shear->second);
-        m.source += "; random section " + std::to_string(k) + " of body '" + b.name + "'";
+        } while (!wanted());
+        auto copy = [&](std::size_t base) {  // the section's copy of a material with strength
+          if (!strong(base)) return base;
+          SceneMaterial m = sc.materials[base];
+          m.name = sc.materials[base].name + "/section" + std::to_string(k);
+          if (cohesion) m.solid.cohesion = rng.uniform(cohesion->first, cohesion->second);
+          if (shear) m.solid.shear_modulus = rng.uniform(shear->first, shear->second);
+          m.source += "; random section " + std::to_string(k) + " of body '" + b.name + "'";
+          sc.materials.push_back(std::move(m));
+          return sc.materials.size() - 1;
+        };
         b.section_seeds.push_back(q);
-        b.section_materials.push_back(sc.materials.size());
-        sc.materials.push_back(std::move(m));
+        if (cores) {
+          const std::size_t outer = copy(b.core_material);
+          b.section_core_materials.push_back(
+              {outer, b.inner_core_material == b.core_material ? outer : copy(b.inner_core_material)});
+        } else {
+          b.section_materials.push_back(copy(mi));
+        }
       }
     }
     if (auto bt = t.optional_table("boulders")) b.boulders = place_boulders(b.shape, *bt, sc.seed, b.name);
@@ -958,13 +978,26 @@ Particles build_particles(const Scene& sc) {
       const Vec3& w = b.angular_velocity;
       vel.push_back({b.velocity[0] + w[1] * rel[2] - w[2] * rel[1], b.velocity[1] + w[2] * rel[0] - w[0] * rel[2],
                      b.velocity[2] + w[0] * rel[1] - w[1] * rel[0]});
-      std::size_t material = b.material;
+      std::size_t section = 0;  // the nearest section seed
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < b.section_seeds.size(); ++k) {
+        const double d2 = distance2({q[0], q[1], q[2]}, b.section_seeds[k]);
+        if (d2 < nearest) nearest = d2, section = k;
+      }
+      const bool sections = !b.section_seeds.empty();
+      std::size_t material = sections && b.section_core_materials.empty() ? b.section_materials[section] : b.material;
       double density = b.density;
       if (b.shape.kind == ShapeKind::contact_binary) {  // the layer of the lattice point
         const Vec3& c = b.shape.center;
         switch (b.shape.binary.layer({pts[k][0] - c[0], pts[k][1] - c[1], pts[k][2] - c[2]})) {
-          case ContactBinary::inner_core: material = b.inner_core_material, density = b.shape.binary.inner_density; break;
-          case ContactBinary::core: material = b.core_material, density = b.shape.binary.core_density; break;
+          case ContactBinary::inner_core:
+            material = sections ? b.section_core_materials[section][1] : b.inner_core_material;
+            density = b.shape.binary.inner_density;
+            break;
+          case ContactBinary::core:
+            material = sections ? b.section_core_materials[section][0] : b.core_material;
+            density = b.shape.binary.core_density;
+            break;
           default: break;
         }
       }
@@ -973,12 +1006,6 @@ Particles build_particles(const Scene& sc) {
       hs.push_back(h);
       rho.push_back(density);
       u.push_back(b.energy);
-      double nearest = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < b.section_seeds.size(); ++k) {  // the nearest section seed's material
-        const Vec3& c = b.section_seeds[k];
-        const double d2 = distance2({q[0], q[1], q[2]}, c);
-        if (d2 < nearest) nearest = d2, material = b.section_materials[k];
-      }
       mat.push_back(static_cast<std::int32_t>(material));
       body.push_back(static_cast<std::int32_t>(bi));
     }

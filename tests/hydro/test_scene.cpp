@@ -464,3 +464,76 @@ spacing = "1 m"
   EXPECT_NEAR(depth_at_top, depth, dx + 1e-9);
   EXPECT_NEAR(deepest_particles, deepest, 2 * dx);
 }
+
+namespace {
+double dist2(const Vec3& a, const Vec3& b) {
+  return (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]);
+}
+}  // namespace
+
+// Seed 002's random sections on its contact binary: in the cores only (the
+// regolith keeps its material), each core particle takes the copy of its own
+// layer's material (outer or inner core) belonging to its nearest seed, every
+// seed lies in a core, and the copies' yield strengths lie in the range.
+TEST(Scene, ContactBinarySectionsAreInTheCores) {
+  auto b = build(R"(
+[run]
+end_time = 1
+seed = 7
+[materials.outer]
+base = "granite_core"
+[materials.outer.strength]
+model = "von_mises"
+cohesion = "7 MPa"
+shear_modulus = "8 GPa"
+[materials.inner]
+base = "granite_core"
+[materials.inner.strength]
+model = "von_mises"
+cohesion = "200 MPa"
+shear_modulus = "22 GPa"
+[bodies.target]
+shape = "contact_binary"
+semi_axes = ["25 m", "15 m", "15 m"]
+cant = "45 deg"
+separation = "30 m"
+regolith_depth = "2 m"
+material = "basalt"
+core_material = "outer"
+inner_core_material = "inner"
+spacing = "2 m"
+[bodies.target.sections]
+count = 6
+cohesion = ["7 MPa", "203 MPa"]
+)");
+  const SceneBody& body = b.scene.bodies[0];
+  ASSERT_EQ(body.section_seeds.size(), 6u);
+  ASSERT_EQ(body.section_core_materials.size(), 6u);
+  EXPECT_TRUE(body.section_materials.empty());
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_GE(body.shape.binary.layer(body.section_seeds[k]), ContactBinary::core) << "seed " << k;
+    const auto& [outer, inner] = body.section_core_materials[k];
+    EXPECT_EQ(b.scene.materials[outer].name, "outer/section" + std::to_string(k));
+    EXPECT_EQ(b.scene.materials[inner].name, "inner/section" + std::to_string(k));
+    for (std::size_t m : {outer, inner}) {
+      EXPECT_GE(b.scene.materials[m].solid.cohesion, 7e6);
+      EXPECT_LE(b.scene.materials[m].solid.cohesion, 203e6);
+    }
+  }
+  int in_cores = 0;
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    const Vec3 x{b.p.var(X)[i], b.p.var(Y)[i], b.p.var(Z)[i]};
+    const auto mat = static_cast<std::size_t>(b.p.material[i]);
+    const auto layer = body.shape.binary.layer(x);
+    if (layer == ContactBinary::regolith) {
+      ASSERT_EQ(mat, body.material) << "regolith particle " << i;
+      continue;
+    }
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < 6; ++k)
+      if (dist2(x, body.section_seeds[k]) < dist2(x, body.section_seeds[best])) best = k;
+    ASSERT_EQ(mat, body.section_core_materials[best][layer == ContactBinary::inner_core ? 1 : 0]) << "particle " << i;
+    ++in_cores;
+  }
+  EXPECT_GT(in_cores, 1000);
+}

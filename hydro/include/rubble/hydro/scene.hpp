@@ -95,6 +95,9 @@ struct SceneBody {
   /// parameters. Empty: one material.
   std::vector<Vec3> section_seeds;
   std::vector<std::size_t> section_materials;  ///< indices into Scene::materials, one per seed
+  /// Contact binary: the sections are in the cores; per seed, the copies of
+  /// the outer and the inner core's materials (section_materials is empty).
+  std::vector<std::array<std::size_t, 2>> section_core_materials;
   /// Macro-porosity ([bodies.NAME.boulders]; seed 000's macro-porous
   /// structure): only the particles inside these non-overlapping spheres
   /// (centre, radius) are kept. Empty: the whole shape.
