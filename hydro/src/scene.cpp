@@ -71,8 +71,8 @@ double ContactBinary::potential(const Vec3& d) const {
   return phi;
 }
 
-ContactBinary::Layer ContactBinary::layer(const Vec3& d) const {
-  Layer l = outside;
+ContactBinary::Layer ContactBinary::core_layer(const Vec3& d) const {
+  Layer l = regolith;
   for (int k = 0; k < 2; ++k) {
     const Vec3 q = core_frame(k, d);
     double r = 0.0;
@@ -80,7 +80,12 @@ ContactBinary::Layer ContactBinary::layer(const Vec3& d) const {
     if (r < inner_scale * inner_scale) return inner_core;
     if (r < 1.0) l = core;
   }
-  if (l == core) return core;
+  return l;
+}
+
+ContactBinary::Layer ContactBinary::layer(const Vec3& d) const {
+  const Layer l = core_layer(d);
+  if (l != regolith) return l;
   return potential(d) < level ? regolith : outside;
 }
 
@@ -772,8 +777,8 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
       for (std::int64_t k = 0; k < count; ++k) {
         Vec3 q;
         auto wanted = [&] {
-          return cores ? b.shape.binary.layer({q[0] - b.shape.center[0], q[1] - b.shape.center[1],
-                                               q[2] - b.shape.center[2]}) >= ContactBinary::core
+          return cores ? b.shape.binary.core_layer({q[0] - b.shape.center[0], q[1] - b.shape.center[1],
+                                                    q[2] - b.shape.center[2]}) != ContactBinary::regolith
                        : b.shape.contains(q);
         };
         do {
@@ -987,9 +992,9 @@ Particles build_particles(const Scene& sc) {
       const bool sections = !b.section_seeds.empty();
       std::size_t material = sections && b.section_core_materials.empty() ? b.section_materials[section] : b.material;
       double density = b.density;
-      if (b.shape.kind == ShapeKind::contact_binary) {  // the layer of the lattice point
+      if (b.shape.kind == ShapeKind::contact_binary) {  // the layer of the lattice point (inside the body)
         const Vec3& c = b.shape.center;
-        switch (b.shape.binary.layer({pts[k][0] - c[0], pts[k][1] - c[1], pts[k][2] - c[2]})) {
+        switch (b.shape.binary.core_layer({pts[k][0] - c[0], pts[k][1] - c[1], pts[k][2] - c[2]})) {
           case ContactBinary::inner_core:
             material = sections ? b.section_core_materials[section][1] : b.inner_core_material;
             density = b.shape.binary.inner_density;

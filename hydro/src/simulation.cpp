@@ -338,7 +338,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
                        " during its deposition (" + format_sim_time(e.start) + " to " +
                        format_sim_time(e.start + e.rise_time) + "); restart from a state before or after it");
     if (t >= e.start + e.rise_time) {
-      if (e.kind == EnergySource::Kind::subsurface) {
+      if (e.kind != EnergySource::Kind::standoff) {  // subsurface and surface deposit all of `energy`
         deposited += e.energy;
         log::info("energy source '", e.name, "': deposited before this restart (", e.energy, " J)");
       } else {  // its share of the yield depended on the state at its start, which is not at hand

@@ -6,7 +6,9 @@
 # standoff device deposits the intercepted neutron yield it reports, on the
 # same schedule, and leaves the far side untouched; a burst
 # in porous rock that reaches Tillotson's expanded regime runs stably to the
-# end; bad source keys are clear errors.
+# end; a surface payload behind a penetrator keeps the same schedule; a
+# restart after a subsurface or surface source's end counts its energy; bad
+# source keys are clear errors.
 set -euo pipefail
 rubble=$1; scenes=$2; work=$3
 rm -rf "$work"; mkdir -p "$work"
@@ -37,6 +39,48 @@ print(f"deposited {last!r} J of {E} J on schedule; budget within {worst:.1e} of 
 PY
 }
 schedule "$work/burst/steps.csv" 1e9 2e-5 1e-4
+# restarted_deposit SCENE DIR ENERGY: a restart of SCENE from DIR's state at
+# 0.2 ms (after the source's end) counts the source's whole energy as deposited.
+restarted_deposit() {
+  "$rubble" hydro run "$1" --out "$2_restart" --restart "$2/state_0001.h5" > "$2_restart.log" 2>&1 \
+    || { tail -20 "$2_restart.log"; exit 1; }
+  /usr/bin/python3 - "$2_restart/steps.csv" "$3" "$2/steps.csv" <<'PY'
+import csv, sys
+header = open(sys.argv[3]).readline().strip().split(",")  # a restart's steps.csv continues the original's
+rows = list(csv.DictReader(open(sys.argv[1]), fieldnames=header))
+E = float(sys.argv[2])
+assert rows and all(abs(float(r["deposited_energy"]) - E) <= 1e-12 * E for r in rows), "restart lost the deposit"
+PY
+}
+restarted_deposit "$scenes/subsurface_burst.toml" "$work/burst" 1e9
+# A surface source: a penetrator at 3 km/s, its 1e9 J payload into it and
+# the rock within 1 m of it from 0.02 ms; the schedule as above, and a
+# restart after its end counts it.
+{ sed -n '1,/^\[sources.burst\]/p' "$scenes/subsurface_burst.toml" | sed '$d'
+  cat <<'TOML'
+[bodies.probe]
+shape = "sphere"
+radius = "0.4 m"
+material = "aluminium"
+spacing = "0.2 m"
+
+[bodies.probe.impact]
+target = "target"
+speed = "3 km/s"
+gap = "0.01 m"
+
+[sources.payload]
+type = "surface"
+penetrator = "probe"
+radius = "1 m"
+energy = "1e9 J"
+start = "0.02 ms"
+rise_time = "0.1 ms"
+TOML
+} > "$work/payload.toml"
+"$rubble" hydro run "$work/payload.toml" --out "$work/payload" > "$work/payload.log" 2>&1 || { tail -20 "$work/payload.log"; exit 1; }
+schedule "$work/payload/steps.csv" 1e9 2e-5 1e-4
+restarted_deposit "$work/payload.toml" "$work/payload" 1e9
 # A standoff device: the deposit is the intercepted neutron yield the log reports, to round-off, on
 # schedule; the budget closes; the far half of the sphere is untouched.
 "$rubble" hydro run "$scenes/standoff_burst.toml" --out "$work/standoff" > "$work/standoff.log" 2>&1 || { tail -20 "$work/standoff.log"; exit 1; }

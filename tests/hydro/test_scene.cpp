@@ -315,6 +315,17 @@ spacing = "0.5 m"
   EXPECT_EQ(again.scene.bodies[0].boulders[0].first[0], bs[0].first[0]);
 }
 
+namespace {
+// The shipped scenes' contact-binary geometry (workflows/scenes/contact_binary).
+const std::string kSeed002Binary = R"(
+shape = "contact_binary"
+semi_axes = ["25 m", "15 m", "15 m"]
+cant = "45 deg"
+separation = "30 m"
+regolith_depth = "2 m"
+)";
+}  // namespace
+
 // Seed 002's contact-binary target (docs/scenes.md "Contact binary") against
 // its geometry, computed here independently of the scene code (rotations
 // from Eigen, the potential from core/ellipsoid.hpp, which test_ellipsoid
@@ -329,13 +340,7 @@ TEST(Scene, ContactBinaryHasItsCoresRegolithAndEquipotentialSurface) {
   auto b = build(R"(
 [run]
 end_time = 1
-[bodies.target]
-shape = "contact_binary"
-semi_axes = ["25 m", "15 m", "15 m"]
-cant = "45 deg"
-separation = "30 m"
-regolith_depth = "2 m"
-material = "basalt"
+[bodies.target])" + kSeed002Binary + R"(material = "basalt"
 density = 1578
 core_material = "granite_core"
 core_density = 1910
@@ -492,13 +497,7 @@ base = "granite_core"
 model = "von_mises"
 cohesion = "200 MPa"
 shear_modulus = "22 GPa"
-[bodies.target]
-shape = "contact_binary"
-semi_axes = ["25 m", "15 m", "15 m"]
-cant = "45 deg"
-separation = "30 m"
-regolith_depth = "2 m"
-material = "basalt"
+[bodies.target])" + kSeed002Binary + R"(material = "basalt"
 core_material = "outer"
 inner_core_material = "inner"
 spacing = "2 m"

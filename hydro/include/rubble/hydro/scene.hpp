@@ -49,6 +49,9 @@ struct ContactBinary {
   double level = 0.0;          ///< potential of the regolith surface [J/kg]
   Vec3 lo{0, 0, 0}, hi{0, 0, 0};  ///< bounding box
   Layer layer(const Vec3& d) const;
+  /// The layer of a point known to be in the body: a core's, else regolith
+  /// (the potential is not evaluated).
+  Layer core_layer(const Vec3& d) const;
   /// Gravitational potential of the two cores [J/kg].
   double potential(const Vec3& d) const;
   /// Highest point of core k (0: at -x, 1: at +x).
