@@ -24,3 +24,6 @@ target_include_directories(rubble_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(rubble_core
   PUBLIC rubble_options tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE HDF5::HDF5 MPI::MPI_CXX Boost::headers)
+# The tree's interaction sums fuse their multiply-adds (the x86-64-v3 and -v4
+# clones have FMA; ISO C++ mode turns contraction off by default).
+set_source_files_properties(src/octree.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=fast;-fno-trapping-math")

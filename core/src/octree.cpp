@@ -58,18 +58,22 @@ inline void plummer(double r2, double e, double& g, double& p) {
 // rounding stays near 1e-7 relative, far below the tree's own error.
 using real = float;
 
-// The spline written without early exits, for vector loops (h > 0).
+// The spline written without early exits, for vector loops (r2 > 0, h >= 0):
+// one square root and two divisions (1/u = h/r and 1/u³ follow from 1/r),
+// and single-level selects, which the vectoriser turns into blends.
 [[gnu::always_inline]] inline void spline_vec(real r2, real h, real& g, real& p) {
-  const real r = std::sqrt(r2), hinv = real(1) / h, u = r * hinv, u2 = u * u, h3 = hinv * hinv * hinv;
-  const real inv = real(1) / r;
+  const real inv = real(1) / std::sqrt(r2), r = r2 * inv, hinv = real(1) / h, u = r * hinv, u2 = u * u;
+  const real h3 = hinv * hinv * hinv, uinv = h * inv, uinv3 = uinv * uinv * uinv;
   const real g_in = h3 * (real(10.666666666667) + u2 * (real(32) * u - real(38.4)));
   const real p_in = -hinv * (real(-2.8) + u2 * (real(5.333333333333) + u2 * (real(6.4) * u - real(9.6))));
   const real g_mid = h3 * (real(21.333333333333) - real(48) * u + real(38.4) * u2 - real(10.666666666667) * u2 * u -
-                           real(0.066666666667) / (u2 * u));
-  const real p_mid = -hinv * (real(-3.2) + real(0.066666666667) / u +
+                           real(0.066666666667) * uinv3);
+  const real p_mid = -hinv * (real(-3.2) + real(0.066666666667) * uinv +
                               u2 * (real(10.666666666667) + u * (real(-16) + u * (real(9.6) - real(2.133333333333) * u))));
-  g = u >= real(1) ? inv * inv * inv : (u < real(0.5) ? g_in : g_mid);
-  p = u >= real(1) ? inv : (u < real(0.5) ? p_in : p_mid);
+  const bool inner = u < real(0.5), outside = u >= real(1);
+  const real g_soft = inner ? g_in : g_mid, p_soft = inner ? p_in : p_mid;
+  g = outside ? inv * inv * inv : g_soft;
+  p = outside ? inv : p_soft;
 }
 
 // Packed interaction lists and the sums over them. The loops are templates
@@ -82,6 +86,7 @@ struct Cells {
 struct Points {
   const real *x, *y, *z, *m, *e;
   std::size_t n;
+  std::size_t newtonian;  ///< the first `newtonian` points lie beyond every pair's spline support
 };
 struct Target {
   real x, y, z, e;
@@ -126,13 +131,29 @@ template <bool Quad, bool Soft>
 }
 
 // Particles of opened leaves; the target itself and coincident points are
-// excluded by r² > 0.
+// excluded by r² > 0. With spline softening the leaves that lie beyond both
+// supports from the whole group come first and take the Newtonian kernel
+// alone (one square root and one division instead of the spline's branches).
 template <bool Spline>
 [[gnu::always_inline]] inline void sum_points(const Points& p, const Target& t, Sum& s) {
   real ax = 0, ay = 0, az = 0, phi = 0;
   const real *qx = p.x, *qy = p.y, *qz = p.z, *qm = p.m, *qe = p.e;
+  std::size_t j0 = 0;
+  if constexpr (Spline) {
 #pragma omp simd reduction(+ : ax, ay, az, phi)
-  for (std::size_t j = 0; j < p.n; ++j) {
+    for (std::size_t j = 0; j < p.newtonian; ++j) {
+      const real dx = t.x - qx[j], dy = t.y - qy[j], dz = t.z - qz[j];
+      const real is = real(1) / std::sqrt(dx * dx + dy * dy + dz * dz);
+      const real mis = qm[j] * is, mis3 = mis * is * is;
+      ax -= mis3 * dx;
+      ay -= mis3 * dy;
+      az -= mis3 * dz;
+      phi -= mis;
+    }
+    j0 = p.newtonian;
+  }
+#pragma omp simd reduction(+ : ax, ay, az, phi)
+  for (std::size_t j = j0; j < p.n; ++j) {
     const real dx = t.x - qx[j], dy = t.y - qy[j], dz = t.z - qz[j];
     const real r2 = dx * dx + dy * dy + dz * dz;
     const real w = r2 > 0 ? qm[j] : real(0);
@@ -162,7 +183,7 @@ struct Targets {
 // time (GCC function multiversioning), so a generic build still uses the
 // vector width of the machine it runs on.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RUBBLE_NO_CLONES)
-__attribute__((target_clones("avx512f", "avx2", "default")))
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void sum_group(const Cells& cells, const Points& points, const Targets& t, bool quad, bool spline_soft,
                std::vector<Sum>& out) {
@@ -205,51 +226,78 @@ struct Octree::Scratch {
   std::vector<real> tx, ty, tz, te;                                 // the group's own points
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
   std::vector<Sum> sums;                              // one group's results
-  std::vector<std::uint32_t> cell_nodes, leaf_nodes;  // what the walk accepted and opened
+  // what the walk accepted, and the leaves it opened: beyond both spline
+  // supports from the whole group (far), or not (near; all of them with
+  // Plummer softening, which has no such distance)
+  std::vector<std::uint32_t> cell_nodes, far_leaves, near_leaves;
   std::vector<std::uint32_t> target;                  // the group's targets (tree order)
 
-  // Copies the accepted cells' moments, the opened leaves' particles and the
-  // group's targets (its points [first, last), or those of them that `active`
-  // flags, original order: block steps) into the packed lists, in the frame
-  // centred on c and scaled by linv (lengths) and minv (masses). The lists
-  // grow and never shrink, so a warm walk allocates nothing.
-  void pack(const Octree& t, std::size_t np, std::uint32_t first, std::uint32_t last, const double c[3],
-            double linv, double minv, const char* active) {
+  // Lengths of the packed lists, each a multiple of the widest vector
+  // (`lane` floats): the padding entries are massless and far away, so the
+  // loops run without a scalar remainder and the sums do not change.
+  static constexpr std::size_t lane = 16;
+  static std::size_t padded(std::size_t n) { return (n + lane - 1) / lane * lane; }
+  std::size_t ncells = 0, nfar = 0, npoints = 0;
+
+  // Copies the accepted cells' moments, the opened leaves' particles (the np
+  // of them, far ones first: np_far) and the group's targets (its points
+  // [first, last), or those of them that `active` flags, original order:
+  // block steps) into the packed lists, in the frame centred on c and scaled
+  // by linv (lengths) and minv (masses). The lists grow and never shrink, so
+  // a warm walk allocates nothing.
+  void pack(const Octree& t, std::size_t np, std::size_t np_far, std::uint32_t first, std::uint32_t last,
+            const double c[3], double linv, double minv, const char* active) {
     target.clear();
     if (active)
       for (std::uint32_t j = first; j < last; ++j)
         if (active[t.order_[j]]) target.push_back(j);
     const std::size_t nc = cell_nodes.size(), nt = active ? target.size() : last - first;
-    if (cx.size() < nc)
-      for (auto* v : {&cx, &cy, &cz, &cm, &ce, &ct, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(2 * nc);
-    if (px.size() < np)
-      for (auto* v : {&px, &py, &pz, &pm, &pe}) v->resize(2 * np);
+    ncells = padded(nc);
+    nfar = padded(np_far);
+    npoints = nfar + padded(np - np_far);
+    if (cx.size() < ncells)
+      for (auto* v : {&cx, &cy, &cz, &cm, &ce, &ct, &q0, &q1, &q2, &q3, &q4, &q5}) v->resize(2 * ncells);
+    if (px.size() < npoints)
+      for (auto* v : {&px, &py, &pz, &pm, &pe}) v->resize(2 * npoints);
     if (tx.size() < nt)
       for (auto* v : {&tx, &ty, &tz, &te}) v->resize(nt);
-    const double qs = minv * linv * linv;
     for (std::size_t j = 0; j < nc; ++j) {
       const std::uint32_t i = cell_nodes[j];
-      const double* com = &t.node_com_[3 * i];
-      const double* q = &t.node_quad_[6 * i];
-      cx[j] = static_cast<real>((com[0] - c[0]) * linv);
-      cy[j] = static_cast<real>((com[1] - c[1]) * linv);
-      cz[j] = static_cast<real>((com[2] - c[2]) * linv);
-      cm[j] = static_cast<real>(t.node_mass_[i] * minv);
-      ce[j] = static_cast<real>(t.node_eps_[i] * linv);
-      ct[j] = static_cast<real>(t.node_trace_[i] * qs);
-      q0[j] = static_cast<real>(q[0] * qs), q1[j] = static_cast<real>(q[1] * qs), q2[j] = static_cast<real>(q[2] * qs);
-      q3[j] = static_cast<real>(q[3] * qs), q4[j] = static_cast<real>(q[4] * qs), q5[j] = static_cast<real>(q[5] * qs);
+      const Node& nd = t.nodes_[i];
+      const Moments& mo = t.moments_[i];
+      cx[j] = static_cast<real>((nd.com[0] - c[0]) * linv);
+      cy[j] = static_cast<real>((nd.com[1] - c[1]) * linv);
+      cz[j] = static_cast<real>((nd.com[2] - c[2]) * linv);
+      ce[j] = static_cast<real>(nd.eps * linv);
+      cm[j] = mo.mass, ct[j] = mo.trace;
+      q0[j] = mo.quad[0], q1[j] = mo.quad[1], q2[j] = mo.quad[2];
+      q3[j] = mo.quad[3], q4[j] = mo.quad[4], q5[j] = mo.quad[5];
+    }
+    // the frame's lengths are of order one: 1e4 is far from every target
+    constexpr real far_away = 1e4f;
+    for (std::size_t j = nc; j < ncells; ++j) {
+      cx[j] = cy[j] = cz[j] = far_away;
+      cm[j] = ce[j] = ct[j] = q0[j] = q1[j] = q2[j] = q3[j] = q4[j] = q5[j] = 0;
     }
     std::size_t k = 0;
-    for (const std::uint32_t i : leaf_nodes) {
-      const std::uint32_t f = t.node_first_[i], cnt = t.node_count_[i];
-      for (std::uint32_t j = f; j < f + cnt; ++j, ++k) {
-        px[k] = static_cast<real>((t.px_[j] - c[0]) * linv);
-        py[k] = static_cast<real>((t.py_[j] - c[1]) * linv);
-        pz[k] = static_cast<real>((t.pz_[j] - c[2]) * linv);
-        pm[k] = static_cast<real>(t.pm_[j] * minv);
-        pe[k] = static_cast<real>(t.peps_[j] * linv);
+    auto pad_points = [&](std::size_t end) {
+      for (; k < end; ++k) {
+        px[k] = py[k] = pz[k] = far_away;
+        pm[k] = pe[k] = 0;
       }
+    };
+    for (const auto* leaves : {&far_leaves, &near_leaves}) {
+      for (const std::uint32_t i : *leaves) {
+        const std::uint32_t f = t.nodes_[i].first, cnt = t.nodes_[i].count;
+        for (std::uint32_t j = f; j < f + cnt; ++j, ++k) {
+          px[k] = static_cast<real>((t.px_[j] - c[0]) * linv);
+          py[k] = static_cast<real>((t.py_[j] - c[1]) * linv);
+          pz[k] = static_cast<real>((t.pz_[j] - c[2]) * linv);
+          pm[k] = static_cast<real>(t.pm_[j] * minv);
+          pe[k] = static_cast<real>(t.peps_[j] * linv);
+        }
+      }
+      pad_points(leaves == &far_leaves ? nfar : npoints);
     }
     for (std::size_t k2 = 0; k2 < nt; ++k2) {
       const std::uint32_t j = active ? target[k2] : first + static_cast<std::uint32_t>(k2);
@@ -316,21 +364,31 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
     if (!preach_.empty()) preach_[k] = reach[i];
   }
 
-  for (auto* v : {&node_first_, &node_count_, &node_next_}) v->clear();
+  nodes_.clear();
+  moments_.clear();
+  node_box_.clear();
+  node_reach_.clear();
   groups_.clear();
-  node_leaf_.clear();
-  for (auto* v : {&node_lo_, &node_hi_, &node_mass_, &node_trace_, &node_com_, &node_quad_, &node_size_, &node_offset_, &node_eps_,
-                  &node_reach_})
-    v->clear();
   if (n_ == 0) return;
+  // the units of the single-precision sums: the root's size (its tight box,
+  // or the largest softening if larger) and the total mass
+  double lo[3], hi[3], eps_max = 0, mass = 0;
+  for (int d = 0; d < 3; ++d) lo[d] = hi[d] = x[d];
+  for (std::size_t k = 0; k < n_; ++k) {
+    const double p[3] = {px_[k], py_[k], pz_[k]};
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], p[d]), hi[d] = std::max(hi[d], p[d]);
+    if (has_mass_) mass += pm_[k];
+    if (keep_eps) eps_max = std::max(eps_max, peps_[k]);
+  }
+  L_ = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2], eps_max});
+  if (!(L_ > 0)) L_ = 1.0;  // all points coincident and unsoftened
+  M_ = mass > 0 ? mass : 1.0;
   // The node arrays at their exact size (grown by doubling they would hold up
   // to twice the nodes, the largest part of the tree's memory).
   const std::size_t nodes = count_nodes(0, 0, static_cast<std::uint32_t>(n_));
-  for (auto* v : {&node_first_, &node_count_, &node_next_}) v->reserve(nodes);
-  node_leaf_.reserve(nodes);
-  for (auto* v : {&node_lo_, &node_hi_, &node_com_}) v->reserve(3 * nodes);
-  node_quad_.reserve(6 * nodes);
-  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_}) v->reserve(nodes);
+  nodes_.reserve(nodes);
+  if (has_mass_) moments_.reserve(nodes);
+  node_box_.reserve(6 * nodes);
   if (!reach_is_eps_) node_reach_.reserve(nodes);
   build_node(0, 0, static_cast<std::uint32_t>(n_), std::numeric_limits<std::uint32_t>::max());
 }
@@ -355,29 +413,26 @@ std::size_t Octree::count_nodes(int level, std::uint32_t first, std::uint32_t la
   return total;
 }
 
-std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count) {
-  const auto node = static_cast<std::uint32_t>(node_first_.size());
+Octree::Built Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count) {
+  const auto node = static_cast<std::uint32_t>(nodes_.size());
   const std::uint32_t count = last - first;
-  node_first_.push_back(first);
-  node_count_.push_back(count);
-  node_next_.push_back(0);
   const bool leaf = count <= leaf_size_ || level == max_level;
-  node_leaf_.push_back(leaf ? 1 : 0);
-  for (auto* v : {&node_lo_, &node_hi_, &node_com_}) v->insert(v->end(), 3, 0.0);
-  node_quad_.insert(node_quad_.end(), 6, 0.0);
-  for (auto* v : {&node_mass_, &node_trace_, &node_size_, &node_offset_, &node_eps_}) v->push_back(0.0);
+  nodes_.push_back(Node{{0, 0, 0}, 0, 0, 0, first, count, 0, leaf ? 1u : 0u});
+  node_box_.insert(node_box_.end(), 6, 0.0);
+  if (has_mass_) moments_.emplace_back();
   if (!reach_is_eps_) node_reach_.push_back(0.0);
 
-  std::uint32_t children[8];
+  Built children[8];
   int nchildren = 0;
   if (!leaf)
     for_each_child(level, first, last, [&](std::uint32_t b, std::uint32_t e) {
       children[nchildren++] = build_node(level + 1, b, e, count);
     });
-  node_next_[node] = static_cast<std::uint32_t>(node_first_.size());
+  nodes_[node].next = static_cast<std::uint32_t>(nodes_.size());
 
   // Moments: leaves from their particles, cells from their children (parallel-axis theorem).
-  double lo[3], hi[3], com[3] = {0, 0, 0}, mass = 0, eps = 0, reach = 0, q[6] = {0, 0, 0, 0, 0, 0}, trace = 0;
+  Built out{node, 0.0, 0.0, {0, 0, 0, 0, 0, 0}};
+  double lo[3], hi[3], com[3] = {0, 0, 0}, eps = 0, reach = 0;
   for (int d = 0; d < 3; ++d) {
     lo[d] = std::numeric_limits<double>::infinity();
     hi[d] = -lo[d];
@@ -391,7 +446,8 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
   auto add_quad = [&](double dm, const double* c, const double* qc, double tc) {
     // Q += Q_c + m (3 d d - d² I) and T += T_c + m d², d = c - com
     const double dx = c[0] - com[0], dy = c[1] - com[1], dz = c[2] - com[2], r2 = dx * dx + dy * dy + dz * dz;
-    trace += dm * r2 + tc;
+    double* q = out.quad;
+    out.trace += dm * r2 + tc;
     q[0] += dm * (3 * dx * dx - r2) + (qc ? qc[0] : 0);
     q[1] += dm * (3 * dy * dy - r2) + (qc ? qc[1] : 0);
     q[2] += dm * (3 * dz * dz - r2) + (qc ? qc[2] : 0);
@@ -404,7 +460,7 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
       const double p[3] = {px_[k], py_[k], pz_[k]};
       add_box(p, p);
       if (has_mass_) {
-        mass += pm_[k];
+        out.mass += pm_[k];
         for (int d = 0; d < 3; ++d) com[d] += pm_[k] * p[d];
       }
       if (!peps_.empty()) eps = std::max(eps, peps_[k]);
@@ -412,15 +468,16 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
     }
   } else {
     for (int c = 0; c < nchildren; ++c) {
-      const std::uint32_t ch = children[c];
-      add_box(&node_lo_[3 * ch], &node_hi_[3 * ch]);
-      mass += node_mass_[ch];
-      for (int d = 0; d < 3; ++d) com[d] += node_mass_[ch] * node_com_[3 * ch + d];
-      eps = std::max(eps, node_eps_[ch]);
-      if (!reach_is_eps_) reach = std::max(reach, node_reach_[ch]);
+      const Built& ch = children[c];
+      const double* box = &node_box_[6 * ch.node];
+      add_box(box, box + 3);
+      out.mass += ch.mass;
+      for (int d = 0; d < 3; ++d) com[d] += ch.mass * nodes_[ch.node].com[d];
+      eps = std::max(eps, nodes_[ch.node].eps);
+      if (!reach_is_eps_) reach = std::max(reach, node_reach_[ch.node]);
     }
   }
-  for (int d = 0; d < 3; ++d) com[d] = mass > 0 ? com[d] / mass : 0.5 * (lo[d] + hi[d]);
+  for (int d = 0; d < 3; ++d) com[d] = out.mass > 0 ? com[d] / out.mass : 0.5 * (lo[d] + hi[d]);
   if (has_mass_) {
     if (leaf) {
       for (std::uint32_t k = first; k < last; ++k) {
@@ -429,8 +486,7 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
       }
     } else {
       for (int c = 0; c < nchildren; ++c)
-        add_quad(node_mass_[children[c]], &node_com_[3 * children[c]], &node_quad_[6 * children[c]],
-                 node_trace_[children[c]]);
+        add_quad(children[c].mass, nodes_[children[c].node].com, children[c].quad, children[c].trace);
     }
   }
   double size = 0, off2 = 0;
@@ -439,18 +495,23 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
     const double o = com[d] - 0.5 * (lo[d] + hi[d]);
     off2 += o * o;
   }
+  Node& nd = nodes_[node];
   for (int d = 0; d < 3; ++d) {
-    node_lo_[3 * node + d] = lo[d];
-    node_hi_[3 * node + d] = hi[d];
-    node_com_[3 * node + d] = com[d];
+    node_box_[6 * node + d] = lo[d];
+    node_box_[6 * node + 3 + d] = hi[d];
+    nd.com[d] = com[d];
   }
-  for (int k = 0; k < 6; ++k) node_quad_[6 * node + k] = q[k];
-  node_mass_[node] = mass;
-  node_trace_[node] = trace;
-  node_size_[node] = size;
-  node_offset_[node] = std::sqrt(off2);
-  node_eps_[node] = eps;
+  nd.size = size;
+  nd.spread = size + std::sqrt(off2);
+  nd.eps = eps;
   if (!reach_is_eps_) node_reach_[node] = reach;
+  if (has_mass_) {
+    Moments& mo = moments_[node];
+    const double qs = 1.0 / (M_ * L_ * L_);
+    mo.mass = static_cast<float>(out.mass / M_);
+    mo.trace = static_cast<float>(out.trace * qs);
+    for (int k = 0; k < 6; ++k) mo.quad[k] = static_cast<float>(out.quad[k] * qs);
+  }
 
   // Walk groups: the root if it is small; a big leaf (coincident points) on
   // its own; otherwise runs of consecutive small children of a big node,
@@ -464,34 +525,34 @@ std::uint32_t Octree::build_node(int level, std::uint32_t first, std::uint32_t l
       int run = 0;
       std::uint32_t run_count = 0;
       for (int c = 0; c <= nchildren; ++c) {
-        const bool small = c < nchildren && node_count_[children[c]] <= group_size_;
-        if (run > 0 && (!small || run_count + node_count_[children[c]] > group_size_)) {
-          add_group(children[c - run], children[c - 1] + 1);
+        const bool small = c < nchildren && nodes_[children[c].node].count <= group_size_;
+        if (run > 0 && (!small || run_count + nodes_[children[c].node].count > group_size_)) {
+          add_group(children[c - run].node, children[c - 1].node + 1);
           run = 0;
           run_count = 0;
         }
-        if (small) ++run, run_count += node_count_[children[c]];
+        if (small) ++run, run_count += nodes_[children[c].node].count;
       }
     }
   }
-  return node;
+  return out;
 }
 
 // A group of the nodes [a, b) whose particle ranges follow each other
 // (siblings in order, or one node): their box and largest softening.
 void Octree::add_group(std::uint32_t a, std::uint32_t last_node) {
   const std::uint32_t b = last_node - 1;
-  Group g{node_first_[a], node_first_[b] + node_count_[b], {}, {}, 0.0};
+  Group g{nodes_[a].first, nodes_[b].first + nodes_[b].count, {}, {}, 0.0};
   for (int d = 0; d < 3; ++d) {
     g.lo[d] = std::numeric_limits<double>::infinity();
     g.hi[d] = -g.lo[d];
   }
-  for (std::uint32_t i = a; i <= b; i = node_next_[i]) {
+  for (std::uint32_t i = a; i <= b; i = nodes_[i].next) {
     for (int d = 0; d < 3; ++d) {
-      g.lo[d] = std::min(g.lo[d], node_lo_[3 * i + d]);
-      g.hi[d] = std::max(g.hi[d], node_hi_[3 * i + d]);
+      g.lo[d] = std::min(g.lo[d], node_box_[6 * i + d]);
+      g.hi[d] = std::max(g.hi[d], node_box_[6 * i + 3 + d]);
     }
-    g.eps = std::max(g.eps, node_eps_[i]);
+    g.eps = std::max(g.eps, nodes_[i].eps);
   }
   groups_.push_back(g);
 }
@@ -509,17 +570,13 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
   if (!active.empty() && active.size() != n_) throw std::invalid_argument("octree: active flags have the wrong size");
   const bool quad = s.order >= 2, spline_soft = s.softening == Softening::spline;
   const double inv_theta = 1.0 / s.theta, G = s.G, alpha = s.relative_tolerance;
-  // the frame of the single-precision sums: lengths in units of the root
-  // cell's size, masses in units of the total mass
-  double L = n_ > 0 ? std::max(node_size_[0], node_eps_[0]) : 1.0;
-  if (!(L > 0)) L = 1.0;  // all points coincident and unsoftened
-  const double M = n_ > 0 && node_mass_[0] > 0 ? node_mass_[0] : 1.0;
-  const double linv = 1.0 / L, minv = 1.0 / M, acc_scale = G * M * linv * linv, pot_scale = G * M * linv;
+  // the frame of the single-precision sums (L_, M_ from the build)
+  const double linv = 1.0 / L_, minv = 1.0 / M_, acc_scale = G * M_ * linv * linv, pot_scale = G * M_ * linv;
 
   scratch_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   double cells_total = 0, parts_total = 0;
   const auto ngroups = static_cast<std::int64_t>(groups_.size());
-  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
+  const auto nnodes = static_cast<std::uint32_t>(nodes_.size());
 
 #pragma omp parallel reduction(+ : cells_total, parts_total) if (n_ > parallel_threshold)
   {
@@ -544,51 +601,66 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
         }
 
       S.cell_nodes.clear();
-      S.leaf_nodes.clear();
-      std::size_t np_total = 0;
+      S.far_leaves.clear();
+      S.near_leaves.clear();
+      std::size_t np_total = 0, np_far = 0;
       std::uint32_t i = 0;
       while (i < nnodes) {
-        const std::uint32_t cnt = node_count_[i];
-        const double* c = &node_com_[3 * i];
+        const Node& nd = nodes_[i];
+        // the walk goes on at i + 1 (the next line) or at the skip, far ahead
+        __builtin_prefetch(nodes_.data() + nd.next);
+        const std::uint32_t cnt = nd.count;
         double d2 = 0;
         for (int d = 0; d < 3; ++d) {
-          const double t = std::max({glo[d] - c[d], 0.0, c[d] - ghi[d]});
+          const double t = std::max({glo[d] - nd.com[d], 0.0, nd.com[d] - ghi[d]});
           d2 += t * t;
         }
         bool accept = false;
         if (cnt > 1 && d2 > 0) {
-          const double sz = node_size_[i], dmin = relative ? sz + node_offset_[i] : sz * inv_theta;
+          const double sz = nd.size, dmin = relative ? nd.spread : sz * inv_theta;
           accept = d2 > dmin * dmin;
           // spline softening: every pair of an accepted cell must lie beyond
-          // both supports (the farthest member is less than s + δ from the
+          // both supports (every member is closer than the spread to the
           // centre of mass), so the multipole is the exact Newtonian sum
           if (accept && spline_soft) {
-            const double dsoft = std::max(node_eps_[i], geps) + sz + node_offset_[i];
+            const double dsoft = std::max(nd.eps, geps) + nd.spread;
             accept = d2 > dsoft * dsoft;
           }
-          if (accept && relative) accept = G * node_mass_[i] * sz * sz <= alpha * amin * d2 * d2;
+          if (accept && relative) accept = G * M_ * moments_[i].mass * sz * sz <= alpha * amin * d2 * d2;
         }
         if (accept) {
           S.cell_nodes.push_back(i);
-          i = node_next_[i];
-        } else if (node_leaf_[i]) {
-          S.leaf_nodes.push_back(i);
+          i = nd.next;
+        } else if (nd.leaf) {
+          bool far = false;
+          if (spline_soft) {  // the leaf's box beyond both supports from the group's box
+            const double* box = &node_box_[6 * i];
+            double b2 = 0;
+            for (int d = 0; d < 3; ++d) {
+              const double t = std::max({glo[d] - box[3 + d], 0.0, box[d] - ghi[d]});
+              b2 += t * t;
+            }
+            const double e = std::max(nd.eps, geps);
+            far = b2 > e * e;
+          }
+          (far ? S.far_leaves : S.near_leaves).push_back(i);
           np_total += cnt;
-          i = node_next_[i];
+          if (far) np_far += cnt;
+          i = nd.next;
         } else {
           ++i;
         }
       }
       const double centre[3] = {0.5 * (glo[0] + ghi[0]), 0.5 * (glo[1] + ghi[1]), 0.5 * (glo[2] + ghi[2])};
-      S.pack(*this, np_total, gfirst, glast, centre, linv, minv, active.empty() ? nullptr : active.data());
+      S.pack(*this, np_total, np_far, gfirst, glast, centre, linv, minv, active.empty() ? nullptr : active.data());
 
       const bool masked = !active.empty();
       const std::size_t nc = S.cell_nodes.size(), np = np_total, nt = masked ? S.target.size() : glast - gfirst;
       cells_total += static_cast<double>(nc * nt);
       parts_total += static_cast<double>(np * nt);
       const Cells cells{S.cx.data(), S.cy.data(), S.cz.data(), S.cm.data(), S.ce.data(), S.ct.data(),
-                        {S.q0.data(), S.q1.data(), S.q2.data(), S.q3.data(), S.q4.data(), S.q5.data()}, nc};
-      const Points points{S.px.data(), S.py.data(), S.pz.data(), S.pm.data(), S.pe.data(), np};
+                        {S.q0.data(), S.q1.data(), S.q2.data(), S.q3.data(), S.q4.data(), S.q5.data()}, S.ncells};
+      const Points points{S.px.data(), S.py.data(), S.pz.data(), S.pm.data(), S.pe.data(), S.npoints, S.nfar};
       const Targets targets{S.tx.data(), S.ty.data(), S.tz.data(), S.te.data(), nt};
       sum_group(cells, points, targets, quad, spline_soft, S.sums);
       for (std::size_t k = 0; k < nt; ++k) {
@@ -627,16 +699,17 @@ void Octree::set_reach(const std::function<double(std::uint32_t)>& reach_of) {
   has_reach_ = true;
   reach_is_eps_ = false;
   preach_.resize(n_);
-  node_reach_.resize(node_first_.size());
+  node_reach_.resize(nodes_.size());
   for (std::size_t k = 0; k < n_; ++k) preach_[k] = reach_of(order_[k]);
   // children follow their parent in depth-first order: bottom-up is backwards
-  for (std::size_t ii = node_first_.size(); ii-- > 0;) {
+  for (std::size_t ii = nodes_.size(); ii-- > 0;) {
     const auto i = static_cast<std::uint32_t>(ii);
+    const Node& nd = nodes_[i];
     double r = 0;
-    if (node_leaf_[i]) {
-      for (std::uint32_t k = node_first_[i]; k < node_first_[i] + node_count_[i]; ++k) r = std::max(r, preach_[k]);
+    if (nd.leaf) {
+      for (std::uint32_t k = nd.first; k < nd.first + nd.count; ++k) r = std::max(r, preach_[k]);
     } else {
-      for (std::uint32_t c = i + 1; c < node_next_[i]; c = node_next_[c]) r = std::max(r, node_reach_[c]);
+      for (std::uint32_t c = i + 1; c < nd.next; c = nodes_[c].next) r = std::max(r, node_reach_[c]);
     }
     node_reach_[i] = r;
   }
@@ -645,35 +718,48 @@ void Octree::set_reach(const std::function<double(std::uint32_t)>& reach_of) {
 double Octree::box_distance2(std::uint32_t node, const double p[3]) const {
   double d2 = 0;
   for (int d = 0; d < 3; ++d) {
-    const double t = std::max({node_lo_[3 * node + d] - p[d], 0.0, p[d] - node_hi_[3 * node + d]});
+    const double t = std::max({node_box_[6 * node + d] - p[d], 0.0, p[d] - node_box_[6 * node + 3 + d]});
     d2 += t * t;
   }
   return d2;
 }
 
-// The partners j of point k (tree order) later in tree order with
-// |x_k - x_j| <= reach_k + reach_j.
+// The pairs (k, j) of tree-order points, k in leaf `leaf` and j > k, with
+// |x_k - x_j| <= reach_k + reach_j: one walk per leaf, against the leaf's
+// box grown by its largest reach.
 template <class F>
-void Octree::partners_of(std::uint32_t k, F&& found) const {
-  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
-  const double *preach = reach_of_points(), *node_reach = reach_of_nodes();
-  const double x[3] = {px_[k], py_[k], pz_[k]}, rk = preach[k];
+void Octree::partners_of(std::uint32_t leaf, F&& found) const {
+  const auto nnodes = static_cast<std::uint32_t>(nodes_.size());
+  const double* preach = reach_of_points();
+  const Node& own = nodes_[leaf];
+  const std::uint32_t kf = own.first, kl = own.first + own.count;
+  const double *lo = &node_box_[6 * leaf], *hi = lo + 3, rl = reach_of_node(leaf);
   std::uint32_t i = 0;
   while (i < nnodes) {
-    const std::uint32_t f = node_first_[i], cnt = node_count_[i];
-    if (f + cnt <= k + 1) {  // only partners later in tree order
-      i = node_next_[i];
+    const Node& nd = nodes_[i];
+    const std::uint32_t f = nd.first, cnt = nd.count;
+    if (f + cnt <= kf + 1) {  // only partners later in tree order
+      i = nd.next;
       continue;
     }
-    const double d2 = box_distance2(i, x), lim = rk + node_reach[i];
+    const double* box = &node_box_[6 * i];
+    double d2 = 0;
+    for (int d = 0; d < 3; ++d) {
+      const double t = std::max({box[d] - hi[d], 0.0, lo[d] - box[3 + d]});
+      d2 += t * t;
+    }
+    const double lim = rl + reach_of_node(i);
     if (d2 > lim * lim) {
-      i = node_next_[i];
-    } else if (node_leaf_[i]) {
-      for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
-        const double dx = px_[j] - x[0], dy = py_[j] - x[1], dz = pz_[j] - x[2], l = rk + preach[j];
-        if (dx * dx + dy * dy + dz * dz <= l * l) found(j);
+      i = nd.next;
+    } else if (nd.leaf) {
+      for (std::uint32_t k = kf; k < kl; ++k) {
+        const double x = px_[k], y = py_[k], z = pz_[k], rk = preach[k];
+        for (std::uint32_t j = std::max(f, k + 1); j < f + cnt; ++j) {
+          const double dx = px_[j] - x, dy = py_[j] - y, dz = pz_[j] - z, l = rk + preach[j];
+          if (dx * dx + dy * dy + dz * dz <= l * l) found(k, j);
+        }
       }
-      i = node_next_[i];
+      i = nd.next;
     } else {
       ++i;
     }
@@ -687,13 +773,15 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
   // every thread's list is cleared here, not inside the region: a small set
   // runs on one thread, and the others' lists must not carry older pairs in
   for (auto& sc : scratch_) sc.pairs.clear();
+  const auto nnodes = static_cast<std::int64_t>(nodes_.size());
 #pragma omp parallel if (n_ > parallel_threshold)
   {
     auto& pairs = scratch_[static_cast<std::size_t>(omp_get_thread_num())].pairs;
-#pragma omp for schedule(dynamic, 64)
-    for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
-      const auto k = static_cast<std::uint32_t>(kk);
-      partners_of(k, [&](std::uint32_t j) {
+#pragma omp for schedule(dynamic, 16)
+    for (std::int64_t ii = 0; ii < nnodes; ++ii) {
+      const auto i = static_cast<std::uint32_t>(ii);
+      if (!nodes_[i].leaf) continue;
+      partners_of(i, [&](std::uint32_t k, std::uint32_t j) {
         const std::uint32_t a = order_[k], b = order_[j];
         pairs.emplace_back(std::min(a, b), std::max(a, b));
       });
@@ -705,10 +793,11 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
 
 void Octree::visit_close_pairs(const std::function<void(std::uint32_t, std::uint32_t)>& visit) const {
   if (!has_reach_) throw std::logic_error("octree: built without reach");
-#pragma omp parallel for schedule(dynamic, 256) if (n_ > parallel_threshold)
-  for (std::int64_t kk = 0; kk < static_cast<std::int64_t>(n_); ++kk) {
-    const auto k = static_cast<std::uint32_t>(kk);
-    partners_of(k, [&](std::uint32_t j) { visit(order_[k], order_[j]); });
+  const auto nnodes = static_cast<std::int64_t>(nodes_.size());
+#pragma omp parallel for schedule(dynamic, 64) if (n_ > parallel_threshold)
+  for (std::int64_t ii = 0; ii < nnodes; ++ii) {
+    const auto i = static_cast<std::uint32_t>(ii);
+    if (nodes_[i].leaf) partners_of(i, [&](std::uint32_t k, std::uint32_t j) { visit(order_[k], order_[j]); });
   }
 }
 
@@ -779,20 +868,21 @@ std::vector<std::int64_t> rank_by_mass(const std::vector<std::uint32_t>& label, 
 
 void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>& out) const {
   if (!has_reach_) throw std::logic_error("octree: built without reach");
-  const auto nnodes = static_cast<std::uint32_t>(node_first_.size());
-  const double *preach = reach_of_points(), *node_reach = reach_of_nodes();
+  const auto nnodes = static_cast<std::uint32_t>(nodes_.size());
+  const double* preach = reach_of_points();
   std::uint32_t i = 0;
   while (i < nnodes) {
-    const double d2 = box_distance2(i, p), lim = radius + node_reach[i];
+    const Node& nd = nodes_[i];
+    const double d2 = box_distance2(i, p), lim = radius + reach_of_node(i);
     if (d2 > lim * lim) {
-      i = node_next_[i];
-    } else if (node_leaf_[i]) {
-      const std::uint32_t f = node_first_[i], cnt = node_count_[i];
+      i = nd.next;
+    } else if (nd.leaf) {
+      const std::uint32_t f = nd.first, cnt = nd.count;
       for (std::uint32_t j = f; j < f + cnt; ++j) {
         const double dx = px_[j] - p[0], dy = py_[j] - p[1], dz = pz_[j] - p[2], l = radius + preach[j];
         if (dx * dx + dy * dy + dz * dz <= l * l) out.push_back(order_[j]);
       }
-      i = node_next_[i];
+      i = nd.next;
     } else {
       ++i;
     }
@@ -801,10 +891,8 @@ void Octree::query(const double p[3], double radius, std::vector<std::uint32_t>&
 
 std::size_t Octree::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t t = b(order_) + b(keys_) + b(px_) + b(py_) + b(pz_) + b(pm_) + b(peps_) + b(preach_) + b(node_first_) +
-                  b(node_count_) + b(node_next_) + b(node_leaf_) + b(node_lo_) + b(node_hi_) + b(node_mass_) + b(node_trace_) +
-                  b(node_com_) + b(node_quad_) + b(node_size_) + b(node_offset_) + b(node_eps_) + b(node_reach_) +
-                  b(groups_);
+  std::size_t t = b(order_) + b(keys_) + b(px_) + b(py_) + b(pz_) + b(pm_) + b(peps_) + b(preach_) + b(nodes_) +
+                  b(moments_) + b(node_box_) + b(node_reach_) + b(groups_);
   for (const auto& s : scratch_)
     for (const auto* v : {&s.cx, &s.cy, &s.cz, &s.cm, &s.ce, &s.ct, &s.q0, &s.q1, &s.q2, &s.q3, &s.q4, &s.q5, &s.px, &s.py,
                           &s.pz, &s.pm, &s.pe, &s.tx, &s.ty, &s.tz, &s.te})

@@ -116,13 +116,18 @@ class Octree {
   void query(const double p[3], double radius, std::vector<std::uint32_t>& out) const;
 
   std::size_t size() const { return n_; }
-  std::size_t node_count() const { return node_first_.size(); }
+  std::size_t node_count() const { return nodes_.size(); }
   /// Bytes held by the tree (arrays, including per-thread scratch).
   std::size_t bytes() const;
 
  private:
   struct Scratch;
-  std::uint32_t build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
+  /// A node's double-precision moments, handed up the recursion to its parent.
+  struct Built {
+    std::uint32_t node;
+    double mass, trace, quad[6];
+  };
+  Built build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
   /// The number of nodes build_node makes for [first, last) (the same splits).
   std::size_t count_nodes(int level, std::uint32_t first, std::uint32_t last) const;
   /// Calls child(begin, end) for each non-empty octant of [first, last) at level.
@@ -131,8 +136,9 @@ class Octree {
   void add_group(std::uint32_t first_node, std::uint32_t last_node);
   /// Squared distance from p to a node's box (0 inside).
   double box_distance2(std::uint32_t node, const double p[3]) const;
+  /// found(k, j) for the close pairs with k in leaf `leaf` and j > k (tree order).
   template <class F>
-  void partners_of(std::uint32_t k, F&& found) const;
+  void partners_of(std::uint32_t leaf, F&& found) const;
 
   std::size_t leaf_size_, group_size_;
   std::size_t n_ = 0;
@@ -142,19 +148,35 @@ class Octree {
   // node fewer).
   bool reach_is_eps_ = false;
   const double* reach_of_points() const { return reach_is_eps_ ? peps_.data() : preach_.data(); }
-  const double* reach_of_nodes() const { return reach_is_eps_ ? node_eps_.data() : node_reach_.data(); }
+  double reach_of_node(std::uint32_t i) const { return reach_is_eps_ ? nodes_[i].eps : node_reach_[i]; }
   // particles in tree order
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> keys_;
   std::vector<double> px_, py_, pz_, pm_, peps_, preach_;
-  // nodes, depth first
-  std::vector<std::uint32_t> node_first_, node_count_, node_next_;
-  std::vector<std::uint8_t> node_leaf_;
-  std::vector<double> node_lo_, node_hi_;    ///< tight box, 3 per node
-  std::vector<double> node_mass_, node_com_;  ///< com: 3 per node
-  std::vector<double> node_trace_;           ///< Σ m |x - com|² (the softened quadrupole needs it)
-  std::vector<double> node_quad_;            ///< 6 per node: xx yy zz xy xz yz (traceless, Σ m (3 x x - r² I))
-  std::vector<double> node_size_, node_offset_, node_eps_, node_reach_;
+  // The units of the single-precision sums: lengths in L_ (the root's size),
+  // masses in M_ (the total mass), so that every packed value is of order one.
+  double L_ = 1.0, M_ = 1.0;
+  // Nodes, depth first. What the walks read for every node they visit is one
+  // cache line (Node); the moments a gravity walk copies for an accepted cell
+  // are half of one (Moments, single precision in the units above).
+  struct alignas(64) Node {
+    double com[3];               ///< centre of mass (the box centre if massless)
+    double size;                 ///< longest side of the tight box
+    double spread;               ///< size + |com - box centre|: every member is closer than this to com
+    double eps;                  ///< largest softening
+    std::uint32_t first, count;  ///< particle range in tree order
+    std::uint32_t next;          ///< the next node not below this one (depth-first skip)
+    std::uint32_t leaf;          ///< 1 for a leaf
+  };
+  struct Moments {
+    float mass;     ///< / M_
+    float trace;    ///< Σ m |x - com|² / (M_ L_²) (the softened quadrupole needs it)
+    float quad[6];  ///< xx yy zz xy xz yz of Σ m (3 x x - r² I) / (M_ L_²) (traceless)
+  };
+  std::vector<Node> nodes_;
+  std::vector<Moments> moments_;  ///< gravity trees only
+  std::vector<double> node_box_;  ///< tight box, 6 per node: lo xyz, hi xyz
+  std::vector<double> node_reach_;
   struct Group {
     std::uint32_t first, last;  ///< particle range in tree order
     double lo[3], hi[3], eps;
