@@ -108,25 +108,28 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(bout, "steps,eta,wall_s,force_evaluations,energy_error\n");
-  std::printf("\n%-7s %6s %9s %12s %11s\n", "steps", "eta", "wall s", "evaluations", "|dE/E|");
+  std::printf("\n%-11s %6s %9s %12s %11s\n", "steps", "eta", "wall s", "evaluations", "|dE/E|");
   const double rb = 0.05, rho = (1.0 / static_cast<double>(n)) / (4.0 / 3.0 * M_PI * rb * rb * rb);
   const Bodies ic_b = plummer_sphere(n, 1.0, 1.0, rho, G, 5);
+  // variants: one global step, block steps (6 levels) with the limiter, without it
   for (double eta : {0.06, 0.03, 0.015})
-    for (int levels : {0, 6}) {
+    for (int variant : {0, 1, 2}) {
+      const int levels = variant ? 6 : 0;
       Settings s;
       s.tree = gs;
       s.softening_length = 0.01;
       s.collisions.model = CollisionModel::none;
       s.eta = eta;
       s.block_levels = levels;
+      s.block_limiter = variant == 1;
       const auto t0 = std::chrono::steady_clock::now();
       System sys(Bodies(ic_b), s);
       const double E0 = sys.totals().energy();
       while (sys.time() < t_end * (1 - 1e-12)) sys.step(t_end - sys.time());
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       const double dE = std::abs(sys.totals().energy() / E0 - 1);
-      const char* m = levels ? "block" : "global";
-      std::printf("%-7s %6.3f %9.3f %12llu %11.2e\n", m, eta, wall,
+      const char* m = variant == 0 ? "global" : variant == 1 ? "block" : "block_nolim";
+      std::printf("%-11s %6.3f %9.3f %12llu %11.2e\n", m, eta, wall,
                   static_cast<unsigned long long>(sys.force_evaluations()), dE);
       std::fprintf(bout, "%s,%g,%.6g,%llu,%.4g\n", m, eta, wall, static_cast<unsigned long long>(sys.force_evaluations()),
                    dE);

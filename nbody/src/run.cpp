@@ -52,6 +52,7 @@ Settings read_settings(config::Table root) {
   s.block_levels = static_cast<int>(in.get_or<std::int64_t>("block_levels", 0));
   if (s.block_levels < 0 || s.block_levels > 30) in.fail("block_levels", "expected 0 (one global step) to 30");
   if (s.block_levels > 0 && s.dt > 0) in.fail("block_levels", "a fixed dt leaves nothing to choose per body");
+  s.block_limiter = in.get_or<bool>("block_limiter", true);
   if (s.dt < 0) in.fail("dt", "must be positive (or absent for the automatic step)");
   if (!(s.eta > 0)) in.fail("eta", "must be positive");
 
@@ -220,7 +221,9 @@ RunSummary run(config::Document& doc, const fs::path& input, const RunOptions& o
             ", softening ", settings.tree.softening == octree::Softening::spline ? "spline" : "plummer",
             settings.softening_length >= 0 ? " " + std::to_string(settings.softening_length) + " m" : " = body radius",
             "; collisions: ", collision_model_name(settings.collisions.model), "; time steps: ",
-            settings.block_levels > 0 ? "block (" + std::to_string(settings.block_levels) + " levels)" : "global",
+            settings.block_levels > 0 ? "block (" + std::to_string(settings.block_levels) + " levels, limiter " +
+                                            (settings.block_limiter ? "on" : "off") + ")"
+                                      : "global",
             "; threads ", omp_get_max_threads());
 
   System sys(std::move(bodies), settings, t0);

@@ -4,6 +4,7 @@
 // finds and resolves collisions in time order.
 #include <Eigen/Dense>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -359,8 +360,13 @@ StepReport System::block_step(double dt_limit) {
     return k;
   };
   level_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) level_[i] = level_for(w[i], L);
+  {
+    const std::vector<int> floor = limiter_floor(T);
+    for (std::size_t i = 0; i < n; ++i) level_[i] = std::max(level_[i], floor[i]);
+  }
   int K = 0;
-  for (std::size_t i = 0; i < n; ++i) K = std::max(K, level_[i] = level_for(w[i], L));
+  for (std::size_t i = 0; i < n; ++i) K = std::max(K, level_[i]);
   const std::int64_t S = std::int64_t{1} << K;
   const double d = std::ldexp(T, -K);
   // open every body's step
@@ -405,6 +411,25 @@ StepReport System::block_step(double dt_limit) {
     for (std::size_t i = 0; i < n; ++i)
       active[i] = sub % (std::int64_t{1} << (K - level_[i])) == 0 || (touched && touched_[i]);
     forces(d, &active);
+    // the limiter: a body more than limiter_gap levels coarser than a body
+    // that could reach it within T closes its step now (with its force here)
+    // and reopens finer
+    std::vector<int> floor;
+    if (s_.block_limiter && sub < S) {
+      // the coarsest level here: a running body's, or what a reopening one wants
+      int coarsest = K;
+      for (std::size_t i = 0; i < n; ++i) coarsest = std::min(coarsest, active[i] ? level_for(wanted(i), K) : level_[i]);
+      floor = limiter_floor(T, &active, coarsest);
+      std::vector<char> woken(n, 0);
+      bool any = false;
+      for (std::size_t i = 0; i < n; ++i)
+        if (!active[i] && level_[i] < floor[i]) woken[i] = 1, any = true;
+      if (any) {
+        forces(d, &woken);
+        for (std::size_t i = 0; i < n; ++i) active[i] |= woken[i];
+        rep.woken += static_cast<std::size_t>(std::count(woken.begin(), woken.end(), 1));
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       if (!active[i]) continue;
       const double D = t_local - t_open_[i];
@@ -413,6 +438,7 @@ StepReport System::block_step(double dt_limit) {
       if (sub == S) continue;
       // reopen at the coarsest level within the body's step whose step starts here
       int k = level_for(wanted(i), K);
+      if (!floor.empty()) k = std::max(k, floor[i]);
       while (sub % (std::int64_t{1} << (K - k)) != 0) ++k;
       level_[i] = k;
       t_open_[i] = t_local;
@@ -428,6 +454,56 @@ StepReport System::block_step(double dt_limit) {
   ++steps_;
   check_finite();
   return rep;
+}
+
+std::vector<int> System::limiter_floor(double T, const std::vector<char>* from, int coarsest) {
+  const std::size_t n = b_.size();
+  std::vector<int> floor(n, 0);
+  if (!s_.block_limiter || n < 2) return floor;
+  auto reach = [&](std::uint32_t i) { return b_.r[i] + get(b_.v, i).norm() * T; };
+  // the gravity tree of these positions (the last force evaluation's), or a
+  // fresh neighbour tree
+  if (s_.gravity == GravityMethod::tree && tree_.size() == n) {
+    tree_.set_reach(reach);
+  } else {
+    std::vector<double> r(n);
+    for (std::uint32_t i = 0; i < n; ++i) r[i] = reach(i);
+    tree_.build(b_.x, {}, {}, r);
+  }
+  auto raise = [&](std::uint32_t i, int k) {
+    std::atomic_ref<int> f(floor[i]);
+    int now = f.load(std::memory_order_relaxed);
+    while (now < k && !f.compare_exchange_weak(now, k, std::memory_order_relaxed)) {
+    }
+  };
+  auto pair = [&](std::uint32_t i, std::uint32_t j) {
+    raise(i, level_[j] - Settings::limiter_gap);
+    raise(j, level_[i] - Settings::limiter_gap);
+  };
+  if (!from) {
+    tree_.visit_close_pairs(pair);
+    return floor;
+  }
+  // the pairs of the flagged bodies alone: the ones whose step ends here
+  // (the finest among them at every drift), and of those only the ones more
+  // than the gap finer than the coarsest level (no other raises a floor; a
+  // coarser body reopening here learns its floor from its finer neighbours,
+  // whose steps end here too)
+#pragma omp parallel if (n > 1024)
+  {
+    std::vector<std::uint32_t> near;
+#pragma omp for schedule(dynamic, 64)
+    for (std::int64_t jj = 0; jj < static_cast<std::int64_t>(n); ++jj) {
+      const auto j = static_cast<std::uint32_t>(jj);
+      if (!(*from)[j] || level_[j] - Settings::limiter_gap <= coarsest) continue;
+      near.clear();
+      const double p[3] = {b_.x[3 * j], b_.x[3 * j + 1], b_.x[3 * j + 2]};
+      tree_.query(p, reach(j), near);
+      for (const std::uint32_t i : near)
+        if (i != j) pair(i, j);
+    }
+  }
+  return floor;
 }
 
 // The drift with collisions: every body moves on a straight line

@@ -162,6 +162,74 @@ TEST(BlockSteps, ColdCloudReaccumulatesThroughMergers) {
   EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 2e-3 * std::abs(t0.energy()));
 }
 
+namespace {
+struct Flyby {
+  double impulse = 0, momentum_error = 0, global_impulse = 0;
+  std::size_t woken = 0;
+};
+// A small fast body B flies past a large one A at rest (equal densities, G =
+// 1, point masses, no collisions): radius 0.1 and 1e-6, impact parameter 0.2,
+// speed 1000, from x = -2 to +2. Near A, B's acceleration puts it about eight
+// levels finer than A, whose own step (its density's, 1.9e-3) is ten times
+// the passage time b / v. Returns B's momentum change (the impulse A should
+// receive back) and the total momentum's change, for block steps with the
+// limiter on or off, and B's momentum change with one global step.
+Flyby flyby(bool limiter) {
+  Flyby out;
+  for (int block = 0; block < 2; ++block) {
+    Bodies b;
+    const double rho = 1.0 / (4.0 / 3.0 * M_PI * 1e-3);  // A: mass 1, radius 0.1
+    const double xa[3] = {0, 0, 0}, va[3] = {0, 0, 0}, xb[3] = {-2, 0.2, 0}, vb[3] = {1000, 0, 0};
+    b.add(xa, va, 1.0, 0.1, 0);
+    b.add(xb, vb, rho * 4.0 / 3.0 * M_PI * 1e-18, 1e-6, 1);
+    Settings s;
+    s.gravity = GravityMethod::direct;
+    s.tree.G = 1.0;
+    s.softening_length = 0;
+    s.collisions.model = CollisionModel::none;
+    s.block_levels = block ? 10 : 0;
+    s.block_limiter = limiter;
+    System sys(std::move(b), s);
+    const double t_end = 4.0 / 1000;
+    double p0[3], p1[3];
+    auto momentum = [&](double* p) {
+      const Bodies& q = sys.bodies();
+      for (int c = 0; c < 3; ++c) p[c] = q.m[0] * q.v[c] + q.m[1] * q.v[3 + c];
+    };
+    momentum(p0);
+    while (sys.time() < t_end) out.woken += sys.step(t_end - sys.time()).woken;
+    momentum(p1);
+    const Bodies& q = sys.bodies();
+    const double J = q.m[1] * std::hypot(q.v[3] - 1000, q.v[4], q.v[5]);
+    if (block) {
+      out.impulse = J;
+      out.momentum_error = std::hypot(p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]);
+    } else {
+      out.global_impulse = J;
+    }
+  }
+  return out;
+}
+}  // namespace
+
+// Saitoh & Makino (2009): without the limiter the large body, on a step
+// longer than the passage, misses most of the impulse the small one gives it,
+// and momentum is lost; woken to within two levels of the small body's, it
+// receives the impulse back. Reference: momentum conservation (exact for the
+// pairwise-symmetric direct forces of a global step) and the global step's
+// deflection.
+TEST(BlockSteps, TheLimiterWakesASlowBodyForAFastFlyby) {
+  const Flyby on = flyby(true), off = flyby(false);
+  std::printf("flyby: impulse %.4e (global step %.4e); momentum lost: limiter on %.3f, off %.3f of it; %zu woken\n",
+              on.impulse, on.global_impulse, on.momentum_error / on.impulse, off.momentum_error / off.impulse, on.woken);
+  EXPECT_GT(on.woken, 0u);
+  EXPECT_LE(on.woken, 3u);  // a woken body reopens within the gap (at its own level it is woken again and again: 18)
+  EXPECT_EQ(off.woken, 0u);
+  EXPECT_NEAR(on.impulse, on.global_impulse, 0.02 * on.global_impulse);
+  EXPECT_LT(on.momentum_error, 0.05 * on.impulse);
+  EXPECT_GT(off.momentum_error, 0.3 * off.impulse);  // the case is hard enough to need the limiter
+}
+
 TEST(BlockSteps, SoftContactsAndFixedStepsAreRefused) {
   Settings s;
   s.collisions.model = CollisionModel::soft;

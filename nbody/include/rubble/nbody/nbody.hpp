@@ -111,6 +111,13 @@ struct Settings {
   /// (down to 1/2^block_levels) of the step of the slowest body that its own
   /// criteria allow (0: one global step). Not with the soft-sphere model.
   int block_levels = 0;
+  /// Block steps: the time-step limiter of Saitoh & Makino (2009), with the
+  /// immediate wake-up of Durier & Dalla Vecchia (2012): a body's level stays
+  /// within limiter_gap levels (2: a step at most 4 times longer) of every
+  /// body that could reach it within the block step; one coarser is woken (its
+  /// step closed and reopened finer) at once.
+  bool block_limiter = true;
+  static constexpr int limiter_gap = 2;
   CollisionSettings collisions;
 };
 
@@ -125,6 +132,7 @@ struct StepReport {
   double dt = 0;
   std::size_t collisions = 0, merges = 0, bounces = 0, springs_broken = 0;
   std::size_t substeps = 1;  ///< block steps: drifts of the finest level in this step
+  std::size_t woken = 0;     ///< block steps: steps the limiter closed early
 };
 
 class System {
@@ -159,6 +167,13 @@ class System {
   void forces(double contact_dt, const std::vector<char>* active = nullptr);
   double body_dt(std::size_t i) const;
   StepReport block_step(double dt_limit);
+  /// Block steps' limiter: for each body the coarsest level its neighbours
+  /// allow (the finest neighbour's level less Settings::limiter_gap), over the
+  /// pairs that could touch within T (all of them without `from`; else those
+  /// of the bodies `from` flags that are more than the gap finer than
+  /// `coarsest`, the coarsest level any body may take here); all zero with
+  /// the limiter off.
+  std::vector<int> limiter_floor(double T, const std::vector<char>* from = nullptr, int coarsest = 0);
   void check_finite() const;  ///< NumericalError naming the first body with a non-finite position or velocity
   void kick(double dt);
   void drift(double dt, StepReport& rep);
