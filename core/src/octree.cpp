@@ -130,10 +130,12 @@ template <bool Quad, bool Soft>
   s.ax += ax, s.ay += ay, s.az += az, s.phi += phi;
 }
 
-// Particles of opened leaves; the target itself and coincident points are
-// excluded by r² > 0. With spline softening the leaves that lie beyond both
-// supports from the whole group come first and take the Newtonian kernel
-// alone (one square root and one division instead of the spline's branches).
+// Particles of opened leaves. With spline softening the leaves that lie
+// beyond both supports from the whole group, and at least 1e-6 of the root's
+// size away (so that no pair rounds to one single-precision point), come
+// first and take the Newtonian kernel alone (one square root and one division
+// instead of the spline's branches); in the rest the target itself and
+// coincident points are excluded by r² > 0.
 template <bool Spline>
 [[gnu::always_inline]] inline void sum_points(const Points& p, const Target& t, Sum& s) {
   real ax = 0, ay = 0, az = 0, phi = 0;
@@ -182,7 +184,7 @@ struct Targets {
 // One group's sums, compiled for several instruction sets and chosen at run
 // time (GCC function multiversioning), so a generic build still uses the
 // vector width of the machine it runs on.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RUBBLE_NO_CLONES)
+#if defined(__x86_64__) && defined(__GNUC__) && __GNUC__ >= 12 && !defined(__clang__) && !defined(RUBBLE_NO_CLONES)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
 void sum_group(const Cells& cells, const Points& points, const Targets& t, bool quad, bool spline_soft,
@@ -569,7 +571,7 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
   if (!(s.theta > 0)) throw std::invalid_argument("octree: theta must be positive");
   if (!active.empty() && active.size() != n_) throw std::invalid_argument("octree: active flags have the wrong size");
   const bool quad = s.order >= 2, spline_soft = s.softening == Softening::spline;
-  const double inv_theta = 1.0 / s.theta, G = s.G, alpha = s.relative_tolerance;
+  const double inv_theta = 1.0 / s.theta, G = s.G, alpha = s.relative_tolerance, far_floor = 1e-6 * L_;
   // the frame of the single-precision sums (L_, M_ from the build)
   const double linv = 1.0 / L_, minv = 1.0 / M_, acc_scale = G * M_ * linv * linv, pot_scale = G * M_ * linv;
 
@@ -633,14 +635,14 @@ WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::
           i = nd.next;
         } else if (nd.leaf) {
           bool far = false;
-          if (spline_soft) {  // the leaf's box beyond both supports from the group's box
+          if (spline_soft) {  // the leaf's box beyond both supports (and 1e-6 L_) from the group's box
             const double* box = &node_box_[6 * i];
             double b2 = 0;
             for (int d = 0; d < 3; ++d) {
               const double t = std::max({glo[d] - box[3 + d], 0.0, box[d] - ghi[d]});
               b2 += t * t;
             }
-            const double e = std::max(nd.eps, geps);
+            const double e = std::max({nd.eps, geps, far_floor});
             far = b2 > e * e;
           }
           (far ? S.far_leaves : S.near_leaves).push_back(i);
@@ -893,10 +895,13 @@ std::size_t Octree::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t t = b(order_) + b(keys_) + b(px_) + b(py_) + b(pz_) + b(pm_) + b(peps_) + b(preach_) + b(nodes_) +
                   b(moments_) + b(node_box_) + b(node_reach_) + b(groups_);
-  for (const auto& s : scratch_)
+  for (const auto& s : scratch_) {
     for (const auto* v : {&s.cx, &s.cy, &s.cz, &s.cm, &s.ce, &s.ct, &s.q0, &s.q1, &s.q2, &s.q3, &s.q4, &s.q5, &s.px, &s.py,
                           &s.pz, &s.pm, &s.pe, &s.tx, &s.ty, &s.tz, &s.te})
       t += b(*v);
+    for (const auto* v : {&s.cell_nodes, &s.far_leaves, &s.near_leaves, &s.target}) t += b(*v);
+    t += b(s.sums) + b(s.pairs);
+  }
   return t;
 }
 

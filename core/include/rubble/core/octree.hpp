@@ -153,12 +153,15 @@ class Octree {
   std::vector<std::uint32_t> order_;
   std::vector<std::uint64_t> keys_;
   std::vector<double> px_, py_, pz_, pm_, peps_, preach_;
-  // The units of the single-precision sums: lengths in L_ (the root's size),
-  // masses in M_ (the total mass), so that every packed value is of order one.
+  // The units of the single-precision sums: lengths in L_ (the root's size,
+  // or its largest softening if larger), masses in M_ (the total mass), so
+  // that every packed value is of order one.
   double L_ = 1.0, M_ = 1.0;
-  // Nodes, depth first. What the walks read for every node they visit is one
-  // cache line (Node); the moments a gravity walk copies for an accepted cell
-  // are half of one (Moments, single precision in the units above).
+  // Nodes, depth first. What the gravity walk reads for every node it visits
+  // is one cache line (Node; the box only for an opened leaf under spline
+  // softening); the moments it copies for an accepted cell are half of one
+  // (Moments, single precision in the units above). The neighbour walks read
+  // the Node and the box (and the reach where it is not the softening).
   struct alignas(64) Node {
     double com[3];               ///< centre of mass (the box centre if massless)
     double size;                 ///< longest side of the tight box
