@@ -380,6 +380,7 @@ StepReport System::block_step(double dt_limit) {
   std::vector<char> active;
   const double t_start = time_;
   for (std::int64_t sub = 1; sub <= S; ++sub) {
+    drift_start_ = static_cast<double>(sub - 1) * d;
     drift(d, rep);
     time_ = sub == S ? t_start + T : t_start + static_cast<double>(sub) * d;
     const double t_local = static_cast<double>(sub) * d;
@@ -588,6 +589,18 @@ void System::drift(double dt, StepReport& rep) {
     }
   }
 
+  // A kick-drift-kick drift moves bodies with their half-step velocities; at
+  // tau into the drift the orbit's velocity is that plus this shift,
+  // a (tau - dt/2) (block steps: the opening acceleration times the time
+  // since the step opened less its opening half kick). The kinetic energy a
+  // collision removes is counted with the orbit's velocities (with the
+  // half-step ones the budget is off at first order in dt).
+  const bool opened = block && t_open_.size() == n;
+  auto shift = [&](std::uint32_t k, double tau) {
+    return opened ? Vec(get(a_open_, k) * (drift_start_ + tau - t_open_[k] - h_open_[k]))
+                  : Vec(get(a_, k) * (tau - 0.5 * dt));
+  };
+
   const std::size_t max_events = 100 * n + 100000;
   std::size_t events = 0;
   std::vector<std::uint32_t> candidates, near;
@@ -627,12 +640,22 @@ void System::drift(double dt, StepReport& rep) {
       }
       const double W_before = gravity ? merger_potential(e.i, e.j, tau, x0, dead, near) : 0.0;
       if (block) mergers_.push_back({e.i, e.j, b_.m[e.i], b_.m[e.j]});
-      dissipated_ += merge(b_, e.i, e.j);
+      // the merger itself with the half-step velocities (so that angular
+      // momentum is kept exactly); its loss of relative kinetic energy,
+      // mu |u|^2 / 2, taken with the orbit's relative velocity u + ds
+      const double mu = b_.m[e.i] * b_.m[e.j] / (b_.m[e.i] + b_.m[e.j]);
+      const Vec u = get(b_.v, e.j) - get(b_.v, e.i), ds = shift(e.j, tau) - shift(e.i, tau);
+      dissipated_ += merge(b_, e.i, e.j) + 0.5 * mu * ((u + ds).squaredNorm() - u.squaredNorm());
       dead[e.j] = 1;
       if (gravity) dissipated_ += W_before - merger_potential(e.i, e.i, tau, x0, dead, near);
       ++rep.merges;
     } else {
+      // resolved with the half-step velocities (the drift's: the pair must
+      // separate on its lines); the impulse J on j changes the orbit's
+      // kinetic energy by J . ds more than the half-step one
+      const Vec vj = get(b_.v, e.j), ds = shift(e.j, tau) - shift(e.i, tau);
       dissipated_ += bounce(b_, e.i, e.j, s_.collisions.restitution_normal, s_.collisions.restitution_tangential);
+      dissipated_ -= b_.m[e.j] * (get(b_.v, e.j) - vj).dot(ds);
       ++rep.bounces;
     }
     for (std::uint32_t k : {e.i, e.j}) {

@@ -5,6 +5,8 @@
 // hypervelocity crossings inside one step).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <Eigen/Dense>
 #include <cmath>
 
@@ -147,20 +149,37 @@ TEST(Collisions, ObliqueBounceChangesSpinsAsTheModelSays) {
 }
 
 TEST(Collisions, TwoBodyFallEnergyBudgetCloses) {
-  // Two spheres released at rest 50 m apart fall together and merge; the
-  // mutual potential at contact and the kinetic energy leave the budget
-  // through dissipated(), so E + dissipated is the initial energy.
-  Bodies b = pair(Vec(0, 0, 0), Vec::Zero(), Vec::Zero(), 1e9, 5.0, Vec(50, 0, 0), Vec::Zero(), Vec::Zero(), 1e9, 5.0);
-  Settings s;
-  s.gravity = GravityMethod::direct;
-  s.eta = 0.002;
-  System sys(std::move(b), s);
-  const double E0 = sys.totals().energy();
-  int guard = 0;
-  while (sys.bodies().size() > 1 && ++guard < 200000) sys.step(1e30);
-  ASSERT_EQ(sys.bodies().size(), 1u);
-  const double E = sys.totals().energy() + sys.dissipated();
-  EXPECT_NEAR(E, E0, 1e-3 * std::abs(E0));
+  // Two spheres released at rest 50 m apart fall together and merge, or
+  // bounce once with eps_n = 0.5; the mutual potential at contact (merging)
+  // and the kinetic energy the collision removes leave the budget through
+  // dissipated(), so E + dissipated is the initial energy. The collision's
+  // kinetic-energy loss is taken with the orbit's velocities at the contact
+  // instant, not the drift's half-step ones: with those the budget was off by
+  // up to 1e-2 of E0 (merging, spline, eta 0.004; bouncing 1.5e-2), varying
+  // with where in its step the contact fell. Measured now: at most 8.3e-5
+  // (merging) and 1.2e-4 (bouncing).
+  for (auto model : {CollisionModel::merge, CollisionModel::bounce})
+    for (auto soft : {octree::Softening::plummer, octree::Softening::spline})
+      for (double eta : {0.004, 0.002, 0.001}) {
+        Bodies b = pair(Vec(0, 0, 0), Vec::Zero(), Vec::Zero(), 1e9, 5.0, Vec(50, 0, 0), Vec::Zero(), Vec::Zero(), 1e9, 5.0);
+        Settings s;
+        s.gravity = GravityMethod::direct;
+        s.tree.softening = soft;
+        s.eta = eta;
+        s.collisions.model = model;
+        s.collisions.restitution_normal = 0.5;
+        System sys(std::move(b), s);
+        const double E0 = sys.totals().energy();
+        int guard = 0;
+        std::size_t bounces = 0;
+        while (sys.bodies().size() > 1 && bounces == 0 && ++guard < 200000) bounces += sys.step(1e30).bounces;
+        if (model == CollisionModel::merge) ASSERT_EQ(sys.bodies().size(), 1u);
+        else ASSERT_EQ(bounces, 1u);
+        const double E = sys.totals().energy() + sys.dissipated();
+        std::printf("%s, %s eta %.3f: (E + D - E0) / |E0| = %.2e\n", model == CollisionModel::merge ? "merge" : "bounce",
+                    soft == octree::Softening::spline ? "spline" : "plummer", eta, (E - E0) / std::abs(E0));
+        EXPECT_NEAR(E, E0, 2e-4 * std::abs(E0));
+      }
 }
 
 TEST(Collisions, OverlappingSpheresSeparateWithoutDoubleCounting) {

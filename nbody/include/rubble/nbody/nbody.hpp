@@ -193,6 +193,7 @@ class System {
   // drift's removed bodies, mergers (survivor, removed, their masses before)
   // and bodies whose velocity a collision changed.
   std::vector<double> t_coll_, t_open_, h_open_, a_open_;
+  double drift_start_ = 0;  ///< block steps: the drift's start, local time within the block step
   std::vector<int> level_;
   struct Merger {
     std::uint32_t i, j;
