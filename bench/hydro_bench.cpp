@@ -57,16 +57,21 @@ int main(int argc, char** argv) {
   double dx = 1.0 / side;
   auto pts = cubic_lattice({0, 0, 0}, {1, 1, 1}, dx);
   const auto& basalt = std::get<Tillotson>(find_material("basalt")->eos);
-  SolidModel solid = find_material("basalt")->solid;
+  const SolidDefaults& lib = find_material("basalt")->solid;
+  SolidModel solid;
+  solid.shear_modulus = lib.shear_modulus;
+  solid.bulk_modulus = lib.bulk_modulus;
   if (effects != "fluid") {
-    solid.yield = YieldModel::collins;
-    solid.cohesion = 1e6;
+    Collins c = *lib.collins;
+    c.cohesion = 1e6;
+    solid.strength = c;
   }
-  if (effects == "fracture" || effects == "all") solid.fracture = FractureModel::grady_kipp;
+  if (effects == "fracture" || effects == "all") solid.fracture = GradyKipp{*lib.weibull};
   if (effects == "porosity" || effects == "all") {
-    solid.porosity = PorosityModel::p_alpha;
-    solid.alpha0 = 1.5;
-    solid.c_0 = std::sqrt(basalt.A / basalt.rho0);
+    PAlpha pa = *lib.p_alpha;
+    pa.alpha0 = 1.5;
+    pa.c_0 = std::sqrt(basalt.A / basalt.rho0);
+    solid.porosity = pa;
   }
   if (effects != "fluid" && effects != "strength" && effects != "fracture" && effects != "porosity" &&
       effects != "all") {
@@ -75,7 +80,7 @@ int main(int argc, char** argv) {
   }
   SphSettings s;
   const Layout layout = effects_of(s, {solid}).layout();
-  const double rho = basalt.rho0 / solid.alpha0;
+  const double rho = basalt.rho0 / solid.alpha0();
   // neighbours within 2h: (4 pi/3) (2 eta)^3 = K  =>  eta = (3K/(4 pi))^(1/3) / 2
   double eta = 0.5 * std::cbrt(3.0 * neighbours / (4.0 * M_PI));
   Particles p;
@@ -94,13 +99,13 @@ int main(int argc, char** argv) {
     p.id[i] = static_cast<std::int64_t>(i);
     if (layout.stress >= 0)
       for (int c = 0; c < 5; ++c) p.var(layout.stress + c)[i] = 1e5 * r.normal();
-    if (layout.distention >= 0) p.var(layout.distention)[i] = solid.alpha0;
+    if (layout.distention >= 0) p.var(layout.distention)[i] = solid.alpha0();
   }
   // The lattice is set-up only: freed, so that the peak RSS is the solver's
   // (until 2026-12-16 it stayed alive and added 24 B per particle).
   std::vector<Point>().swap(pts);
   if (layout.damage >= 0) {
-    FlawBody all{&solid, std::vector<std::size_t>(p.n), 1.0, 0};
+    FlawBody all{solid.flaws(), std::vector<std::size_t>(p.n), 1.0, 0};
     for (std::size_t i = 0; i < p.n; ++i) all.members[i] = i;
     seed_flaws({all}, 1, p);
   }

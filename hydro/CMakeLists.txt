@@ -7,6 +7,14 @@ add_library(rubble_hydro
   src/lattice.cpp
   src/leapfrog.cpp
   src/materials.cpp
+  src/models/collins.cpp
+  src/models/epsilon_alpha.cpp
+  src/models/filling_factor.cpp
+  src/models/flaws.cpp
+  src/models/p_alpha.cpp
+  src/models/params.cpp
+  src/models/tensor_damage.cpp
+  src/models/von_mises.cpp
   src/neighbours.cpp
   src/particles.cpp
   src/scene.cpp

@@ -78,6 +78,12 @@ add_test(NAME docs.scene_defaults
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_scene_defaults.py $<TARGET_FILE:rubble>
                  ${CMAKE_SOURCE_DIR}/docs/scenes.md ${CMAKE_CURRENT_BINARY_DIR}/scene_defaults)
 set_tests_properties(docs.scene_defaults PROPERTIES LABELS "docs")
+# Every registered solid model's keys and defaults (`rubble hydro models`)
+# against its table in docs/scenes.md.
+add_test(NAME docs.solid_models
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_solid_models.py $<TARGET_FILE:rubble>
+                 ${CMAKE_SOURCE_DIR}/docs/scenes.md)
+set_tests_properties(docs.solid_models PROPERTIES LABELS "docs")
 # The tree cites papers by author and year, never anything a user of the
 # repository does not have (internal source names, issue numbers, files
 # outside it).

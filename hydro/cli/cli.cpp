@@ -50,7 +50,7 @@ void run_eos(const EosOptions& o) {
     for (const auto& sm : sc.materials) {
       names += (names.empty() ? "" : ", ") + sm.name;
       if (sm.name == o.material) {
-        m = MaterialEntry{sm.name, "from " + o.scene, sm.source, sm.eos, sm.solid};
+        m = MaterialEntry{sm.name, "from " + o.scene, sm.source, sm.eos, {}};
         found = true;
       }
     }
@@ -140,7 +140,7 @@ void run_materials() {
     }
     std::printf("%-14s %-14s %s\n", "", "", params.c_str());
     // Default solid parameters, used when a scene turns a model on.
-    const SolidModel& d = m.solid;
+    const SolidDefaults& d = m.solid;
     std::string solid;
     auto add = [&](const char* key, double v, const char* unit) {
       if (v == 0.0) return;
@@ -150,16 +150,38 @@ void run_materials() {
     };
     add("shear_modulus", d.shear_modulus, "Pa");
     add("bulk_modulus", d.bulk_modulus, "Pa");
-    add("cohesion", d.cohesion, "Pa");
-    if (d.friction_intact > 0) add("friction_angle_intact", std::atan(d.friction_intact), "rad");
-    if (d.friction_damaged > 0) add("friction_angle_damaged", std::atan(d.friction_damaged), "rad");
-    add("yield_max", d.yield_max, "Pa");
-    add("weibull_k", d.weibull_k, "m^-3");
-    add("weibull_m", d.weibull_m, "");
-    add("p_e", d.p_e, "Pa");
-    add("p_s", d.p_s, "Pa");
-    add("c_e", d.c_e, "m/s");
+    if (d.von_mises) add("cohesion", d.von_mises->cohesion, "Pa");
+    if (d.collins) {
+      add("friction_angle_intact", d.collins->friction_angle_intact, "rad");
+      add("friction_angle_damaged", d.collins->friction_angle_damaged, "rad");
+      add("yield_max", d.collins->yield_max, "Pa");
+    }
+    if (d.weibull) {
+      add("weibull_k", d.weibull->weibull_k, "m^-3");
+      add("weibull_m", d.weibull->weibull_m, "");
+    }
+    if (d.p_alpha) {
+      add("p_e", d.p_alpha->p_e, "Pa");
+      add("p_s", d.p_alpha->p_s, "Pa");
+      add("c_e", d.p_alpha->c_e, "m/s");
+    }
     if (!solid.empty()) std::printf("%-14s %-14s solid defaults: %s\n", "", "", solid.c_str());
+  }
+}
+
+// The registered solid models and their scene keys; --tsv for scripts
+// (table, model, key, unit, default per line), checked against docs/scenes.md.
+void run_models(bool tsv) {
+  for (const auto& m : solid_model_registry()) {
+    if (tsv) {
+      if (m.keys.empty()) std::printf("%s\t%s\t\t\t\n", m.table, m.name);
+      for (const auto& k : m.keys)
+        std::printf("%s\t%s\t%s\t%s\t%s\n", m.table, m.name, k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
+      continue;
+    }
+    std::printf("[materials.NAME.%s] model = \"%s\"   evolves: %s\n", m.table, m.name, m.fields);
+    if (m.keys.empty()) std::printf("    (no keys of its own)\n");
+    for (const auto& k : m.keys) std::printf("    %-24s %-8s %s\n", k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
   }
 }
 
@@ -190,6 +212,12 @@ void add_hydro_command(CLI::App& parent, int& exit_code) {
 
   auto* mats = hydro->add_subcommand("materials", "List the shipped material library with parameters and sources");
   mats->callback([] { run_materials(); });
+
+  auto tsv = std::make_shared<bool>(false);
+  auto* models = hydro->add_subcommand(
+      "models", "List the solid models (strength, fracture, porosity) with their scene keys and defaults");
+  models->add_flag("--tsv", *tsv, "One key per line: table, model, key, unit, default (tab-separated)");
+  models->callback([tsv] { run_models(*tsv); });
 
   auto opts = std::make_shared<EosOptions>();
   auto* eos = hydro->add_subcommand("eos", "Pressure, sound speed and EOS regime of a library material at a state");

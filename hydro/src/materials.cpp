@@ -17,29 +17,32 @@ Tillotson tillotson(double rho0, double A, double B, double E0, double E_iv, dou
 
 // Solid parameters of Rutz n.d. Table 1 (target column). The cohesion and the
 // porosity alpha0 vary between that study's runs, so they have no default.
-SolidModel basalt_solid() {
-  SolidModel s;
+SolidDefaults basalt_solid() {
+  SolidDefaults s;
   s.shear_modulus = 2.27e10;
   s.bulk_modulus = 2.67e10;
-  s.friction_intact = std::tan(0.982793);
-  s.friction_damaged = std::tan(0.540419);
-  s.yield_max = 3.5e9;
-  s.weibull_k = 1e61;
-  s.weibull_m = 16.0;
-  s.p_e = 1e6;
-  s.p_s = 2.13e8;
-  s.c_e = 100.0;
+  Collins c;
+  c.friction_angle_intact = 0.982793;
+  c.friction_angle_damaged = 0.540419;
+  c.yield_max = 3.5e9;
+  s.collins = finish_collins(c);
+  s.weibull = Weibull{1e61, 16.0};
+  PAlpha pa;
+  pa.p_e = 1e6;
+  pa.p_s = 2.13e8;
+  pa.c_e = 100.0;
+  s.p_alpha = pa;
   return s;
 }
 
 // Rutz n.d. Table 1 (projectile column): mu, K, and the von Mises yield stress
 // 276 MPa (the table's Y_M; the yield strength of 6061-T6 aluminium). The
 // friction angles are 0 there, which makes Collins's curve constant.
-SolidModel aluminium_solid() {
-  SolidModel s;
+SolidDefaults aluminium_solid() {
+  SolidDefaults s;
   s.shear_modulus = 2.69e10;
   s.bulk_modulus = 5.23e10;
-  s.cohesion = 2.76e8;
+  s.von_mises = VonMises{2.76e8};
   return s;
 }
 

@@ -29,7 +29,10 @@ void read_sections(Scene& sc, SceneBody& b, std::size_t mi, const config::Table&
   // A contact binary's sections are in its cores (ADRC n.d.: both parts of
   // each core draw from the ranges); the regolith keeps its material.
   const bool cores = b.shape.kind == ShapeKind::contact_binary;
-  auto strong = [&](std::size_t m) { return sc.materials[m].solid.strength(); };
+  auto strong = [&](std::size_t m) {  // a strength model with a cohesion to vary
+    const auto& st = sc.materials[m].solid.strength;
+    return st && !std::holds_alternative<FillingFactorStrength>(*st);
+  };
   if (!cores && !strong(mi))
     sec.fail("count", "the body's material '" + sc.materials[mi].name + "' has no [strength] to vary");
   if (cores && !strong(b.core_material) && !strong(b.inner_core_material))
@@ -51,7 +54,14 @@ void read_sections(Scene& sc, SceneBody& b, std::size_t mi, const config::Table&
       if (!strong(base)) return base;
       SceneMaterial m = sc.materials[base];
       m.name = sc.materials[base].name + "/section" + std::to_string(k);
-      if (cohesion) m.solid.cohesion = rng.uniform(cohesion->first, cohesion->second);
+      if (cohesion) {
+        const double y0 = rng.uniform(cohesion->first, cohesion->second);
+        std::visit(
+            [&](auto& model) {
+              if constexpr (requires { model.cohesion; }) model.cohesion = y0;
+            },
+            *m.solid.strength);
+      }
       if (shear) m.solid.shear_modulus = rng.uniform(shear->first, shear->second);
       m.source += "; random section " + std::to_string(k) + " of body '" + b.name + "'";
       sc.materials.push_back(std::move(m));

@@ -147,26 +147,26 @@ Particles build_particles(const Scene& sc) {
   std::vector<FlawBody> flaw_bodies;
   for (std::size_t i = 0; i < n; ++i) {
     const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
-    if (s.porous()) p.var(layout.distention)[i] = s.alpha0;
+    if (s.porous()) p.var(layout.distention)[i] = s.alpha0();
     if (s.filling()) p.var(layout.reference_density)[i] = p.var(RHO)[i];  // unstressed at t = 0
-    if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.initial_damage);
+    if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.flaws()->initial_damage);
     if (s.tensor_damage())
-      for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.initial_damage);
+      for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.flaws()->initial_damage);
   }
   for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
     const std::size_t first = flaw_bodies.size();
     for (std::size_t i = 0; i < n; ++i) {
       if (p.body[i] != static_cast<std::int32_t>(bi)) continue;
-      const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
-      if (!s.fractures()) continue;
+      const Weibull* w = sc.materials[static_cast<std::size_t>(p.material[i])].solid.flaws();
+      if (!w) continue;
       auto it = std::find_if(flaw_bodies.begin() + static_cast<std::ptrdiff_t>(first), flaw_bodies.end(),
                              [&](const FlawBody& f) {
-                               return f.model->weibull_k == s.weibull_k && f.model->weibull_m == s.weibull_m &&
-                                      f.model->flaws_per_particle == s.flaws_per_particle;
+                               return f.model->weibull_k == w->weibull_k && f.model->weibull_m == w->weibull_m &&
+                                      f.model->flaws_per_particle == w->flaws_per_particle;
                              });
       if (it == flaw_bodies.end()) {  // the body's first part keeps the body's stream
         const std::size_t part = flaw_bodies.size() - first;
-        flaw_bodies.push_back({&s, {}, 0.0, bi + part * sc.bodies.size()});
+        flaw_bodies.push_back({w, {}, 0.0, bi + part * sc.bodies.size()});
         it = flaw_bodies.end() - 1;
       }
       it->members.push_back(i);

@@ -88,7 +88,7 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     for (std::size_t i = 0; i < p.n; ++i) {
       const SolidModel& s = scene.materials[static_cast<std::size_t>(p.material[i])].solid;
       if (s.porous()) alpha[i] = p.var(l.distention)[i];
-      else if (s.filling()) alpha[i] = s.matrix_density / sph.density()[i];
+      else if (const FillingFactor* f = s.filling_factor()) alpha[i] = f->matrix_density / sph.density()[i];
     }
   }
   std::vector<double> damage_tensor;
@@ -143,9 +143,9 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     if (!m.base.empty()) rec.texts.push_back({"base", m.base});
     rec.texts.push_back({"source", m.source});
     for (const auto& par : eos_parameters(m.eos)) rec.numbers.push_back({par.key, par.value});
-    rec.texts.push_back({"strength", yield_model_name(m.solid.yield)});
-    rec.texts.push_back({"fracture", fracture_model_name(m.solid.fracture)});
-    rec.texts.push_back({"porosity", porosity_model_name(m.solid.porosity)});
+    rec.texts.push_back({"strength", yield_model_name(m.solid.yield_model())});
+    rec.texts.push_back({"fracture", fracture_model_name(m.solid.fracture_model())});
+    rec.texts.push_back({"porosity", porosity_model_name(m.solid.porosity_model())});
     for (const auto& par : solid_parameters(m.solid)) rec.numbers.push_back({par.key, par.value});
     w.add_material(rec);
   }
@@ -272,9 +272,9 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
             " bytes per particle of state)");
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const auto& m = scene.materials[k].solid;
-    if (m.strength() || m.fractures() || m.porous())
-      log::info("material '", scene.materials[k].name, "': strength ", yield_model_name(m.yield), ", fracture ",
-                fracture_model_name(m.fracture), ", porosity ", porosity_model_name(m.porosity));
+    if (m.has_strength() || m.fractures() || m.porous())
+      log::info("material '", scene.materials[k].name, "': strength ", yield_model_name(m.yield_model()), ", fracture ",
+                fracture_model_name(m.fracture_model()), ", porosity ", porosity_model_name(m.porosity_model()));
   }
   log::info("output: ", opt.out_dir.string(), ", ", scene.output_times.size(), " output times up to ",
             format_sim_time(t_end));

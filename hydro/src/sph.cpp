@@ -4,7 +4,6 @@
 #include <omp.h>
 
 #include <Eigen/Eigenvalues>
-#include <boost/math/tools/roots.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -61,14 +60,14 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
   e.conductivity = s.conductivity != 0.0;
   e.density_summation = s.density_summation;
   for (const auto& m : solids) {
-    e.strength = e.strength || m.strength();
+    e.strength = e.strength || m.has_strength();
     e.fracture = e.fracture || m.fractures();
     e.scalar_damage = e.scalar_damage || m.scalar_damage();
     e.tensor_damage = e.tensor_damage || m.tensor_damage();
     e.porosity = e.porosity || m.porous();
-    e.volumetric_strain = e.volumetric_strain || m.porosity == PorosityModel::epsilon_alpha;
+    e.volumetric_strain = e.volumetric_strain || m.epsilon_alpha();
     e.filling_factor = e.filling_factor || m.filling();
-    e.compaction_damage = e.compaction_damage || (m.porous() && m.compaction_damage);
+    e.compaction_damage = e.compaction_damage || m.compaction_damage();
   }
   e.artificial_stress = e.strength && s.artificial_stress != 0.0;
   e.self_gravity = s.self_gravity;
@@ -195,17 +194,8 @@ void Sph::gradient_loop(const Particles& p, const double* y) {
 
 namespace {
 
-// The EOS of a porous material is evaluated at the matrix density alpha rho
-// and its pressure divided by alpha (Rutz n.d. eq. 23).
-EosState material_state(const EquationOfState& eos, double rho, double u, double alpha) {
-  if (alpha == 1.0) return evaluate(eos, rho, u);
-  EosState s = evaluate(eos, alpha * rho, u);
-  s.pressure /= alpha;
-  return s;
-}
-
 // Symmetric tensors as (xx yy zz xy xz yz).
-using Sym = std::array<double, 6>;
+using Sym = SymTensor;
 
 double second_invariant(const Sym& s) {
   return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
@@ -223,76 +213,31 @@ double max_principal(const Sym& s) {
   return es.eigenvalues()(2);  // increasing order
 }
 
-// Tensor damage: T (the cube-root damage tensor) of particle i, and D = T^3.
-Eigen::Matrix3d cube_root_damage(const Particles& p, const double* y, std::size_t i) {
+// Tensor damage: T (the cube-root damage tensor) of particle i, and its store.
+SymTensor cube_root_damage(const Particles& p, const double* y, std::size_t i) {
   const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
-  Sym t;
+  SymTensor t;
   for (std::size_t c = 0; c < 6; ++c) t[c] = y[(b + c) * n + i];
-  return to_matrix(t);
+  return t;
 }
 
-Eigen::Matrix3d cube(const Eigen::Matrix3d& T) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(T);
-  Eigen::Vector3d d = es.eigenvalues().cwiseMax(0.0).cwiseMin(1.0);
-  return es.eigenvectors() * d.cwiseProduct(d).cwiseProduct(d).asDiagonal() * es.eigenvectors().transpose();
-}
-
-// How many of particle i's flaws a strain opens (they are sorted).
-std::uint32_t opened_flaws(const Particles& p, std::size_t i, double strain) {
-  const double* f = p.flaw_strain.data() + p.flaw_start[i];
-  return static_cast<std::uint32_t>(std::upper_bound(f, f + p.flaw_count(i), strain) - f);
-}
-
-// Crack growth over the particle size, c_g / R_s with R_s = h (Rutz n.d. eq. 13).
-double crack_rate(const SolidModel& s, double D, double rho, double h) {
-  return 0.4 * std::sqrt((s.bulk_modulus + 4.0 / 3.0 * (1.0 - D) * s.shear_modulus) / rho) / h;
-}
-
-// Scalar damage: the local strain sigma_1 / ((1 - D) E) of the damaged stress.
-double scalar_strain(const SolidState& ls, const SolidModel& s) {
-  return ls.damage < 1.0 ? max_principal(ls.sigma) / ((1.0 - ls.damage) * s.youngs_modulus()) : 0.0;
-}
-
-// Tensor damage: the principal directions e of the strain that activates
-// flaws, eps = E_pp/2 - p/(3K) I (the deviatoric strain from the
-// pseudo-plastic strain E_pp, whose elastic value is S/G, and the volumetric
-// elastic strain of the undamaged pressure), that are in tension and not yet
-// broken (e.D.e < 1), with their strains. Returns how many were written.
-struct TensileDirection {
-  Eigen::Vector3d e;
-  double strain;
-};
-int tensile_directions(const Particles& p, const double* y, std::size_t i, const SolidState& ls, const SolidModel& s,
-                       const Eigen::Matrix3d& D, TensileDirection out[3]) {
-  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.plastic_strain);
-  const double xx = y[b * n + i], yy = y[(b + 1) * n + i], vol = -ls.eos.pressure / (3.0 * s.bulk_modulus);
-  const Sym eps = {0.5 * xx + vol,           0.5 * yy + vol,           -0.5 * (xx + yy) + vol,
-                   0.5 * y[(b + 2) * n + i], 0.5 * y[(b + 3) * n + i], 0.5 * y[(b + 4) * n + i]};
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(to_matrix(eps));
-  int m = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double strain = es.eigenvalues()(k);
-    const Eigen::Vector3d e = es.eigenvectors().col(k);
-    if (strain <= 0.0 || e.dot(D * e) >= 1.0) continue;
-    out[m++] = {e, strain};
-  }
-  return m;
-}
-
-void store(const Eigen::Matrix3d& T, const Particles& p, double* y, std::size_t i) {
+void store(const SymTensor& T, const Particles& p, double* y, std::size_t i) {
   const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
-  const double v[6] = {T(0, 0), T(1, 1), T(2, 2), T(0, 1), T(0, 2), T(1, 2)};
-  for (std::size_t c = 0; c < 6; ++c) y[(b + c) * n + i] = v[c];
+  for (std::size_t c = 0; c < 6; ++c) y[(b + c) * n + i] = T[c];
+}
+
+// The strain that activates tensor damage: particle i's pseudo-plastic strain
+// and its undamaged pressure.
+ActivatingStrain activating_strain(const Particles& p, const double* y, std::size_t i, double pressure, double K) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.plastic_strain);
+  return {{y[b * n + i], y[(b + 1) * n + i], y[(b + 2) * n + i], y[(b + 3) * n + i], y[(b + 4) * n + i]}, pressure, K};
 }
 
 }  // namespace
 
 std::array<double, 6> Sph::damage_tensor(const Particles& p, const double* y, std::size_t i) const {
   if (p.layout.damage_tensor < 0 || !solids_[static_cast<std::size_t>(p.material[i])].tensor_damage()) return {};
-  Eigen::Matrix3d D = cube(cube_root_damage(p, y, i));
-  return {D(0, 0), D(1, 1), D(2, 2), D(0, 1), D(0, 2), D(1, 2)};
+  return tensor_damage_state(cube_root_damage(p, y, i)).D;
 }
 
 double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
@@ -302,15 +247,12 @@ double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
   if (s.scalar_damage()) {
     double d = y[static_cast<std::size_t>(p.layout.damage) * n + i];
     D = d * d * d;
-  } else if (s.tensor_damage()) {  // the largest directional damage
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(cube_root_damage(p, y, i), Eigen::EigenvaluesOnly);
-    double d = std::clamp(es.eigenvalues()(2), 0.0, 1.0);
-    D = d * d * d;
+  } else if (s.tensor_damage()) {
+    D = largest_tensor_damage(cube_root_damage(p, y, i));
   }
-  if (s.porous() && s.compaction_damage && s.alpha0 > 1.0) {
+  if (s.compaction_damage() && s.alpha0() > 1.0) {
     double a = y[static_cast<std::size_t>(p.layout.distention) * n + i];
-    D += 1.0 - (a - 1.0) / (s.alpha0 - 1.0);
+    D += 1.0 - (a - 1.0) / (s.alpha0() - 1.0);
   }
   return std::clamp(D, 0.0, 1.0);
 }
@@ -323,31 +265,28 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   SolidState ls;
   if (pressure) {
     ls.eos.pressure = pressure[i];  // from this evaluation's EOS pass
-  } else if (s.filling()) {
-    ls.eos.pressure = ff_pressure(s, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
+  } else if (const FillingFactor* f = s.filling_factor()) {
+    ls.eos.pressure = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
   } else {
     double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
-    ls.eos = material_state(materials_[mi], rho, y[U * n + i], alpha);
+    ls.eos = evaluate_porous(materials_[mi], rho, y[U * n + i], alpha);
   }
   const double P = ls.eos.pressure;
-  Eigen::Matrix3d Dm = Eigen::Matrix3d::Zero();
+  TensorDamageState td{};
   if (s.tensor_damage()) {  // one decomposition of T gives D and its largest value
-    Dm = cube(cube_root_damage(p, y, i));
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(Dm, Eigen::EigenvaluesOnly);
-    ls.damage = std::clamp(es.eigenvalues()(2), 0.0, 1.0);
-    ls.damage_tensor = {Dm(0, 0), Dm(1, 1), Dm(2, 2), Dm(0, 1), Dm(0, 2), Dm(1, 2)};
+    td = tensor_damage_state(cube_root_damage(p, y, i));
+    ls.damage = td.largest;
+    ls.damage_tensor = td.D;
   } else {
     ls.damage = damage(p, y, i);
   }
   const double D = ls.damage;
-  if (s.strength()) {
+  if (s.has_strength()) {
     const double* S = y + static_cast<std::size_t>(p.layout.stress) * n + i;
     double sxx = S[0], syy = S[n], sxy = S[2 * n], sxz = S[3 * n], syz = S[4 * n];
     ls.S = {sxx, syy, -(sxx + syy), sxy, sxz, syz};
     double j2 = second_invariant(ls.S);
-    double Y =
-        s.yield == YieldModel::filling_factor ? ff_shear_strength(s, rho / s.matrix_density) : yield_stress(s, P, D);
+    const double Y = yield_stress(s, P, D, rho);
     ls.yield = Y;
     if (3.0 * j2 > Y * Y) {
       ls.limiter = j2 > 0.0 ? Y / std::sqrt(3.0 * j2) : 0.0;
@@ -355,16 +294,7 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
     }
   }
   if (s.tensor_damage()) {
-    // Cracks open only under tension: sigma = sigma- + sigma+ - sym(D sigma+),
-    // sigma+ the tensile principal part of -p I + S.
-    Sym su = ls.S;
-    for (int k = 0; k < 3; ++k) su[static_cast<std::size_t>(k)] -= P;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-    es.computeDirect(to_matrix(su));
-    Eigen::Vector3d plus = es.eigenvalues().cwiseMax(0.0);
-    Eigen::Matrix3d sp = es.eigenvectors() * plus.asDiagonal() * es.eigenvectors().transpose();
-    Eigen::Matrix3d sd = to_matrix(su) - 0.5 * (Dm * sp + sp * Dm);
-    ls.sigma = {sd(0, 0), sd(1, 1), sd(2, 2), sd(0, 1), sd(0, 2), sd(1, 2)};
+    ls.sigma = tensor_damaged_stress(ls.S, P, td);  // cracks open only under tension
     return ls;
   }
   const double ph = P >= 0.0 ? P : (1.0 - D) * P;
@@ -387,16 +317,15 @@ void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& ba
       continue;
     }
     const std::size_t mi = static_cast<std::size_t>(p.material[i]);
-    if (solids_[mi].filling()) {  // the filling-factor model replaces the EOS
-      const SolidModel& sm = solids_[mi];
-      pressure_[i] = ff_pressure(sm, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
-      sound_speed_[i] = std::sqrt(ff_bulk_modulus(sm, rho / sm.matrix_density) / rho);
+    if (const FillingFactor* f = solids_[mi].filling_factor()) {  // the filling-factor model replaces the EOS
+      pressure_[i] = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
+      sound_speed_[i] = std::sqrt(ff_bulk_modulus(*f, rho / f->matrix_density) / rho);
       if (effects_.porosity) viscosity_speed_[i] = sound_speed_[i];  // a scene that also has P-alpha or eps-alpha
       continue;
     }
     const bool porous = dist >= 0 && solids_[mi].porous();
     double alpha = porous ? y[static_cast<std::size_t>(dist) * n + i] : 1.0;
-    EosState s = material_state(materials_[mi], rho, u, alpha);
+    EosState s = evaluate_porous(materials_[mi], rho, u, alpha);
     pressure_[i] = s.pressure;
     sound_speed_[i] = s.sound_speed;
     if (effects_.porosity) {
@@ -421,7 +350,7 @@ void Sph::stress_pass(const Particles& p, const double* y) {
     SolidState ls = solid_state(p, y, i, rho, pressure_.data());
     const double k = 1.0 / (rho * rho);
     for (int c = 0; c < 6; ++c) sigma_[6 * i + static_cast<std::size_t>(c)] = ls.sigma[static_cast<std::size_t>(c)] * k;
-    if (s.strength()) {
+    if (s.has_strength()) {
       const double shear = 4.0 / 3.0 * (1.0 - ls.damage) * shear_modulus_at(s, rho) / rho;
       sound_speed_[i] = std::sqrt(sound_speed_[i] * sound_speed_[i] + shear);
       if (effects_.porosity) viscosity_speed_[i] = std::sqrt(viscosity_speed_[i] * viscosity_speed_[i] + shear);
@@ -470,11 +399,11 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
     const double rho = density_[i];
     SolidState ls;
-    bool need_state = s.strength() || s.fractures();
+    bool need_state = s.has_strength() || s.fractures();
     if (need_state) ls = solid_state(p, y, i, rho, pressure_.data());
     if (l.stress >= 0) {
       double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
-      if (s.strength()) {
+      if (s.has_strength()) {
         const auto& S = ls.S;
         jaumann_rate(gradv_.data() + 9 * i, 2.0 * shear_modulus_at(s, rho), S[0], S[1], S[3], S[4], S[5], dS, n);
       } else {
@@ -488,9 +417,10 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
         const double d = y[static_cast<std::size_t>(l.damage) * n + i];
         const std::uint32_t nf = p.flaw_count(i);
         const std::uint32_t active =
-            std::max(opened_flaws(p, i, scalar_strain(ls, s)), static_cast<std::uint32_t>(p.active_flaws[i]));
-        const double cap = nf ? std::cbrt(static_cast<double>(active) / nf) : 1.0;
-        if (active > 0 && d < cap) dd = crack_rate(s, ls.damage, rho, y[H * n + i]);
+            std::max(opened_flaws(p, i, scalar_strain(max_principal(ls.sigma), ls.damage, s.youngs_modulus())),
+                     static_cast<std::uint32_t>(p.active_flaws[i]));
+        const double rate = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
+        dd = scalar_damage_rate(d, active, nf, rate);
       }
     }
     if (l.damage_tensor >= 0) {
@@ -500,18 +430,10 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       double* dT = dydt + static_cast<std::size_t>(l.damage_tensor) * n + i;
       for (std::size_t c = 0; c < 6; ++c) dT[c * n] = 0.0;
       if (s.tensor_damage() && p.has_flaws()) {
-        const Eigen::Matrix3d T = cube_root_damage(p, y, i);
-        const double nf = p.flaw_count(i), rate = crack_rate(s, ls.damage, rho, y[H * n + i]);
-        TensileDirection dirs[3];
-        const int m = tensile_directions(p, y, i, ls, s, to_matrix(ls.damage_tensor), dirs);
-        Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
-        for (int k = 0; k < m; ++k) {
-          const auto& [e, strain] = dirs[k];
-          const std::uint32_t active = opened_flaws(p, i, strain);
-          if (active > 0 && e.dot(T * e) < std::cbrt(active / nf)) r += rate * e * e.transpose();
-        }
-        const double v[6] = {r(0, 0), r(1, 1), r(2, 2), r(0, 1), r(0, 2), r(1, 2)};
-        for (std::size_t c = 0; c < 6; ++c) dT[c * n] = v[c];
+        const double rate = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
+        const SymTensor r = tensor_damage_rate(cube_root_damage(p, y, i), ls.damage_tensor,
+                                               activating_strain(p, y, i, ls.eos.pressure, s.bulk_modulus), rate, p, i);
+        for (std::size_t c = 0; c < 6; ++c) dT[c * n] = r[c];
       }
     }
     if (l.plastic_strain >= 0) {
@@ -520,7 +442,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       // deviatoric strain rate, so it grows on where the yield caps S.
       const std::size_t b = static_cast<std::size_t>(l.plastic_strain);
       double* dE = dydt + b * n + i;
-      if (s.tensor_damage() && s.strength()) {
+      if (s.tensor_damage() && s.has_strength()) {
         const double* E = y + b * n + i;
         jaumann_rate(gradv_.data() + 9 * i, 2.0, E[0], E[n], E[2 * n], E[3 * n], E[4 * n], dE, n);
       } else {
@@ -531,8 +453,8 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
     if (l.distention >= 0) {
       double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
       da = 0.0;
-      if (s.porosity == PorosityModel::p_alpha)
-        da = distention_rate(s, materials_[static_cast<std::size_t>(p.material[i])],
+      if (const PAlpha* m = s.p_alpha())
+        da = distention_rate(*m, s.bulk_modulus, materials_[static_cast<std::size_t>(p.material[i])],
                              y[static_cast<std::size_t>(l.distention) * n + i], rho, y[U * n + i], dydt[RHO * n + i],
                              dydt[U * n + i]);
     }
@@ -540,13 +462,10 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
       // epsilon-alpha: d eps_v/dt = -(drho/dt)/rho; alpha follows alpha(eps_v) under compaction only.
       double& de = dydt[static_cast<std::size_t>(l.volumetric_strain) * n + i];
       de = -dydt[RHO * n + i] / rho;
-      if (s.porosity == PorosityModel::epsilon_alpha) {
-        const double e = y[static_cast<std::size_t>(l.volumetric_strain) * n + i];
-        const double a = y[static_cast<std::size_t>(l.distention) * n + i];
-        double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
-        if (e > s.eps_e) da = epsilon_alpha_elastic_slope(s, a) * de;  // reversible, both ways
-        else if (de < 0.0 && a >= epsilon_alpha_curve(s, e) * (1.0 - 1e-12)) da = epsilon_alpha_slope(s, e) * de;
-      }
+      if (const EpsilonAlpha* m = s.epsilon_alpha())
+        dydt[static_cast<std::size_t>(l.distention) * n + i] =
+            epsilon_alpha_rate(*m, y[static_cast<std::size_t>(l.volumetric_strain) * n + i],
+                               y[static_cast<std::size_t>(l.distention) * n + i], de);
     }
   }
 }
@@ -583,76 +502,6 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   return changed;
 }
 
-namespace {
-
-// The pressure of a porous particle depends on its distention (the EOS sees
-// the matrix density alpha rho), and it rises with alpha at fixed rho and u
-// (rho_s dp_s/drho_s > p_s for a solid). Each constraint on alpha is a
-// residual that increases with alpha, with one root in [lo, hi]
-// (residual(lo) <= 0 <= residual(hi)), found by Newton's method kept inside
-// the bracket (Boost.Math; a step or two for the small corrections of smooth
-// loading). NaN where p(alpha) jumps across the constraint instead
-// (Tillotson's cold cut-off at rho_limit rho0 below a hot matrix: no
-// distention satisfies it).
-template <class Residual>
-double consistent_distention(Residual&& residual, double guess, double lo, double hi) {
-  boost::uintmax_t iterations = 50;
-  const double x = boost::math::tools::newton_raphson_iterate(residual, guess, lo, hi, 40, iterations);
-  return std::fabs(residual(x).first) < 1e-6 ? x : std::nan("");
-}
-
-// p(alpha) at fixed rho and u, and dp/d alpha = (rho dp_s/drho_s - p)/alpha.
-std::pair<double, double> porous_pressure(const EquationOfState& eos, double rho, double u, double alpha) {
-  const EosState e = material_state(eos, rho, u, alpha);
-  return {e.pressure, (rho * e.dp_drho - e.pressure) / alpha};
-}
-
-// P-alpha return map for a loaded step: from the state before the step
-// (alpha_old at p_old), loading to p follows the reversible branch
-// d alpha/dp = elastic_slope(alpha) until it meets the crush curve, then the
-// curve: alpha(p) = min(alpha_elastic(p), alpha_c(p), alpha_old). The explicit
-// rate undershoots this where p jumps within a step (a compaction front); the
-// step's alpha is raised to it (never lowered), with p = p(alpha) consistent.
-// The fixed point of that minimum is the smallest of the branches' own fixed
-// points: this returns the elastic one (capped at alpha_old), and the crush
-// curve's is the cap that Sph::project applies next (below_crush_curve). The
-// elastic branch's root: p(x) - p_old equals the branch's closed-form pressure
-// rise from alpha_old to x.
-// `at_a` is porous_pressure at a.
-double palpha_return(const SolidModel& s, const EquationOfState& eos, double a_old, double p_old, double rho, double u,
-                     double a, std::pair<double, double> at_a) {
-  if (!(at_a.first > p_old) || at_a.first <= s.p_e || !(a < a_old)) return a;  // not loaded
-  auto branch = [&](double x, std::pair<double, double> pd) {
-    const double slope = elastic_slope(s, x);  // d alpha/dp < 0 along the branch
-    return std::make_pair(pd.first - p_old - elastic_pressure_rise(s, a_old, x),
-                          pd.second - (slope < 0.0 ? 1.0 / slope : 0.0));
-  };
-  auto residual = [&](double x) { return branch(x, porous_pressure(eos, rho, u, x)); };
-  const auto [g, dg] = branch(a, at_a);
-  if (!(g < 0.0)) return a;                                    // on or above the elastic path
-  if (-g / dg < 1e-9 * a) return std::min(a - g / dg, a_old);  // one Newton step is exact to round-off
-  const double x = consistent_distention(residual, a, a, a_old);
-  return std::isnan(x) ? a : x;
-}
-
-// alpha kept at or below the crush curve at its own pressure; where p(alpha)
-// jumps across the curve, the curve's value at the present pressure (the
-// explicit rule of Jutzi et al. 2008: all pores crushed above p_s).
-double below_crush_curve(const SolidModel& s, const EquationOfState& eos, double rho, double u, double a,
-                         std::pair<double, double> at_a) {
-  auto curve = [&](double x, std::pair<double, double> pd) {
-    return std::make_pair(x - crush_curve(s, pd.first), 1.0 - crush_slope(s, pd.first) * pd.second);
-  };
-  auto residual = [&](double x) { return curve(x, porous_pressure(eos, rho, u, x)); };
-  const auto [r, dr] = curve(a, at_a);
-  if (!(r > 0.0)) return a;
-  if (r / dr < 1e-9 * a) return a - r / dr;  // one Newton step is exact to round-off
-  const double x = consistent_distention(residual, a, 1.0, a);
-  return std::isnan(x) ? a - r : x;
-}
-
-}  // namespace
-
 bool Sph::project(Particles& p, double* y, const double* y_old) {
   const bool moved = wrap_and_clamp(p, y);
   if (!effects_.strength && !effects_.fracture && !effects_.porosity && !effects_.filling_factor) return moved;
@@ -663,34 +512,27 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
 #pragma omp parallel for schedule(static) reduction(| : changed)
   for (std::size_t i = 0; i < n; ++i) {
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
-    if (s.porous()) {
-      // 1 <= alpha <= alpha0, and never above the crush curve.
+    // 1 <= alpha <= alpha0, and never above the crush curve (epsilon-alpha: alpha(eps_v)).
+    if (const EpsilonAlpha* m = s.epsilon_alpha()) {
       double& a = y[static_cast<std::size_t>(l.distention) * n + i];
-      const double rho = rho_of[i];
-      double top = s.alpha0;
-      if (s.porosity == PorosityModel::epsilon_alpha)
-        top = std::min(top, epsilon_alpha_curve(s, y[static_cast<std::size_t>(l.volumetric_strain) * n + i]));
-      else if (rho > 0.0 && std::isfinite(rho) && std::isfinite(a)) {
-        const EquationOfState& eos = materials_[static_cast<std::size_t>(p.material[i])];
-        const double u = y[U * n + i];
-        auto at_a = porous_pressure(eos, rho, u, a);
-        const double a_old = y_old ? y_old[static_cast<std::size_t>(l.distention) * n + i] : a;
-        if (y_old && y_old[RHO * n + i] > 0.0 && at_a.first > s.p_e && a < a_old) {  // possibly loaded
-          const double p_old = material_state(eos, y_old[RHO * n + i], y_old[U * n + i], a_old).pressure;
-          const double r = palpha_return(s, eos, a_old, p_old, rho, u, a, at_a);
-          if (r != a) a = r, changed = 1, at_a = porous_pressure(eos, rho, u, a);
-        }
-        if (a > top) at_a = porous_pressure(eos, rho, u, top);
-        top = below_crush_curve(s, eos, rho, u, std::min(a, top), at_a);
-      }
-      double c = std::clamp(a, 1.0, top);
+      const double top =
+          std::min(m->alpha0, epsilon_alpha_curve(*m, y[static_cast<std::size_t>(l.volumetric_strain) * n + i]));
+      const double c = std::clamp(a, 1.0, top);
+      if (c != a) a = c, changed = 1;
+    } else if (const PAlpha* m = s.p_alpha()) {
+      const std::size_t d = static_cast<std::size_t>(l.distention);
+      double& a = y[d * n + i];
+      const PorousPoint start =
+          y_old ? PorousPoint{y_old[RHO * n + i], y_old[U * n + i], y_old[d * n + i]} : PorousPoint{};
+      const double c = p_alpha_project(*m, s.bulk_modulus, materials_[static_cast<std::size_t>(p.material[i])],
+                                       rho_of[i], y[U * n + i], a, y_old ? &start : nullptr);
       if (c != a) a = c, changed = 1;
     }
-    if (s.filling()) {  // plastic flow moves the zero-pressure density
+    if (const FillingFactor* f = s.filling_factor()) {  // plastic flow moves the zero-pressure density
       double& r = y[static_cast<std::size_t>(l.reference_density) * n + i];
       const double rho = rho_of[i];
       if (rho > 0.0 && std::isfinite(rho)) {
-        double nr = ff_return(s, rho, r);
+        double nr = ff_return(*f, rho, r);
         if (nr != r) r = nr, changed = 1;
       }
     }
@@ -699,66 +541,33 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
       double old = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
       if (d < old) d = old, changed = 1;
     }
-    if (s.tensor_damage()) {
-      // Never decreasing (T - T_old positive semi-definite) and at most I:
-      // T = T_old + s inc+, inc+ the positive part of the step's increment and
-      // s in [0, 1] the largest factor that keeps the eigenvalues <= 1. T is
-      // rebuilt only where a constraint is violated.
-      Eigen::Matrix3d T = cube_root_damage(p, y, i);
-      bool fix = false;
-      auto top = [](const Eigen::Matrix3d& M) {
-        return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(M, Eigen::EigenvaluesOnly).eigenvalues()(2);
-      };
-      if (y_old) {
-        const Eigen::Matrix3d T_old = cube_root_damage(p, y_old, i);
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T - T_old);  // iterative: accurate near zero
-        Eigen::Matrix3d inc = T - T_old;
-        if (es.eigenvalues()(0) < 0.0) {
-          inc = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).asDiagonal() * es.eigenvectors().transpose();
-          fix = true;
-        }
-        if (top(T_old + inc) > 1.0) {
-          double lo = 0.0, hi = 1.0;
-          for (int it = 0; it < 40; ++it) {
-            double mid = 0.5 * (lo + hi);
-            (top(T_old + mid * inc) > 1.0 ? hi : lo) = mid;
-          }
-          inc *= lo;
-          fix = true;
-        }
-        if (fix) T = T_old + inc;
-      } else {
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(T);
-        if (es.eigenvalues()(0) < 0.0 || es.eigenvalues()(2) > 1.0) {
-          T = es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseMin(1.0).asDiagonal() *
-              es.eigenvectors().transpose();
-          fix = true;
-        }
-      }
-      if (fix) {
+    if (s.tensor_damage()) {  // never decreasing, at most I
+      SymTensor T = cube_root_damage(p, y, i);
+      const SymTensor T_old = y_old ? cube_root_damage(p, y_old, i) : SymTensor{};
+      if (tensor_damage_project(T, y_old ? &T_old : nullptr)) {
         changed = 1;
         store(T, p, y, i);
       }
     }
-    if (!s.strength() && !s.fractures()) continue;
+    if (!s.has_strength() && !s.fractures()) continue;
     const double rho = rho_of[i];
     if (!(rho > 0.0) || !std::isfinite(rho)) continue;  // the next evaluation reports it
     SolidState ls = solid_state(p, y, i, rho);
-    if (s.strength() && ls.limiter < 1.0) {
+    if (s.has_strength() && ls.limiter < 1.0) {
       double* S = y + static_cast<std::size_t>(l.stress) * n + i;
       for (int c = 0; c < 5; ++c) S[static_cast<std::size_t>(c) * n] *= ls.limiter;
       changed = 1;
     }
     if (s.tensor_damage() && p.has_flaws()) {  // activated flaws: the most along any direction
-      TensileDirection dirs[3];
-      const int m = tensile_directions(p, y, i, ls, s, to_matrix(ls.damage_tensor), dirs);
-      for (int k = 0; k < m; ++k)
-        p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened_flaws(p, i, dirs[k].strain)));
+      const std::uint32_t opened =
+          tensor_opened_flaws(ls.damage_tensor, activating_strain(p, y, i, ls.eos.pressure, s.bulk_modulus), p, i);
+      p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened));
     }
     if (s.scalar_damage() && p.has_flaws()) {
       const std::uint32_t nf = p.flaw_count(i);
-      p.active_flaws[i] =
-          std::max(p.active_flaws[i], static_cast<std::int32_t>(opened_flaws(p, i, scalar_strain(ls, s))));
+      p.active_flaws[i] = std::max(p.active_flaws[i],
+                                   static_cast<std::int32_t>(opened_flaws(
+                                       p, i, scalar_strain(max_principal(ls.sigma), ls.damage, s.youngs_modulus()))));
       double& d = y[static_cast<std::size_t>(l.damage) * n + i];
       const double cap = nf ? std::cbrt(static_cast<double>(p.active_flaws[i]) / nf) : 1.0;
       // Never below the damage before the step (an initial damage may exceed the cap).

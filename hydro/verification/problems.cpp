@@ -311,9 +311,8 @@ namespace {
 // Mises yield stress far above any stress they reach.
 SolidModel elastic_solid(double mu) {
   SolidModel s;
-  s.yield = YieldModel::von_mises;
+  s.strength = VonMises{1e12};
   s.shear_modulus = mu;
-  s.cohesion = 1e12;
   return s;
 }
 

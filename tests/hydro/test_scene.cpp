@@ -249,16 +249,16 @@ shear_modulus = ["10 GPa", "30 GPa"]
   std::vector<int> members(a.scene.materials.size(), 0);
   for (std::size_t k = 0; k < 8; ++k) {
     const SolidModel& s = a.scene.materials[b.section_materials[k]].solid;
-    EXPECT_GE(s.cohesion, 7e6);
-    EXPECT_LE(s.cohesion, 203e6);
+    EXPECT_GE(s.cohesion(), 7e6);
+    EXPECT_LE(s.cohesion(), 203e6);
     EXPECT_GE(s.shear_modulus, 1e10);
     EXPECT_LE(s.shear_modulus, 3e10);
-    EXPECT_EQ(s.yield, a.scene.materials[b.material].solid.yield);
-    EXPECT_EQ(s.cohesion, again.scene.materials[again.scene.bodies[0].section_materials[k]].solid.cohesion);
+    EXPECT_EQ(s.yield_model(), a.scene.materials[b.material].solid.yield_model());
+    EXPECT_EQ(s.cohesion(), again.scene.materials[again.scene.bodies[0].section_materials[k]].solid.cohesion());
     EXPECT_TRUE(b.shape.contains(b.section_seeds[k]));
   }
-  EXPECT_NE(a.scene.materials[b.section_materials[0]].solid.cohesion,
-            other.scene.materials[other.scene.bodies[0].section_materials[0]].solid.cohesion);
+  EXPECT_NE(a.scene.materials[b.section_materials[0]].solid.cohesion(),
+            other.scene.materials[other.scene.bodies[0].section_materials[0]].solid.cohesion());
   for (std::size_t i = 0; i < a.p.n; ++i) {
     std::size_t best = 0;
     double d_best = 1e300;
@@ -526,8 +526,8 @@ cohesion = ["7 MPa", "203 MPa"]
     EXPECT_EQ(b.scene.materials[outer].name, "outer/section" + std::to_string(k));
     EXPECT_EQ(b.scene.materials[inner].name, "inner/section" + std::to_string(k));
     for (std::size_t m : {outer, inner}) {
-      EXPECT_GE(b.scene.materials[m].solid.cohesion, 7e6);
-      EXPECT_LE(b.scene.materials[m].solid.cohesion, 203e6);
+      EXPECT_GE(b.scene.materials[m].solid.cohesion(), 7e6);
+      EXPECT_LE(b.scene.materials[m].solid.cohesion(), 203e6);
     }
   }
   int in_cores = 0;
@@ -638,4 +638,84 @@ spacing = 0.25
 pressure = 1e5
 )",
           "a porous material");
+}
+
+// The solid models' tables (read_solid_models, each model's Param list): a
+// key the library entry has may be left out (basalt carries Rutz n.d.
+// Table 1), a required key the library lacks is an error that names the
+// table and the key, the defaults are the model struct's, and a model whose
+// table is absent is off. Reference: docs/scenes.md's tables, which
+// docs.solid_models checks against the same lists.
+TEST(Scene, SolidModelTablesTakeLibraryValuesAndNameMissingKeys) {
+  const std::string head = R"(
+[run]
+end_time = 1
+[bodies.b]
+shape = "sphere"
+radius = "1 m"
+material = "rock"
+spacing = "0.5 m"
+[materials.rock]
+)";
+  auto read = [&](const std::string& rest) {
+    auto doc = config::Document::from_string(head + rest, "scene.toml");
+    return read_scene(doc, "scene.toml");
+  };
+  const Scene basalt = read(R"(base = "basalt"
+[materials.rock.strength]
+model = "collins"
+cohesion = "1 MPa"
+[materials.rock.fracture]
+model = "tensor"
+[materials.rock.porosity]
+model = "p_alpha"
+porosity = 0.2
+)");
+  const SolidModel& s = basalt.materials[0].solid;
+  ASSERT_EQ(s.yield_model(), YieldModel::collins);
+  const Collins& c = std::get<Collins>(*s.strength);
+  EXPECT_EQ(c.cohesion, 1e6);
+  EXPECT_EQ(c.friction_angle_intact, 0.982793);  // the library's
+  EXPECT_EQ(c.friction_intact, std::tan(0.982793));
+  EXPECT_EQ(c.yield_max, 3.5e9);
+  EXPECT_EQ(s.shear_modulus, 2.27e10);
+  ASSERT_TRUE(s.tensor_damage());
+  EXPECT_EQ(s.flaws()->weibull_k, 1e61);
+  EXPECT_EQ(s.flaws()->initial_damage, 0.0);  // Weibull's default
+  ASSERT_NE(s.p_alpha(), nullptr);
+  EXPECT_DOUBLE_EQ(s.alpha0(), 1.25);
+  EXPECT_EQ(s.p_alpha()->p_s, 2.13e8);
+  EXPECT_GT(s.p_alpha()->c_0, s.p_alpha()->c_e);  // derived from the EOS at rest
+  EXPECT_EQ(s.bulk_modulus, 2.67e10);
+
+  auto refused = [&](const std::string& rest, const std::string& key) {
+    try {
+      read(rest);
+      ADD_FAILURE() << "accepted a table without '" << key << "'";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(key), std::string::npos) << what;
+    }
+  };
+  // Aluminium has a von Mises set only: Collins's angles are required.
+  refused("base = \"aluminium\"\n[materials.rock.strength]\nmodel = \"collins\"\ncohesion = 1e6\n",
+          "friction_angle_intact");
+  refused("base = \"basalt\"\n[materials.rock.strength]\nmodel = \"von_mises\"\n", "cohesion");
+  refused(
+      "base = \"basalt\"\n[materials.rock.strength]\nmodel = \"collins\"\ncohesion = 1e6\n"
+      "[materials.rock.porosity]\nmodel = \"epsilon_alpha\"\nalpha0 = 1.5\neps_e = -1e-3\nkappa = 0.9\n",
+      "alpha_x");
+
+  const Scene dust = read(R"(base = "silica_dust"
+[materials.rock.porosity]
+model = "filling_factor"
+filling_factor = 0.3
+K0 = "5 kPa"
+)");
+  const FillingFactor* f = dust.materials[0].solid.filling_factor();
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->K0, 5e3);
+  EXPECT_EQ(f->phi_rbd, FillingFactor{}.phi_rbd);
+  EXPECT_FALSE(dust.materials[0].solid.has_strength());
+  EXPECT_FALSE(dust.materials[0].solid.fractures());
 }

@@ -14,9 +14,8 @@
 using namespace rubble::hydro;
 
 namespace {
-SolidModel collins_basalt(double cohesion) {
-  SolidModel s = find_material("basalt")->solid;
-  s.yield = YieldModel::collins;
+Collins collins_basalt(double cohesion) {
+  Collins s = *find_material("basalt")->solid.collins;
   s.cohesion = cohesion;
   return s;
 }
@@ -24,7 +23,7 @@ SolidModel collins_basalt(double cohesion) {
 
 // Reference: Collins, Melosh & Ivanov (2004) eqs as in Rutz n.d. eqs 17-19.
 TEST(SolidModels, CollinsYieldCurve) {
-  SolidModel s = collins_basalt(1e6);
+  const Collins s = collins_basalt(1e6);
   EXPECT_DOUBLE_EQ(yield_stress(s, 0.0, 0.0), 1e6);                          // Y_I(0) = Y0
   EXPECT_NEAR(yield_stress(s, 1e15, 0.0), s.yield_max, 1e-3 * s.yield_max);  // -> Y_M
   const double p = 1e8, mi = std::tan(0.982793), md = std::tan(0.540419);
@@ -43,8 +42,8 @@ TEST(SolidModels, CollinsYieldCurve) {
 }
 
 TEST(SolidModels, CrushCurveEndsAndSlope) {
-  SolidModel s = find_material("basalt")->solid;
-  s.porosity = PorosityModel::p_alpha;
+  const double K = find_material("basalt")->solid.bulk_modulus;
+  PAlpha s = *find_material("basalt")->solid.p_alpha;
   s.alpha0 = 2.0;
   s.c_0 = 3000.0;
   EXPECT_DOUBLE_EQ(crush_curve(s, 0.5 * s.p_e), 2.0);
@@ -57,8 +56,8 @@ TEST(SolidModels, CrushCurveEndsAndSlope) {
     EXPECT_NEAR(crush_slope(s, p), fd, 1e-6 * std::fabs(fd));
   }
   // Elastic branch: h(alpha_e) = c_e / c_0, so the slope there is alpha_e^2/K (1 - (c_0/c_e)^2); 0 at alpha = 1.
-  EXPECT_NEAR(elastic_slope(s, 2.0), 4.0 / s.bulk_modulus * (1.0 - 900.0), 1e-9 * 4.0 * 899 / s.bulk_modulus);
-  EXPECT_DOUBLE_EQ(elastic_slope(s, 1.0), 0.0);
+  EXPECT_NEAR(elastic_slope(s, K, 2.0), 4.0 / K * (1.0 - 900.0), 1e-9 * 4.0 * 899 / K);
+  EXPECT_DOUBLE_EQ(elastic_slope(s, K, 1.0), 0.0);
 }
 
 // The closed-form pressure rise along the elastic branch (partial fractions)
@@ -66,8 +65,8 @@ TEST(SolidModels, CrushCurveEndsAndSlope) {
 // (20000 panels in alpha), for several spans; no rise without compaction,
 // none reachable at alpha = 1 or without an elastic branch (c_e = c_0).
 TEST(SolidModels, ElasticBranchPressureRiseIsTheIntegralOfItsSlope) {
-  SolidModel s = find_material("basalt")->solid;
-  s.porosity = PorosityModel::p_alpha;
+  const double K = find_material("basalt")->solid.bulk_modulus;
+  PAlpha s = *find_material("basalt")->solid.p_alpha;
   s.alpha0 = 2.0;
   s.c_0 = 3000.0;
   for (auto [from, to] : {std::pair{2.0, 1.9}, std::pair{1.8, 1.3}, std::pair{1.5, 1.01}, std::pair{1.2, 1.1999}}) {
@@ -76,16 +75,16 @@ TEST(SolidModels, ElasticBranchPressureRiseIsTheIntegralOfItsSlope) {
     double sum = 0;
     for (int k = 0; k <= n; ++k) {
       const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
-      sum += w / elastic_slope(s, from + k * h);
+      sum += w / elastic_slope(s, K, from + k * h);
     }
     const double simpson = sum * h / 3;
-    EXPECT_NEAR(elastic_pressure_rise(s, from, to), simpson, 1e-8 * simpson) << from << " -> " << to;
+    EXPECT_NEAR(elastic_pressure_rise(s, K, from, to), simpson, 1e-8 * simpson) << from << " -> " << to;
     EXPECT_GT(simpson, 0);
   }
-  EXPECT_EQ(elastic_pressure_rise(s, 1.5, 1.5), 0.0);
-  EXPECT_TRUE(std::isinf(elastic_pressure_rise(s, 1.5, 1.0)));
+  EXPECT_EQ(elastic_pressure_rise(s, K, 1.5, 1.5), 0.0);
+  EXPECT_TRUE(std::isinf(elastic_pressure_rise(s, K, 1.5, 1.0)));
   s.c_e = s.c_0;
-  EXPECT_TRUE(std::isinf(elastic_pressure_rise(s, 1.5, 1.4)));
+  EXPECT_TRUE(std::isinf(elastic_pressure_rise(s, K, 1.5, 1.4)));
 }
 
 // A material point compressed at a constant rate with adiabatic heating
@@ -95,8 +94,8 @@ TEST(SolidModels, ElasticBranchPressureRiseIsTheIntegralOfItsSlope) {
 // end fully compacted above p_s.
 TEST(SolidModels, DistentionFollowsTheCrushCurveUnderCompression) {
   const MaterialEntry* basalt = find_material("basalt");
-  SolidModel s = basalt->solid;
-  s.porosity = PorosityModel::p_alpha;
+  const double K = basalt->solid.bulk_modulus;
+  PAlpha s = *basalt->solid.p_alpha;
   s.alpha0 = 2.0;
   const double rho0 = 2860.0;
   EosState e0 = evaluate(basalt->eos, rho0, 0.0);
@@ -113,7 +112,7 @@ TEST(SolidModels, DistentionFollowsTheCrushCurveUnderCompression) {
       // RK4 on (rho, u, alpha).
       auto f = [&](double r, double e, double a, double out[3]) {
         double p = pressure(r, e, a), dr = rate * r, de = p / (r * r) * dr;
-        out[0] = dr, out[1] = de, out[2] = distention_rate(s, basalt->eos, a, r, e, dr, de);
+        out[0] = dr, out[1] = de, out[2] = distention_rate(s, K, basalt->eos, a, r, e, dr, de);
       };
       double k1[3], k2[3], k3[3], k4[3];
       f(rho, u, alpha, k1);
@@ -144,8 +143,7 @@ TEST(SolidModels, DistentionFollowsTheCrushCurveUnderCompression) {
 // (j / (k V))^(1/m); every particle has at least one flaw, n ln n in all; the
 // same seed gives the same flaws, another seed other ones.
 TEST(SolidModels, WeibullFlaws) {
-  SolidModel s = find_material("basalt")->solid;
-  s.fracture = FractureModel::grady_kipp;
+  const Weibull s = *find_material("basalt")->solid.weibull;
   const std::size_t n = 2000;
   const double V = 8.0;
   auto flaws = [&](std::uint64_t seed) {
@@ -181,8 +179,7 @@ TEST(SolidModels, WeibullFlaws) {
 // exponential to alpha_x, then the quadratic whose slope matches there and
 // reaches 1 with zero slope at eps_c; the slope is the derivative of the curve.
 TEST(SolidModels, EpsilonAlphaCurveIsContinuousWithItsSlope) {
-  SolidModel s;
-  s.porosity = PorosityModel::epsilon_alpha;
+  EpsilonAlpha s;
   s.alpha0 = 2.0;
   s.eps_e = -1e-3;
   s.kappa = 0.9;
@@ -209,8 +206,7 @@ TEST(SolidModels, EpsilonAlphaCurveIsContinuousWithItsSlope) {
 // compressive curve while the filling factor grows; unloading is elastic
 // from the new zero-pressure density; tension stops at T(phi).
 TEST(SolidModels, FillingFactorCurvesAndReturnMap) {
-  SolidModel s;
-  s.porosity = PorosityModel::filling_factor;
+  const FillingFactor s;
   const double phi = 0.35;
   EXPECT_NEAR(ff_bulk_modulus(s, phi), 4.5e3 * std::pow(0.35 / 0.15, 4), 1e-9);
   EXPECT_NEAR(ff_tensile_strength(s, phi), -std::pow(10.0, 2.8 + 1.48 * 0.35), 1e-9);

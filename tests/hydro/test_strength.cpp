@@ -364,7 +364,7 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
     StateFile st = read_state(dir / "state_0002.h5", scene);
     Sph sph = make_sph(scene);
     const Particles& p = st.particles;
-    const double alpha0 = scene.materials[1].solid.alpha0;
+    const double alpha0 = scene.materials[1].solid.alpha0();
     for (double v : p.state) ASSERT_TRUE(std::isfinite(v)) << c.name;
     double min_alpha = alpha0;
     for (std::size_t i = 0; i < p.n; ++i) {
@@ -622,7 +622,7 @@ TEST(Strength, PseudoPlasticStrainIsTheUnlimitedHookeStrain) {
       p.var(VY)[i] = -5.0 * p.var(X)[i] + 10.0 * p.var(Z)[i];
       p.var(VZ)[i] = 8.0 * p.var(X)[i];
     }
-    const double G = sc.materials[0].solid.shear_modulus, Y = sc.materials[0].solid.cohesion;
+    const double G = sc.materials[0].solid.shear_modulus, Y = sc.materials[0].solid.cohesion();
     LeapfrogIntegrator in(sph, p);
     in.start(0.0);
     worst = 0.0;
@@ -686,7 +686,7 @@ TEST(StrengthHardCase, DustAggregateCollisionFollowsTheFillingFactorModel) {
   Particles& p = st.particles;
   std::vector<double> d(p.state.size());
   sph.derivatives(p, p.state.data(), d.data());
-  const SolidModel& s = scene.materials[0].solid;
+  const FillingFactor& s = *scene.materials[0].solid.filling_factor();
   double phi_max = 0;
   for (std::size_t i = 0; i < p.n; ++i) {
     const double phi = sph.density()[i] / s.matrix_density, P = sph.pressure()[i];
@@ -695,7 +695,7 @@ TEST(StrengthHardCase, DustAggregateCollisionFollowsTheFillingFactorModel) {
     phi_max = std::max(phi_max, phi);
   }
   EXPECT_GT(phi_max, 0.4) << "the contact region should compact";
-  EXPECT_LT(phi_max, s.ff_phi_max);
+  EXPECT_LT(phi_max, s.phi_max);
   fs::remove_all(dir);
 }
 
@@ -792,7 +792,7 @@ TEST(Strength, PAlphaCompactionWaveMatchesTheHugoniotAndTheCrushCurve) {
   Scene sc = scene_of(text);
   Sph sph = make_sph(sc);
   Particles p = initial_particles(sc, sph);
-  const SolidModel& s = sc.materials[0].solid;
+  const PAlpha& s = *sc.materials[0].solid.p_alpha();
 
   // The Rankine-Hugoniot state, by nested bisection.
   const double up = 150.0, rho00 = std::get<Tillotson>(sc.materials[0].eos).rho0 / s.alpha0, e1 = 0.5 * up * up;
@@ -901,11 +901,12 @@ TEST(Strength, EpsilonAlphaElasticBranchCarriesWavesAtThePorousSoundSpeed) {
   Scene sc = scene_of(text);
   Sph sph = make_sph(sc);
   Particles p = initial_particles(sc, sph);
-  const SolidModel& s = sc.materials[0].solid;
+  const SolidModel& solid = sc.materials[0].solid;
+  const EpsilonAlpha& s = *solid.epsilon_alpha();
   const double rho0 = std::get<Tillotson>(sc.materials[0].eos).rho0, rho00 = rho0 / s.alpha0;
   EosState rest = evaluate(sc.materials[0].eos, rho0, 0.0);
   rest.pressure /= s.alpha0;
-  EXPECT_NEAR(porous_sound_speed(s, s.alpha0, rho00, 0.0, rest), c_e, 1e-9 * c_e);
+  EXPECT_NEAR(porous_sound_speed(solid, s.alpha0, rho00, 0.0, rest), c_e, 1e-9 * c_e);
 
   LeapfrogIntegrator in(sph, p);
   in.start(0.0);

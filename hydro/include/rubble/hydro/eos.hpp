@@ -87,6 +87,16 @@ inline EosState evaluate(const EquationOfState& eos, double rho, double u) {
 /// the pressure does not depend on u, as for Murnaghan).
 double energy_at_pressure(const EquationOfState& eos, double rho, double p);
 
+/// The state of a porous material of bulk density rho and distention alpha:
+/// the matrix EOS at alpha rho, its pressure divided by alpha (Jutzi, Benz &
+/// Michel 2008; Rutz n.d. eq. 23). alpha = 1 is the EOS itself.
+inline EosState evaluate_porous(const EquationOfState& eos, double rho, double u, double alpha) {
+  if (alpha == 1.0) return evaluate(eos, rho, u);
+  EosState s = evaluate(eos, alpha * rho, u);
+  s.pressure /= alpha;
+  return s;
+}
+
 /// "ideal_gas", "stiffened_gas", "murnaghan", "tillotson".
 std::string_view eos_name(const EquationOfState& eos);
 

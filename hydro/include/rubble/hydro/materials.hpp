@@ -18,8 +18,8 @@ struct MaterialEntry {
   std::string source;
   EquationOfState eos;
   /// Default solid parameters (the models themselves are off until a scene
-  /// turns them on): shear modulus, yield, Weibull and P-alpha constants.
-  SolidModel solid;
+  /// turns them on): moduli, yield, Weibull and P-alpha constants.
+  SolidDefaults solid;
 };
 
 /// Every shipped material, in the order `rubble hydro materials` lists them.

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Fracture model "grady_kipp": scalar damage from Weibull flaws (Grady &
+// Kipp 1980; Benz & Asphaug 1995; Rutz n.d. eqs 9-13). A particle's flaws
+// open when the local strain eps = sigma_1 / ((1 - D) E) of its damaged
+// stress passes their activation strains; once one is open,
+// d D^(1/3)/dt = c_g / R_s (flaws.hpp), capped at (n_active / n_flaws)^(1/3).
+// The damaged stress is sigma = -p^ I + (1 - D) S with p^ = p in compression
+// and (1 - D) p in tension (eqs 9-10). Evolved: D^(1/3) ("Damage").
+#pragma once
+
+#include <cmath>
+
+#include "rubble/hydro/models/flaws.hpp"
+
+namespace rubble::hydro {
+
+struct GradyKipp {
+  static constexpr const char* name = "grady_kipp";
+  Weibull flaws;
+};
+
+/// The local strain that opens flaws: sigma_1 / ((1 - D) E), 0 once D = 1.
+inline double scalar_strain(double max_principal_stress, double damage, double youngs_modulus) {
+  return damage < 1.0 ? max_principal_stress / ((1.0 - damage) * youngs_modulus) : 0.0;
+}
+
+/// d D^(1/3)/dt of particle i whose D^(1/3) is d, with `active` flaws open
+/// (the most ever) of its flaw count: the crack rate while d is below the
+/// cap (active / n_flaws)^(1/3), zero otherwise.
+inline double scalar_damage_rate(double d, std::uint32_t active, std::uint32_t n_flaws, double rate) {
+  const double cap = n_flaws ? std::cbrt(static_cast<double>(active) / n_flaws) : 1.0;
+  return active > 0 && d < cap ? rate : 0.0;
+}
+
+}  // namespace rubble::hydro

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "rubble/hydro/models/epsilon_alpha.hpp"
+
+#include <cmath>
+
+namespace rubble::hydro {
+
+EpsilonAlpha read_epsilon_alpha(const config::Table& t, double alpha0) {
+  EpsilonAlpha m = read_params<EpsilonAlpha>(t, epsilon_alpha_params, nullptr);
+  m.alpha0 = alpha0;
+  if (m.eps_e > 0) t.fail("eps_e", "the elastic volumetric strain limit is <= 0 (compaction)");
+  if (!(m.kappa > 0 && m.kappa <= 1)) t.fail("kappa", "expected 0 < kappa <= 1");
+  if (!(m.alpha_x > 1 && m.alpha_x <= m.alpha0)) t.fail("alpha_x", "expected 1 < alpha_x <= alpha0");
+  if (m.c_e < 0) t.fail("c_e", "must be positive (or left out: no elastic compaction)");
+  return m;
+}
+
+namespace {
+struct Points {
+  double eps_x, eps_c;
+};
+Points points(const EpsilonAlpha& m) {
+  const double eps_x = m.eps_e + std::log(m.alpha_x / m.alpha0) / m.kappa;
+  return {eps_x, eps_x + 2.0 * (1.0 - m.alpha_x) / (m.kappa * m.alpha_x)};
+}
+}  // namespace
+
+double epsilon_alpha_curve(const EpsilonAlpha& m, double e) {
+  if (e >= m.eps_e) return m.alpha0;
+  const Points k = points(m);
+  if (e >= k.eps_x) return m.alpha0 * std::exp(m.kappa * (e - m.eps_e));
+  if (e > k.eps_c) {
+    double r = (k.eps_c - e) / (k.eps_c - k.eps_x);
+    return 1.0 + (m.alpha_x - 1.0) * r * r;
+  }
+  return 1.0;
+}
+
+double epsilon_alpha_slope(const EpsilonAlpha& m, double e) {
+  if (e >= m.eps_e) return 0.0;
+  const Points k = points(m);
+  if (e >= k.eps_x) return m.kappa * m.alpha0 * std::exp(m.kappa * (e - m.eps_e));
+  if (e > k.eps_c) return 2.0 * (m.alpha_x - 1.0) * (e - k.eps_c) / ((k.eps_c - k.eps_x) * (k.eps_c - k.eps_x));
+  return 0.0;
+}
+
+double epsilon_alpha_elastic_slope(const EpsilonAlpha& m, double alpha) {
+  if (!(m.c_e > 0.0) || !(m.alpha0 > 1.0) || alpha <= 1.0) return 0.0;
+  const double chi = 1.0 + (alpha - 1.0) / (m.alpha0 - 1.0) * (m.c_e / m.c_0 - 1.0);
+  return alpha * (1.0 - chi * chi);
+}
+
+double epsilon_alpha_sound_speed_squared(const EpsilonAlpha& m, double alpha, double rho, double eps_v,
+                                         const EosState& state) {
+  if (!(alpha > 1.0)) return -1.0;
+  const double P = state.pressure, ds = state.dp_drho, du = state.dp_du;
+  // d alpha = -alpha_eps' drho/rho along the branch the state is on.
+  double slope = 0.0;  // d alpha/d eps_v
+  if (eps_v > m.eps_e) slope = epsilon_alpha_elastic_slope(m, alpha);
+  else if (alpha >= epsilon_alpha_curve(m, eps_v) * (1.0 - 1e-12)) slope = epsilon_alpha_slope(m, eps_v);
+  return ds + du * P / (alpha * rho * rho) - (rho * ds - P) / (alpha * rho) * slope;
+}
+
+}  // namespace rubble::hydro
