@@ -251,6 +251,10 @@ add_test(NAME examples.sod
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
                  ${CMAKE_SOURCE_DIR}/examples/sod sod.toml ${CMAKE_CURRENT_BINARY_DIR}/examples/sod)
 set_tests_properties(examples.sod PROPERTIES LABELS "verification")
+add_test(NAME examples.noh
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/examples/noh noh.toml ${CMAKE_CURRENT_BINARY_DIR}/examples/noh)
+set_tests_properties(examples.noh PROPERTIES LABELS "verification")
 foreach(example kepler plummer)
   add_test(NAME examples.${example}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}

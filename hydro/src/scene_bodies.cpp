@@ -161,6 +161,7 @@ void read_bodies(Scene& sc, const config::Table& root) {
       b.energy = t.quantity_or("energy", units::specific_energy, 0.0);
     }
     b.angular_velocity = vec3(t, "angular_velocity", units::frequency, {0, 0, 0});
+    b.radial_velocity = t.quantity_or("radial_velocity", units::velocity, b.radial_velocity);
     if (auto sec = t.optional_table("sections")) read_sections(sc, b, mi, *sec);
     if (auto bt = t.optional_table("boulders")) b.boulders = place_boulders(b.shape, *bt, sc.seed, b.name);
     if (auto imp = t.optional_table("impact")) {

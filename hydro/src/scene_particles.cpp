@@ -81,8 +81,12 @@ Particles build_particles(const Scene& sc) {
       }
       Vec3 rel{q[0] - b.shape.center[0], q[1] - b.shape.center[1], q[2] - b.shape.center[2]};
       const Vec3& w = b.angular_velocity;
-      vel.push_back({b.velocity[0] + w[1] * rel[2] - w[2] * rel[1], b.velocity[1] + w[2] * rel[0] - w[0] * rel[2],
-                     b.velocity[2] + w[0] * rel[1] - w[1] * rel[0]});
+      Vec3 v{b.velocity[0] + w[1] * rel[2] - w[2] * rel[1], b.velocity[1] + w[2] * rel[0] - w[0] * rel[2],
+             b.velocity[2] + w[0] * rel[1] - w[1] * rel[0]};
+      const double r = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
+      if (b.radial_velocity != 0.0 && r > 0.0)
+        for (int d = 0; d < 3; ++d) v[d] += b.radial_velocity * rel[d] / r;
+      vel.push_back(v);
       std::size_t section = 0;  // the nearest section seed
       double nearest = std::numeric_limits<double>::infinity();
       for (std::size_t k = 0; k < b.section_seeds.size(); ++k) {

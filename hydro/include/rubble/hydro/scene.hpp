@@ -96,6 +96,9 @@ struct SceneBody {
   double pressure = std::numeric_limits<double>::quiet_NaN();
   Vec3 velocity{0, 0, 0};
   Vec3 angular_velocity{0, 0, 0};
+  /// Speed along the direction from the body's centre [m/s] (negative:
+  /// inflow, as in Noh's implosion); 0 at the centre itself.
+  double radial_velocity = 0.0;
   /// Random sections ([bodies.NAME.sections]; the inhomogeneous target of
   /// ADRC n.d.): each particle takes the material of its nearest seed point,
   /// each section a copy of the body's material with its own strength
