@@ -255,6 +255,16 @@ add_test(NAME examples.noh
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
                  ${CMAKE_SOURCE_DIR}/examples/noh noh.toml ${CMAKE_CURRENT_BINARY_DIR}/examples/noh)
 set_tests_properties(examples.noh PROPERTIES LABELS "verification")
+add_test(NAME examples.colliding_rings
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/examples/colliding_rings colliding_rings.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/examples/colliding_rings)
+set_tests_properties(examples.colliding_rings PROPERTIES LABELS "verification")
+add_test(NAME examples.elastic_wave
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/examples/elastic_wave elastic_wave.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/examples/elastic_wave)
+set_tests_properties(examples.elastic_wave PROPERTIES LABELS "verification")
 foreach(example kepler plummer)
   add_test(NAME examples.${example}
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}

@@ -162,6 +162,20 @@ void read_bodies(Scene& sc, const config::Table& root) {
     }
     b.angular_velocity = vec3(t, "angular_velocity", units::frequency, {0, 0, 0});
     b.radial_velocity = t.quantity_or("radial_velocity", units::velocity, b.radial_velocity);
+    if (auto w = t.optional_table("velocity_wave")) {
+      auto unit = [&](const char* key, const Vec3& fallback) {
+        Vec3 v = vec3(*w, key, units::dimensionless, fallback);
+        const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+        if (!(n > 0)) w->fail(key, "must not be the zero vector");
+        for (auto& c : v) c /= n;
+        return v;
+      };
+      b.wave.amplitude = w->quantity("amplitude", units::velocity);
+      b.wave.wavelength = positive(*w, "wavelength", units::length);
+      b.wave.direction = unit("direction", b.wave.direction);
+      b.wave.polarisation = unit("polarisation", b.wave.direction);
+      b.wave.phase = w->quantity_or("phase", units::dimensionless, b.wave.phase);
+    }
     if (auto sec = t.optional_table("sections")) read_sections(sc, b, mi, *sec);
     if (auto bt = t.optional_table("boulders")) b.boulders = place_boulders(b.shape, *bt, sc.seed, b.name);
     if (auto imp = t.optional_table("impact")) {

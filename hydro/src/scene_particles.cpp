@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rubble/core/constants.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
 #include "scene_detail.hpp"
@@ -86,6 +87,14 @@ Particles build_particles(const Scene& sc) {
       const double r = std::sqrt(rel[0] * rel[0] + rel[1] * rel[1] + rel[2] * rel[2]);
       if (b.radial_velocity != 0.0 && r > 0.0)
         for (int d = 0; d < 3; ++d) v[d] += b.radial_velocity * rel[d] / r;
+      if (b.wave.amplitude != 0.0) {
+        const auto& w = b.wave;
+        const double s =
+            std::sin(2.0 * constants::pi * (q[0] * w.direction[0] + q[1] * w.direction[1] + q[2] * w.direction[2]) /
+                         w.wavelength +
+                     w.phase);
+        for (int d = 0; d < 3; ++d) v[d] += w.amplitude * w.polarisation[d] * s;
+      }
       vel.push_back(v);
       std::size_t section = 0;  // the nearest section seed
       double nearest = std::numeric_limits<double>::infinity();

@@ -25,6 +25,11 @@ bool Shape::contains(const Vec3& x) const {
       for (int k = 0; k < 3; ++k) s += d[k] * d[k] / (semi_axes[k] * semi_axes[k]);
       return s < 1.0;
     }
+    case ShapeKind::cylinder: {
+      const int a = axis, b = (axis + 1) % 3, c = (axis + 2) % 3;
+      const double r2 = d[b] * d[b] + d[c] * d[c];
+      return std::fabs(d[a]) < 0.5 * height && r2 < radius * radius && r2 >= inner_radius * inner_radius;
+    }
     case ShapeKind::union_of:
       for (const auto& p : parts)
         if (p.contains(d)) return true;  // parts are placed relative to the union's centre
@@ -142,6 +147,12 @@ void Shape::bounds(Vec3& lo, Vec3& hi) const {
     case ShapeKind::ellipsoid:
       for (int k = 0; k < 3; ++k) lo[k] = center[k] - semi_axes[k], hi[k] = center[k] + semi_axes[k];
       return;
+    case ShapeKind::cylinder:
+      for (int k = 0; k < 3; ++k) {
+        const double e = k == axis ? 0.5 * height : radius;
+        lo[k] = center[k] - e, hi[k] = center[k] + e;
+      }
+      return;
     case ShapeKind::union_of: {
       double inf = std::numeric_limits<double>::infinity();
       lo = {inf, inf, inf};
@@ -170,6 +181,8 @@ double Shape::top() const {
       return 0.5 * size[2];
     case ShapeKind::ellipsoid:
       return semi_axes[2];
+    case ShapeKind::cylinder:
+      return axis == 2 ? 0.5 * height : radius;
     case ShapeKind::union_of: {
       Vec3 lo, hi;
       bounds(lo, hi);
@@ -263,7 +276,8 @@ std::vector<std::pair<Vec3, double>> place_boulders(const Shape& shape, const co
 
 Shape read_shape(const config::Table& t, bool in_union) {
   Shape s;
-  std::string kind = t.choice("shape", {"sphere", "half_sphere", "box", "ellipsoid", "union", "contact_binary"});
+  std::string kind =
+      t.choice("shape", {"sphere", "half_sphere", "box", "ellipsoid", "cylinder", "union", "contact_binary"});
   s.center = vec3(t, "center", units::length, {0, 0, 0});
   if (kind == "sphere" || kind == "half_sphere") {
     s.kind = kind == "sphere" ? ShapeKind::sphere : ShapeKind::half_sphere;
@@ -284,6 +298,15 @@ Shape read_shape(const config::Table& t, bool in_union) {
     s.semi_axes = vec3(t, "semi_axes", units::length, {0, 0, 0}, true);
     for (double c : s.semi_axes)
       if (!(c > 0)) t.fail("semi_axes", "every semi-axis must be positive");
+  } else if (kind == "cylinder") {
+    s.kind = ShapeKind::cylinder;
+    s.radius = positive(t, "radius", units::length);
+    s.height = positive(t, "height", units::length);
+    const std::string axis = t.choice_or("axis", {"x", "y", "z"}, "z");
+    s.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+    s.inner_radius = t.quantity_or("inner_radius", units::length, s.inner_radius);
+    if (!(s.inner_radius >= 0 && s.inner_radius < s.radius))
+      t.fail("inner_radius", "expected 0 <= inner_radius < radius (0: a solid cylinder)");
   } else if (kind == "contact_binary") {
     if (in_union) t.fail("shape", "a union cannot contain a contact binary");
     s.kind = ShapeKind::contact_binary;

@@ -719,3 +719,58 @@ K0 = "5 kPa"
   EXPECT_FALSE(dust.materials[0].solid.has_strength());
   EXPECT_FALSE(dust.materials[0].solid.fractures());
 }
+
+// A cylinder along x with a bore (a tube) holds the mass of its annulus,
+// pi (R^2 - r^2) H rho, within the lattice's surface error (measured
+// +0.59 % at R/dx = 20, r/dx = 10; bound 1 %), and only particles between
+// the two radii and within half the height. A velocity wave gives each
+// particle A p sin(2 pi x.k / lambda) on top of the bulk velocity; a
+// radial velocity points away from the centre. Reference: the geometry.
+TEST(Scene, CylinderTubeAndVelocityFields) {
+  const double pi = constants::pi;
+  auto b = build(R"(
+[run]
+end_time = 1
+[bodies.tube]
+shape = "cylinder"
+axis = "x"
+radius = 10
+inner_radius = 5
+height = 8
+center = [1, 2, 3]
+material = "basalt"
+spacing = 0.5
+velocity = [1, 0, 0]
+[bodies.tube.velocity_wave]
+amplitude = 2
+wavelength = 4
+direction = [1, 0, 0]
+polarisation = [0, 0, 3]
+[bodies.wind]
+shape = "sphere"
+radius = 3
+center = [40, 0, 0]
+material = "ice"
+spacing = 0.5
+radial_velocity = -2
+)");
+  const double M = 2860 * pi * (100 - 25) * 8;
+  EXPECT_NEAR(body_mass(b.p, 0), M, 0.01 * M) << "measured " << body_mass(b.p, 0) / M - 1;
+  std::printf("tube mass %+.4f of pi (R^2 - r^2) H rho\n", body_mass(b.p, 0) / M - 1);
+  double worst = 0;
+  for (std::size_t i = 0; i < b.p.n; ++i) {
+    const double x = b.p.var(X)[i], y = b.p.var(Y)[i] - 2, z = b.p.var(Z)[i] - 3;
+    if (b.p.body[i] == 0) {
+      const double r = std::hypot(y, z);
+      ASSERT_GE(r, 5.0);
+      ASSERT_LT(r, 10.0);
+      ASSERT_LT(std::fabs(x - 1), 4.0);
+      worst = std::max(worst, std::fabs(b.p.var(VX)[i] - 1.0) + std::fabs(b.p.var(VY)[i]) +
+                                  std::fabs(b.p.var(VZ)[i] - 2.0 * std::sin(2 * pi * x / 4)));
+    } else {
+      const double dx = x - 40, Y0 = b.p.var(Y)[i], Z0 = b.p.var(Z)[i], r = std::sqrt(dx * dx + Y0 * Y0 + Z0 * Z0);
+      worst = std::max(worst, std::fabs(b.p.var(VX)[i] + 2.0 * dx / r));
+    }
+  }
+  EXPECT_LT(worst, 1e-12) << "largest velocity error";
+}

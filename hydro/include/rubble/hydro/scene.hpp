@@ -28,7 +28,7 @@ struct SceneMaterial {
   SolidModel solid;  ///< strength, fracture, porosity (each off unless the scene asks)
 };
 
-enum class ShapeKind { sphere, half_sphere, box, ellipsoid, union_of, contact_binary };
+enum class ShapeKind { sphere, half_sphere, box, ellipsoid, cylinder, union_of, contact_binary };
 
 /// The contact-binary target of ADRC n.d. (docs/scenes.md "Contact binary"): two
 /// mirror-image ellipsoidal cores centred at -/+ separation/2 along x, each
@@ -67,12 +67,15 @@ struct ContactBinary {
 struct Shape {
   ShapeKind kind = ShapeKind::sphere;
   Vec3 center{0, 0, 0};
-  double radius = 0.0;       ///< sphere, half sphere
-  Vec3 normal{0, 0, 1};      ///< half sphere: the flat face's outward normal
-  Vec3 size{0, 0, 0};        ///< box edges
-  Vec3 semi_axes{0, 0, 0};   ///< ellipsoid
-  std::vector<Shape> parts;  ///< union
-  ContactBinary binary;      ///< contact binary
+  double radius = 0.0;        ///< sphere, half sphere, cylinder
+  Vec3 normal{0, 0, 1};       ///< half sphere: the flat face's outward normal
+  Vec3 size{0, 0, 0};         ///< box edges
+  Vec3 semi_axes{0, 0, 0};    ///< ellipsoid
+  int axis = 2;               ///< cylinder: its axis (0 x, 1 y, 2 z)
+  double height = 0.0;        ///< cylinder: its length along the axis
+  double inner_radius = 0.0;  ///< cylinder: the bore (0: solid; > 0: a tube, a ring in 2-D)
+  std::vector<Shape> parts;   ///< union
+  ContactBinary binary;       ///< contact binary
   bool contains(const Vec3& x) const;
   /// Axis-aligned bounding box.
   void bounds(Vec3& lo, Vec3& hi) const;
@@ -99,6 +102,16 @@ struct SceneBody {
   /// Speed along the direction from the body's centre [m/s] (negative:
   /// inflow, as in Noh's implosion); 0 at the centre itself.
   double radial_velocity = 0.0;
+  /// [bodies.NAME.velocity_wave]: a plane wave added to the velocity,
+  /// v += amplitude * polarisation * sin(2 pi x.direction / wavelength + phase)
+  /// (x measured from the origin, so that it lines up with periodic boxes).
+  struct VelocityWave {
+    double amplitude = 0.0;  ///< [m/s] (0: none)
+    double wavelength = 0.0;
+    Vec3 direction{1, 0, 0};
+    Vec3 polarisation{1, 0, 0};  ///< default: the direction (a longitudinal wave)
+    double phase = 0.0;          ///< [rad]
+  } wave;
   /// Random sections ([bodies.NAME.sections]; the inhomogeneous target of
   /// ADRC n.d.): each particle takes the material of its nearest seed point,
   /// each section a copy of the body's material with its own strength
