@@ -3,6 +3,10 @@
 add_library(rubble_hydro
   src/arkode.cpp
   src/eos.cpp
+  src/eos/ideal_gas.cpp
+  src/eos/murnaghan.cpp
+  src/eos/stiffened_gas.cpp
+  src/eos/tillotson.cpp
   src/kernels.cpp
   src/lattice.cpp
   src/leapfrog.cpp

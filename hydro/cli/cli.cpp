@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include <omp.h>
 
@@ -172,14 +175,24 @@ void run_materials() {
 // The registered solid models and their scene keys; --tsv for scripts
 // (table, model, key, unit, default per line), checked against docs/scenes.md.
 void run_models(bool tsv) {
-  for (const auto& m : solid_model_registry()) {
+  // The equations of state ([materials.NAME] eos = "..."), then the solid models.
+  std::vector<SolidModelInfo> all;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (all.push_back({"eos", std::variant_alternative_t<I, EquationOfState>::name, "",
+                    describe(params_of(std::variant_alternative_t<I, EquationOfState>{}))}),
+     ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<EquationOfState>>{});
+  for (const auto& m : solid_model_registry()) all.push_back(m);
+  for (const auto& m : all) {
     if (tsv) {
       if (m.keys.empty()) std::printf("%s\t%s\t\t\t\n", m.table, m.name);
       for (const auto& k : m.keys)
         std::printf("%s\t%s\t%s\t%s\t%s\n", m.table, m.name, k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
       continue;
     }
-    std::printf("[materials.NAME.%s] model = \"%s\"   evolves: %s\n", m.table, m.name, m.fields);
+    if (std::string(m.table) == "eos") std::printf("[materials.NAME] eos = \"%s\"\n", m.name);
+    else std::printf("[materials.NAME.%s] model = \"%s\"   evolves: %s\n", m.table, m.name, m.fields);
     if (m.keys.empty()) std::printf("    (no keys of its own)\n");
     for (const auto& k : m.keys) std::printf("    %-24s %-8s %s\n", k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
   }
@@ -215,7 +228,9 @@ void add_hydro_command(CLI::App& parent, int& exit_code) {
 
   auto tsv = std::make_shared<bool>(false);
   auto* models = hydro->add_subcommand(
-      "models", "List the solid models (strength, fracture, porosity) with their scene keys and defaults");
+      "models",
+      "List the equations of state and solid models (strength, fracture, porosity) with their scene keys "
+      "and defaults");
   models->add_flag("--tsv", *tsv, "One key per line: table, model, key, unit, default (tab-separated)");
   models->callback([tsv] { run_models(*tsv); });
 

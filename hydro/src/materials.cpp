@@ -2,6 +2,7 @@
 #include "rubble/hydro/materials.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace rubble::hydro {
 namespace {
@@ -115,93 +116,42 @@ const MaterialEntry* find_material(std::string_view name) {
 }
 
 std::vector<EosParameter> eos_parameters(const EquationOfState& eos) {
-  struct Visitor {
-    std::vector<EosParameter> operator()(const IdealGas& e) const {
-      return {{"gamma", e.gamma, "1", false}, {"sound_speed_min", e.sound_speed_min, "m/s", true}};
-    }
-    std::vector<EosParameter> operator()(const StiffenedGas& e) const {
-      return {{"gamma", e.gamma, "1", false},
-              {"p_inf", e.p_inf, "Pa", false},
-              {"sound_speed_min", e.sound_speed_min, "m/s", true}};
-    }
-    std::vector<EosParameter> operator()(const Murnaghan& e) const {
-      return {{"rho0", e.rho0, "kg/m^3", false},
-              {"K0", e.K0, "Pa", false},
-              {"n", e.n, "1", false},
-              {"sound_speed_min", e.sound_speed_min, "m/s", true}};
-    }
-    std::vector<EosParameter> operator()(const Tillotson& e) const {
-      return {{"rho0", e.rho0, "kg/m^3", false},
-              {"A", e.A, "Pa", false},
-              {"B", e.B, "Pa", false},
-              {"E0", e.E0, "J/kg", false},
-              {"E_iv", e.E_iv, "J/kg", false},
-              {"E_cv", e.E_cv, "J/kg", false},
-              {"a", e.a, "1", false},
-              {"b", e.b, "1", false},
-              {"alpha", e.alpha, "1", false},
-              {"beta", e.beta, "1", false},
-              {"sound_speed_min", e.sound_speed_min, "m/s", true},
-              {"rho_limit", e.rho_limit, "1", true}};
-    }
-  };
-  return std::visit(Visitor{}, eos);
+  return std::visit(
+      [](const auto& e) {
+        std::vector<EosParameter> v;
+        for (const auto& p : params_of(e)) v.push_back({p.key, e.*p.number, p.unit, p.need != Need::required});
+        return v;
+      },
+      eos);
 }
 
-bool set_eos_parameter(EquationOfState& eos, const std::string& key, double v) {
-  struct Visitor {
-    const std::string& k;
-    double v;
-    bool operator()(IdealGas& e) const {
-      if (k == "gamma") e.gamma = v;
-      else if (k == "sound_speed_min") e.sound_speed_min = v;
-      else return false;
-      return true;
-    }
-    bool operator()(StiffenedGas& e) const {
-      if (k == "gamma") e.gamma = v;
-      else if (k == "p_inf") e.p_inf = v;
-      else if (k == "sound_speed_min") e.sound_speed_min = v;
-      else return false;
-      return true;
-    }
-    bool operator()(Murnaghan& e) const {
-      if (k == "rho0") e.rho0 = v;
-      else if (k == "K0") e.K0 = v;
-      else if (k == "n") e.n = v;
-      else if (k == "sound_speed_min") e.sound_speed_min = v;
-      else return false;
-      return true;
-    }
-    bool operator()(Tillotson& e) const {
-      double* f = k == "rho0"              ? &e.rho0
-                  : k == "A"               ? &e.A
-                  : k == "B"               ? &e.B
-                  : k == "E0"              ? &e.E0
-                  : k == "E_iv"            ? &e.E_iv
-                  : k == "E_cv"            ? &e.E_cv
-                  : k == "a"               ? &e.a
-                  : k == "b"               ? &e.b
-                  : k == "alpha"           ? &e.alpha
-                  : k == "beta"            ? &e.beta
-                  : k == "sound_speed_min" ? &e.sound_speed_min
-                  : k == "rho_limit"       ? &e.rho_limit
-                                           : nullptr;
-      if (!f) return false;
-      *f = v;
-      return true;
-    }
-  };
-  return std::visit(Visitor{key, v}, eos);
+bool set_eos_parameter(EquationOfState& eos, const std::string& key, double value) {
+  return std::visit(
+      [&](auto& e) {
+        for (const auto& p : params_of(e))
+          if (key == p.key) {
+            e.*p.number = value;
+            return true;
+          }
+        return false;
+      },
+      eos);
+}
+
+std::vector<std::string> eos_models() {
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    return std::vector<std::string>{std::variant_alternative_t<I, EquationOfState>::name...};
+  }
+  (std::make_index_sequence<std::variant_size_v<EquationOfState>>{});
 }
 
 bool make_eos(const std::string& model, EquationOfState& out) {
-  if (model == "ideal_gas") out = IdealGas{};
-  else if (model == "stiffened_gas") out = StiffenedGas{};
-  else if (model == "murnaghan") out = Murnaghan{};
-  else if (model == "tillotson") out = Tillotson{};
-  else return false;
-  return true;
+  return [&]<std::size_t... I>(std::index_sequence<I...>) {
+    return ((model == std::variant_alternative_t<I, EquationOfState>::name &&
+             (out = std::variant_alternative_t<I, EquationOfState>{}, true)) ||
+            ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<EquationOfState>>{});
 }
 
 double reference_density(const EquationOfState& eos) {

@@ -69,7 +69,7 @@ void read_material(Scene& scene, const config::Table& t, const std::string& name
       set_eos_parameter(m.eos, p.key, v);
     }
   } else {
-    std::string model = t.choice("eos", {"ideal_gas", "stiffened_gas", "murnaghan", "tillotson"});
+    std::string model = t.choice("eos", eos_models());
     make_eos(model, m.eos);
     m.source = "specified in the scene";
     for (const auto& p : eos_parameters(m.eos)) {

@@ -1,12 +1,13 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
-"""docs/scenes.md against the registered solid models.
+"""docs/scenes.md against the registered EOS and solid models.
 
-`rubble hydro models --tsv` prints every registered strength, fracture and
-porosity model with its scene keys, units and defaults (from the model's own
-parameter list, whose defaults are its struct's initialisers). This checks
-that docs/scenes.md documents exactly those models, each under
-"### [materials.NAME.<table>]" / "#### model = \"<name>\"", with a key
+`rubble hydro models --tsv` prints every equation of state and every
+registered strength, fracture and porosity model with its scene keys, units
+and defaults (from the model's own parameter list, whose defaults are its
+struct's initialisers). This checks that docs/scenes.md documents exactly
+those models, the EOS under "## [materials.NAME]" / "#### eos = \"<name>\"",
+the others under "### [materials.NAME.<table>]" / "#### model = \"<name>\"", with a key
 table whose keys are the model's, in any order, and whose defaults agree:
 numbers (with their units converted to SI), flags, "required" and the words
 of derived defaults.
@@ -34,6 +35,14 @@ def registry(rubble):
 def documented(path):
     models, table, current = {}, None, None
     for line in open(path, encoding="utf-8"):
+        if line.startswith("## [materials.NAME]"):
+            table, current = "eos", None
+            continue
+        m = re.match(r'^#### eos = "([a-z_]+)"', line)
+        if m and table == "eos":
+            current = ("eos", m.group(1))
+            models[current] = {}
+            continue
         m = re.match(r"^### \[materials\.NAME\.([a-z]+)\]", line)
         if m:
             table, current = m.group(1), None
@@ -71,7 +80,8 @@ def main():
     code, doc = registry(rubble), documented(docs)
     failures = []
     for model in sorted(set(code) | set(doc)):
-        label = "[materials.NAME.%s] model = \"%s\"" % model
+        label = ('[materials.NAME] eos = "%s"' % model[1] if model[0] == "eos"
+                 else "[materials.NAME.%s] model = \"%s\"" % model)
         if model not in doc:
             failures.append("%s: registered, but %s has no '#### model = \"%s\"' section under it" % (label, docs, model[1]))
             continue

@@ -41,6 +41,8 @@ bool set_eos_parameter(EquationOfState& eos, const std::string& key, double valu
 
 /// A default-constructed EOS of a model name ("tillotson", ...); false if unknown.
 bool make_eos(const std::string& model, EquationOfState& out);
+/// The EOS models' names, in the order of the EquationOfState variant.
+std::vector<std::string> eos_models();
 
 /// The reference (uncompressed) density of an EOS, 0 for an ideal gas.
 double reference_density(const EquationOfState& eos);
