@@ -16,6 +16,9 @@ add_library(rubble_orbits
   src/optimise.cpp
   src/population.cpp
   src/propagate.cpp
+  src/propagate_lvlh.cpp
+  src/propagate_numerical.cpp
+  src/propagate_two_body.cpp
   src/solver.cpp
   src/sweep.cpp
   ${_pop_cpp})
@@ -23,7 +26,8 @@ target_include_directories(rubble_orbits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(rubble_orbits PUBLIC rubble_core Eigen3::Eigen PRIVATE rubble_handoff OpenMP::OpenMP_CXX rubble::erfa GSL::gsl Boost::headers)
 # Boost.Odeint's steppers hold std::array members that GCC 12 reports as
 # "may be used uninitialized" when instantiated (a false positive inside Boost).
-set_source_files_properties(src/propagate.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+set_source_files_properties(src/propagate.cpp src/propagate_lvlh.cpp src/propagate_numerical.cpp src/propagate_two_body.cpp
+                            PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 
 # `rubble orbits` (solve, sample, disperse, sweep): the command line, linked
 # only into the rubble executable.
