@@ -31,49 +31,49 @@ Settings read_settings(config::Table root) {
   auto g = root.section("gravity");
   const std::string method = g.choice_or("method", {"tree", "direct", "none"}, "tree");
   s.gravity = method == "tree" ? GravityMethod::tree : method == "direct" ? GravityMethod::direct : GravityMethod::none;
-  s.tree.G = g.get_or<double>("G", constants::G);
-  s.tree.theta = g.get_or<double>("theta", 0.5);
+  s.tree.G = g.get_or<double>("G", s.tree.G);
+  s.tree.theta = g.get_or<double>("theta", s.tree.theta);
   if (!(s.tree.theta > 0 && s.tree.theta < 1.5)) g.fail("theta", "must be in (0, 1.5)");
   s.tree.order = g.choice_or("multipole", {"quadrupole", "monopole"}, "quadrupole") == "quadrupole" ? 2 : 0;
   s.tree.opening = g.choice_or("opening", {"angle", "relative"}, "angle") == "angle" ? octree::Opening::angle
                                                                                      : octree::Opening::relative;
-  s.tree.relative_tolerance = g.get_or<double>("relative_tolerance", 0.0025);
+  s.tree.relative_tolerance = g.get_or<double>("relative_tolerance", s.tree.relative_tolerance);
   s.tree.softening = g.choice_or("softening", {"spline", "plummer"}, "spline") == "spline" ? octree::Softening::spline
                                                                                            : octree::Softening::plummer;
-  s.softening_length = g.quantity_or("softening_length", units::length, -1.0);
+  s.softening_length = g.quantity_or("softening_length", units::length, s.softening_length);
   if (!(s.tree.relative_tolerance > 0)) g.fail("relative_tolerance", "must be positive");
 
   auto in = root.section("integrator");
-  s.dt = in.quantity_or("dt", units::time, 0.0);
-  s.eta = in.get_or<double>("eta", 0.03);
-  s.eta_collision = in.get_or<double>("eta_collision", 0.1);
-  s.dt_max = in.quantity_or("dt_max", units::time, 0.0);
-  s.block_levels = static_cast<int>(in.get_or<std::int64_t>("block_levels", 0));
+  s.dt = in.quantity_or("dt", units::time, s.dt);
+  s.eta = in.get_or<double>("eta", s.eta);
+  s.eta_collision = in.get_or<double>("eta_collision", s.eta_collision);
+  s.dt_max = in.quantity_or("dt_max", units::time, s.dt_max);
+  s.block_levels = static_cast<int>(in.get_or<std::int64_t>("block_levels", s.block_levels));
   if (s.block_levels < 0 || s.block_levels > 30) in.fail("block_levels", "expected 0 (one global step) to 30");
   if (s.block_levels > 0 && s.dt > 0) in.fail("block_levels", "a fixed dt leaves nothing to choose per body");
-  s.block_limiter = in.get_or<bool>("block_limiter", true);
+  s.block_limiter = in.get_or<bool>("block_limiter", s.block_limiter);
   if (s.dt < 0) in.fail("dt", "must be positive (or absent for the automatic step)");
   if (!(s.eta > 0)) in.fail("eta", "must be positive");
 
   auto c = root.section("collisions");
   s.collisions.model = c.choice_or("model", collision_models, s.collisions.model);
   auto& cs = s.collisions;
-  cs.restitution_normal = c.get_or<double>("restitution_normal", 0.5);
-  cs.restitution_tangential = c.get_or<double>("restitution_tangential", 1.0);
+  cs.restitution_normal = c.get_or<double>("restitution_normal", cs.restitution_normal);
+  cs.restitution_tangential = c.get_or<double>("restitution_tangential", cs.restitution_tangential);
   if (!(cs.restitution_normal >= 0 && cs.restitution_normal <= 1)) c.fail("restitution_normal", "must be in [0, 1]");
   if (!(cs.restitution_tangential >= -1 && cs.restitution_tangential <= 1))
     c.fail("restitution_tangential", "must be in [-1, 1]");
-  cs.merge_speed_factor = c.get_or<double>("merge_speed_factor", 0.0);
+  cs.merge_speed_factor = c.get_or<double>("merge_speed_factor", cs.merge_speed_factor);
   if (s.collisions.model == CollisionModel::soft) {
     cs.youngs_modulus = c.quantity("youngs_modulus", units::pressure);
-    cs.friction = c.get_or<double>("friction", 0.5);
-    cs.tangential_stiffness = c.get_or<double>("tangential_stiffness", 2.0 / 7.0);
-    cs.cohesion = c.get_or<bool>("cohesion", false);
+    cs.friction = c.get_or<double>("friction", cs.friction);
+    cs.tangential_stiffness = c.get_or<double>("tangential_stiffness", cs.tangential_stiffness);
+    cs.cohesion = c.get_or<bool>("cohesion", cs.cohesion);
     if (cs.cohesion) {
       cs.cohesion_youngs_modulus = c.quantity("cohesion_youngs_modulus", units::pressure);
-      cs.cohesion_max_strain = c.get_or<double>("cohesion_max_strain", 0.01);
-      cs.cohesion_damping = c.get_or<double>("cohesion_damping", 0.1);
-      cs.cohesion_range = c.get_or<double>("cohesion_range", 1.05);
+      cs.cohesion_max_strain = c.get_or<double>("cohesion_max_strain", cs.cohesion_max_strain);
+      cs.cohesion_damping = c.get_or<double>("cohesion_damping", cs.cohesion_damping);
+      cs.cohesion_range = c.get_or<double>("cohesion_range", cs.cohesion_range);
     }
   }
   return s;
