@@ -84,6 +84,11 @@ add_test(NAME docs.solid_models
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_solid_models.py $<TARGET_FILE:rubble>
                  ${CMAKE_SOURCE_DIR}/docs/scenes.md)
 set_tests_properties(docs.solid_models PROPERTIES LABELS "docs")
+# workflows/nbody/master.toml's defaults against the N-body reader's.
+add_test(NAME docs.nbody_defaults
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_nbody_defaults.py $<TARGET_FILE:rubble>
+                 ${CMAKE_SOURCE_DIR}/workflows/nbody/master.toml ${CMAKE_CURRENT_BINARY_DIR}/nbody_defaults)
+set_tests_properties(docs.nbody_defaults PROPERTIES LABELS "docs")
 # The tree cites papers by author and year, never anything a user of the
 # repository does not have (internal source names, issue numbers, files
 # outside it).
