@@ -83,9 +83,9 @@ void read_material(Scene& scene, const config::Table& t, const std::string& name
   // has them.
   const MaterialEntry* lib = m.base.empty() ? nullptr : find_material(m.base);
   read_solid_models(t, lib ? lib->solid : SolidDefaults{}, m.eos, m.solid);
-  if (m.solid.has_strength()) m.source += "; strength " + std::string(yield_model_name(m.solid.yield_model()));
-  if (m.solid.fractures()) m.source += "; fracture " + std::string(fracture_model_name(m.solid.fracture_model()));
-  if (m.solid.porosity) m.source += "; porosity " + std::string(porosity_model_name(m.solid.porosity_model()));
+  if (m.solid.has_strength()) m.source += std::string("; strength ") + m.solid.strength_name();
+  if (m.solid.fractures()) m.source += "; fracture " + std::string(m.solid.fracture_name());
+  if (m.solid.porosity) m.source += "; porosity " + std::string(m.solid.porosity_name());
   scene.materials.push_back(std::move(m));
 }
 

@@ -143,9 +143,9 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     if (!m.base.empty()) rec.texts.push_back({"base", m.base});
     rec.texts.push_back({"source", m.source});
     for (const auto& par : eos_parameters(m.eos)) rec.numbers.push_back({par.key, par.value});
-    rec.texts.push_back({"strength", yield_model_name(m.solid.yield_model())});
-    rec.texts.push_back({"fracture", fracture_model_name(m.solid.fracture_model())});
-    rec.texts.push_back({"porosity", porosity_model_name(m.solid.porosity_model())});
+    rec.texts.push_back({"strength", m.solid.strength_name()});
+    rec.texts.push_back({"fracture", m.solid.fracture_name()});
+    rec.texts.push_back({"porosity", m.solid.porosity_name()});
     for (const auto& par : solid_parameters(m.solid)) rec.numbers.push_back({par.key, par.value});
     w.add_material(rec);
   }
@@ -273,8 +273,8 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
     const auto& m = scene.materials[k].solid;
     if (m.has_strength() || m.fractures() || m.porous())
-      log::info("material '", scene.materials[k].name, "': strength ", yield_model_name(m.yield_model()), ", fracture ",
-                fracture_model_name(m.fracture_model()), ", porosity ", porosity_model_name(m.porosity_model()));
+      log::info("material '", scene.materials[k].name, "': strength ", m.strength_name(), ", fracture ",
+                m.fracture_name(), ", porosity ", m.porosity_name());
   }
   log::info("output: ", opt.out_dir.string(), ", ", scene.output_times.size(), " output times up to ",
             format_sim_time(t_end));

@@ -253,7 +253,7 @@ shear_modulus = ["10 GPa", "30 GPa"]
     EXPECT_LE(s.cohesion(), 203e6);
     EXPECT_GE(s.shear_modulus, 1e10);
     EXPECT_LE(s.shear_modulus, 3e10);
-    EXPECT_EQ(s.yield_model(), a.scene.materials[b.material].solid.yield_model());
+    EXPECT_STREQ(s.strength_name(), a.scene.materials[b.material].solid.strength_name());
     EXPECT_EQ(s.cohesion(), again.scene.materials[again.scene.bodies[0].section_materials[k]].solid.cohesion());
     EXPECT_TRUE(b.shape.contains(b.section_seeds[k]));
   }
@@ -672,7 +672,7 @@ model = "p_alpha"
 porosity = 0.2
 )");
   const SolidModel& s = basalt.materials[0].solid;
-  ASSERT_EQ(s.yield_model(), YieldModel::collins);
+  ASSERT_STREQ(s.strength_name(), "collins");
   const Collins& c = std::get<Collins>(*s.strength);
   EXPECT_EQ(c.cohesion, 1e6);
   EXPECT_EQ(c.friction_angle_intact, 0.982793);  // the library's

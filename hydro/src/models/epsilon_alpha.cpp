@@ -3,9 +3,19 @@
 
 #include <cmath>
 
+#include "rubble/hydro/solid.hpp"
+
 namespace rubble::hydro {
 
-EpsilonAlpha read_epsilon_alpha(const config::Table& t, double alpha0) {
+std::vector<KeyDoc> EpsilonAlpha::keys() {
+  std::vector<KeyDoc> v = distention_keys();
+  for (auto& k : describe<EpsilonAlpha>(epsilon_alpha_params)) v.push_back(k);
+  return v;
+}
+
+EpsilonAlpha EpsilonAlpha::read(const ModelInput& in) {
+  const config::Table& t = in.table;
+  const double alpha0 = read_distention(t);
   EpsilonAlpha m = read_params<EpsilonAlpha>(t, epsilon_alpha_params, nullptr);
   m.alpha0 = alpha0;
   if (m.eps_e > 0) t.fail("eps_e", "the elastic volumetric strain limit is <= 0 (compaction)");
@@ -13,6 +23,15 @@ EpsilonAlpha read_epsilon_alpha(const config::Table& t, double alpha0) {
   if (!(m.alpha_x > 1 && m.alpha_x <= m.alpha0)) t.fail("alpha_x", "expected 1 < alpha_x <= alpha0");
   if (m.c_e < 0) t.fail("c_e", "must be positive (or left out: no elastic compaction)");
   return m;
+}
+
+void EpsilonAlpha::record(const SolidModel&, std::vector<SolidParameter>& out) const {
+  out.push_back({"alpha0", alpha0});
+  out.push_back({"eps_e", eps_e});
+  out.push_back({"kappa", kappa});
+  out.push_back({"alpha_x", alpha_x});
+  if (c_e > 0.0) out.insert(out.end(), {{"c_e", c_e}, {"c_0", c_0}});
+  out.push_back({"compaction_damage", compaction_damage ? 1.0 : 0.0});
 }
 
 namespace {

@@ -5,16 +5,59 @@
 #include <cmath>
 #include <limits>
 
+#include "rubble/hydro/materials.hpp"
+#include "rubble/hydro/solid.hpp"
+
 namespace rubble::hydro {
 
-FillingFactor read_filling_factor(const config::Table& t, double reference_density) {
+std::vector<KeyDoc> FillingFactor::keys() { return describe<FillingFactor>(filling_factor_params); }
+
+FillingFactor FillingFactor::read(const ModelInput& in) {
+  const config::Table& t = in.table;
+  if (in.solid.fractures())
+    t.fail("model", "the filling-factor model is not combined with [fracture] (its T(phi) is the tensile failure)");
   FillingFactor start;
-  if (reference_density > 0) start.matrix_density = reference_density;
+  const double reference = reference_density(in.eos);
+  if (reference > 0) start.matrix_density = reference;
   FillingFactor m = read_params<FillingFactor>(t, filling_factor_params, &start);
   if (!(m.phi0 > 0 && m.phi0 < 1)) t.fail("filling_factor", "expected 0 < filling_factor < 1");
   if (!(m.phi_min < m.phi_max)) t.fail("phi_max", "expected phi_min < phi_max");
   if (!(m.K0 > 0) || !(m.shear_to_bulk > 0)) t.fail("K0", "K0 and shear_to_bulk must be positive");
   return m;
+}
+
+void FillingFactor::record(const SolidModel&, std::vector<SolidParameter>& out) const {
+  // Prefixed in /Materials, where the EOS's own parameters (K0, gamma, ...) sit beside them.
+  out.insert(out.end(), {{"matrix_density", matrix_density},
+                         {"filling_factor", phi0},
+                         {"ff_K0", K0},
+                         {"ff_phi_rbd", phi_rbd},
+                         {"ff_gamma", gamma},
+                         {"ff_p_m", p_m},
+                         {"ff_phi_max", phi_max},
+                         {"ff_phi_min", phi_min},
+                         {"ff_delta", delta},
+                         {"ff_tensile_a", tensile_a},
+                         {"ff_tensile_b", tensile_b},
+                         {"ff_shear_to_bulk", shear_to_bulk}});
+}
+
+std::vector<KeyDoc> FillingFactorStrength::keys() { return {}; }
+
+FillingFactorStrength FillingFactorStrength::read(const ModelInput& in) {
+  // Y(phi) and mu(phi) come from [porosity] model = "filling_factor".
+  const auto pt = in.material.optional_table("porosity");
+  if (!pt || !pt->has("model") || pt->get<std::string>("model") != FillingFactor::name)
+    in.table.fail("model",
+                  "the filling_factor strength needs [porosity] model = \"filling_factor\" for the same material");
+  return {};
+}
+
+void FillingFactorStrength::record(const SolidModel&, std::vector<SolidParameter>&) const {}  // Y(phi), mu(phi)
+
+double FillingFactorStrength::yield(double, double, double rho, const SolidModel& s) const {
+  const FillingFactor& f = *s.filling_factor();  // read_solid_models makes sure it is there
+  return ff_shear_strength(f, rho / f.matrix_density);
 }
 
 double ff_bulk_modulus(const FillingFactor& m, double phi) { return m.K0 * std::pow(phi / m.phi_rbd, m.gamma); }

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "rubble/core/random.hpp"
+#include "rubble/core/units.hpp"
+#include "rubble/hydro/solid.hpp"
 
 namespace rubble::hydro {
 
@@ -15,6 +17,27 @@ Weibull read_weibull(const config::Table& t, const Weibull* library) {
   if (m.initial_damage < 0 || m.initial_damage > 1) t.fail("initial_damage", "expected 0 <= initial_damage <= 1");
   if (m.flaws_per_particle < 0) t.fail("flaws_per_particle", "must not be negative (0: ln N per particle)");
   return m;
+}
+
+std::vector<KeyDoc> fracture_keys() {
+  std::vector<KeyDoc> v = describe<Weibull>(weibull_params);
+  v.push_back(bulk_modulus_key());
+  return v;
+}
+
+Weibull read_fracture(const ModelInput& in) {
+  const Weibull w = read_weibull(in.table, in.library.weibull ? &*in.library.weibull : nullptr);
+  in.solid.bulk_modulus = in.table.quantity_or("bulk_modulus", units::pressure, in.solid.bulk_modulus);
+  if (!in.solid.has_strength())
+    in.table.fail("model", "fracture needs [strength] for the same material (the flaws open under its stress)");
+  return w;
+}
+
+void record_fracture(const Weibull& w, const SolidModel& s, std::vector<SolidParameter>& out) {
+  out.push_back({"bulk_modulus", s.bulk_modulus});
+  out.push_back({"weibull_k", w.weibull_k});
+  out.push_back({"weibull_m", w.weibull_m});
+  out.push_back({"initial_damage", w.initial_damage});
 }
 
 double crack_rate(double K, double mu, double D, double rho, double h) {

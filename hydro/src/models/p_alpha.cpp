@@ -6,15 +6,38 @@
 #include <cmath>
 #include <limits>
 
+#include "rubble/core/units.hpp"
+#include "rubble/hydro/solid.hpp"
+
 namespace rubble::hydro {
 
-PAlpha read_p_alpha(const config::Table& t, const PAlpha* library, double alpha0) {
-  PAlpha m = read_params<PAlpha>(t, p_alpha_params, library);
+std::vector<KeyDoc> PAlpha::keys() {
+  std::vector<KeyDoc> v = distention_keys();
+  for (auto& k : describe<PAlpha>(p_alpha_params)) v.push_back(k);
+  v.push_back(bulk_modulus_key());
+  return v;
+}
+
+PAlpha PAlpha::read(const ModelInput& in) {
+  const config::Table& t = in.table;
+  const double alpha0 = read_distention(t);
+  PAlpha m = read_params<PAlpha>(t, p_alpha_params, in.library.p_alpha ? &*in.library.p_alpha : nullptr);
   m.alpha0 = alpha0;
   if (m.alpha_e != 0.0 && (m.alpha_e < 1 || m.alpha_e > m.alpha0)) t.fail("alpha_e", "expected 1 <= alpha_e <= alpha0");
   if (!(m.p_s > m.p_e) || m.p_e < 0) t.fail("p_s", "expected 0 <= p_e < p_s");
   if (!(m.c_e > 0)) t.fail("c_e", "must be positive");
+  in.solid.bulk_modulus = t.quantity_or("bulk_modulus", units::pressure, in.solid.bulk_modulus);
   return m;
+}
+
+void PAlpha::record(const SolidModel&, std::vector<SolidParameter>& out) const {
+  out.push_back({"alpha0", alpha0});
+  out.push_back({"alpha_e", alpha_elastic()});
+  out.push_back({"p_e", p_e});
+  out.push_back({"p_s", p_s});
+  out.push_back({"c_e", c_e});
+  out.push_back({"c_0", c_0});
+  out.push_back({"compaction_damage", compaction_damage ? 1.0 : 0.0});
 }
 
 double crush_curve(const PAlpha& m, double p) {

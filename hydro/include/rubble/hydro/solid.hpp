@@ -14,11 +14,11 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "rubble/core/names.hpp"
 #include "rubble/hydro/eos.hpp"
 #include "rubble/hydro/models/collins.hpp"
 #include "rubble/hydro/models/epsilon_alpha.hpp"
@@ -31,32 +31,27 @@
 
 namespace rubble::hydro {
 
-/// The models of each kind, in the order of their enum (after `none`).
+/// The models of each kind. Registering a model is adding its struct here:
+/// the scene reader, the registry (`rubble hydro models`), /Materials and
+/// the yield stress go through these lists.
 using Strength = std::variant<VonMises, Collins, FillingFactorStrength>;
 using Fracture = std::variant<GradyKipp, TensorDamage>;
 using Porosity = std::variant<PAlpha, EpsilonAlpha, FillingFactor>;
 
-enum class YieldModel { none, von_mises, collins, filling_factor };
-enum class FractureModel { none, grady_kipp, tensor };
-enum class PorosityModel { none, p_alpha, epsilon_alpha, filling_factor };
+/// The names of a kind's models (what `model = "..."` accepts), in the variant's order.
+template <class Kind>
+std::vector<std::string> model_names() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::vector<std::string>{std::variant_alternative_t<I, Kind>::name...};
+  }
+  (std::make_index_sequence<std::variant_size_v<Kind>>{});
+}
 
-inline constexpr auto yield_models =
-    name_table<YieldModel>({{YieldModel::none, "none", Named<YieldModel>::hidden},
-                            {YieldModel::von_mises, VonMises::name},
-                            {YieldModel::collins, Collins::name},
-                            {YieldModel::filling_factor, FillingFactorStrength::name}});
-inline constexpr auto fracture_models =
-    name_table<FractureModel>({{FractureModel::none, "none", Named<FractureModel>::hidden},
-                               {FractureModel::grady_kipp, GradyKipp::name},
-                               {FractureModel::tensor, TensorDamage::name}});
-inline constexpr auto porosity_models =
-    name_table<PorosityModel>({{PorosityModel::none, "none", Named<PorosityModel>::hidden},
-                               {PorosityModel::p_alpha, PAlpha::name},
-                               {PorosityModel::epsilon_alpha, EpsilonAlpha::name},
-                               {PorosityModel::filling_factor, FillingFactor::name}});
-inline const char* yield_model_name(YieldModel m) { return yield_models.name(m); }
-inline const char* fracture_model_name(FractureModel m) { return fracture_models.name(m); }
-inline const char* porosity_model_name(PorosityModel m) { return porosity_models.name(m); }
+/// The name of a material's model of one kind ("none" without one).
+template <class Kind>
+const char* model_name(const std::optional<Kind>& m) {
+  return m ? std::visit([](const auto& x) { return x.name; }, *m) : "none";
+}
 
 /// The solid models of one material. The elastic moduli belong to the
 /// material: strength uses mu, fracture and P-alpha's elastic branch K.
@@ -67,9 +62,9 @@ struct SolidModel {
   std::optional<Fracture> fracture;
   std::optional<Porosity> porosity;
 
-  YieldModel yield_model() const { return strength ? YieldModel(strength->index() + 1) : YieldModel::none; }
-  FractureModel fracture_model() const { return fracture ? FractureModel(fracture->index() + 1) : FractureModel::none; }
-  PorosityModel porosity_model() const { return porosity ? PorosityModel(porosity->index() + 1) : PorosityModel::none; }
+  const char* strength_name() const { return model_name(strength); }
+  const char* fracture_name() const { return model_name(fracture); }
+  const char* porosity_name() const { return model_name(porosity); }
   bool has_strength() const { return strength.has_value(); }
   bool fractures() const { return fracture.has_value(); }
   bool scalar_damage() const { return fracture && std::holds_alternative<GradyKipp>(*fracture); }

@@ -8,19 +8,26 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 
 namespace rubble::hydro {
 
 struct Collins {
   static constexpr const char* name = "collins";
+  static constexpr const char* fields = "DeviatoricStress";
   double cohesion = 0.0;                ///< Y0, the shear strength at p = 0 [Pa]
   double friction_angle_intact = 0.0;   ///< [rad]
   double friction_angle_damaged = 0.0;  ///< [rad]
   double yield_max = 0.0;               ///< Y_M, the shear strength at infinite pressure [Pa]
   double friction_intact = 0.0;         ///< mu_i = tan(friction_angle_intact), set by finish_collins
   double friction_damaged = 0.0;        ///< mu_d = tan(friction_angle_damaged)
+  static std::vector<KeyDoc> keys();    ///< its scene keys, with the material's moduli it reads
+  static Collins read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
+  double yield(double p, double D, double rho, const SolidModel& s) const;
 };
 
 inline constexpr Param<Collins> collins_params[] = {
@@ -30,8 +37,6 @@ inline constexpr Param<Collins> collins_params[] = {
     {"yield_max", "Pa", &Collins::yield_max, nullptr, Need::required},
 };
 
-/// [materials.NAME.strength] model = "collins".
-Collins read_collins(const config::Table& t, const Collins* library);
 /// The friction coefficients of the angles (for parameter sets built in code).
 Collins finish_collins(Collins c);
 

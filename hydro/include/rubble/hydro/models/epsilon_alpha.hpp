@@ -13,21 +13,27 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 
 namespace rubble::hydro {
 
 struct EpsilonAlpha {
   static constexpr const char* name = "epsilon_alpha";
-  double alpha0 = 1.0;             ///< initial distention
-  double eps_e = 0.0;              ///< elastic volumetric strain limit (<= 0)
-  double kappa = 0.0;              ///< exponential compaction rate (0 < kappa <= 1)
-  double alpha_x = 0.0;            ///< distention where the power law takes over (1 < alpha_x <= alpha0)
-  double c_e = 0.0;                ///< sound speed of the porous material at alpha0 [m/s] (0: no elastic branch)
-  double c_0 = 0.0;                ///< matrix sound speed at rest [m/s] (0: from the EOS)
-  bool compaction_damage = false;  ///< compaction adds damage D_p = 1 - (alpha - 1)/(alpha0 - 1)
+  static constexpr const char* fields = "Distention";
+  double alpha0 = 1.0;                ///< initial distention
+  double eps_e = 0.0;                 ///< elastic volumetric strain limit (<= 0)
+  double kappa = 0.0;                 ///< exponential compaction rate (0 < kappa <= 1)
+  double alpha_x = 0.0;               ///< distention where the power law takes over (1 < alpha_x <= alpha0)
+  double c_e = 0.0;                   ///< sound speed of the porous material at alpha0 [m/s] (0: no elastic branch)
+  double c_0 = 0.0;                   ///< matrix sound speed at rest [m/s] (0: from the EOS)
+  bool compaction_damage = false;     ///< compaction adds damage D_p = 1 - (alpha - 1)/(alpha0 - 1)
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
+  static EpsilonAlpha read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
 };
 
 inline constexpr Param<EpsilonAlpha> epsilon_alpha_params[] = {
@@ -38,9 +44,6 @@ inline constexpr Param<EpsilonAlpha> epsilon_alpha_params[] = {
     {"c_0", "m/s", &EpsilonAlpha::c_0, nullptr, Need::derived, "the EOS at rest"},
     {"compaction_damage", "bool", nullptr, &EpsilonAlpha::compaction_damage},
 };
-
-/// [materials.NAME.porosity] model = "epsilon_alpha" (alpha0 from `porosity` or `alpha0`).
-EpsilonAlpha read_epsilon_alpha(const config::Table& t, double alpha0);
 
 /// alpha(eps_v) and its slope d alpha/d eps_v.
 double epsilon_alpha_curve(const EpsilonAlpha& m, double eps_v);

@@ -12,13 +12,16 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 
 namespace rubble::hydro {
 
 struct FillingFactor {
   static constexpr const char* name = "filling_factor";
+  static constexpr const char* fields = "Distention";
   double phi0 = 0.0;               ///< initial filling factor
   double matrix_density = 2000.0;  ///< rho_s [kg/m^3]: the EOS's reference density where it has one
   double K0 = 4.5e3;               ///< K(phi_RBD) [Pa]
@@ -30,13 +33,21 @@ struct FillingFactor {
   double delta = 0.58;             ///< Delta of Sigma(phi)
   double tensile_a = 2.8;          ///< T = -10^(a + b phi) Pa
   double tensile_b = 1.48;
-  double shear_to_bulk = 0.5;  ///< mu(phi) / K(phi) (rubble's choice; Geretshauser et al. 2013 give no mu)
+  double shear_to_bulk = 0.5;         ///< mu(phi) / K(phi) (rubble's choice; Geretshauser et al. 2013 give no mu)
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
+  static FillingFactor read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
 };
 
 /// [strength] model = "filling_factor": Y(phi) and mu(phi) of the material's
 /// filling-factor porosity (no keys of its own).
 struct FillingFactorStrength {
   static constexpr const char* name = "filling_factor";
+  static constexpr const char* fields = "DeviatoricStress";
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
+  static FillingFactorStrength read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
+  double yield(double p, double D, double rho, const SolidModel& s) const;
 };
 
 inline constexpr Param<FillingFactor> filling_factor_params[] = {
@@ -54,10 +65,6 @@ inline constexpr Param<FillingFactor> filling_factor_params[] = {
     {"tensile_b", "1", &FillingFactor::tensile_b},
     {"shear_to_bulk", "1", &FillingFactor::shear_to_bulk},
 };
-
-/// [materials.NAME.porosity] model = "filling_factor"; `reference_density`
-/// is the EOS's (0 if it has none), the default matrix density.
-FillingFactor read_filling_factor(const config::Table& t, double reference_density);
 
 double ff_bulk_modulus(const FillingFactor& m, double phi);
 /// Sigma(phi), infinite at phi >= phi_max.

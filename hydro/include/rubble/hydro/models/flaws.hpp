@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 #include "rubble/hydro/particles.hpp"
 
@@ -30,6 +31,10 @@ inline constexpr Param<Weibull> weibull_params[] = {
 
 /// The Weibull keys of a [materials.NAME.fracture] table, checked.
 Weibull read_weibull(const config::Table& t, const Weibull* library);
+/// What both fracture models read and record: the flaws and the bulk modulus.
+std::vector<KeyDoc> fracture_keys();
+Weibull read_fracture(const ModelInput& in);
+void record_fracture(const Weibull& w, const SolidModel& s, std::vector<SolidParameter>& out);
 
 /// Crack growth over the particle size, c_g / R_s with R_s = h (Rutz n.d. eq. 13).
 double crack_rate(double bulk_modulus, double shear_modulus, double damage, double rho, double h);

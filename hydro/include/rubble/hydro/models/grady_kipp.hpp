@@ -10,13 +10,19 @@
 
 #include <cmath>
 
+#include <vector>
+
 #include "rubble/hydro/models/flaws.hpp"
 
 namespace rubble::hydro {
 
 struct GradyKipp {
   static constexpr const char* name = "grady_kipp";
+  static constexpr const char* fields = "Damage ActiveFlaws TotalFlaws";
   Weibull flaws;
+  static std::vector<KeyDoc> keys() { return fracture_keys(); }
+  static GradyKipp read(const ModelInput& in) { return {read_fracture(in)}; }
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const { record_fracture(flaws, s, out); }
 };
 
 /// The local strain that opens flaws: sigma_1 / ((1 - D) E), 0 once D = 1.

@@ -11,15 +11,18 @@
 #pragma once
 
 #include <span>
+#include <vector>
 #include <utility>
 
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 
 namespace rubble::hydro {
 
 struct PAlpha {
   static constexpr const char* name = "p_alpha";
+  static constexpr const char* fields = "Distention";
   double alpha0 = 1.0;             ///< initial distention (the scene gives it, or `porosity`)
   double alpha_e = 0.0;            ///< distention at p_e (0: alpha0)
   double p_e = 0.0;                ///< elastic limit pressure [Pa]
@@ -28,6 +31,9 @@ struct PAlpha {
   double c_0 = 0.0;                ///< sound speed of the matrix at rest [m/s] (0: from the EOS at rho0)
   bool compaction_damage = false;  ///< compaction adds damage D_p
   double alpha_elastic() const { return alpha_e > 0.0 ? alpha_e : alpha0; }
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
+  static PAlpha read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
 };
 
 inline constexpr Param<PAlpha> p_alpha_params[] = {
@@ -38,11 +44,6 @@ inline constexpr Param<PAlpha> p_alpha_params[] = {
     {"c_0", "m/s", &PAlpha::c_0, nullptr, Need::derived, "the EOS at rest"},
     {"compaction_damage", "bool", nullptr, &PAlpha::compaction_damage},
 };
-
-/// [materials.NAME.porosity] model = "p_alpha" (alpha0 from `porosity` or
-/// `alpha0`: read_distention in solid.hpp). K and c_0 left out are derived
-/// from the EOS by the material reader.
-PAlpha read_p_alpha(const config::Table& t, const PAlpha* library, double alpha0);
 
 /// The crush curve alpha_c(p) and its slope d alpha/dp (nonzero for p_e < p < p_s).
 double crush_curve(const PAlpha& m, double pressure);

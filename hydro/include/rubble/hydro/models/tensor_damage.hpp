@@ -15,13 +15,19 @@
 #include <array>
 #include <cstdint>
 
+#include <vector>
+
 #include "rubble/hydro/models/flaws.hpp"
 
 namespace rubble::hydro {
 
 struct TensorDamage {
   static constexpr const char* name = "tensor";
+  static constexpr const char* fields = "DamageTensor PseudoPlasticStrain ActiveFlaws TotalFlaws";
   Weibull flaws;
+  static std::vector<KeyDoc> keys() { return fracture_keys(); }
+  static TensorDamage read(const ModelInput& in) { return {read_fracture(in)}; }
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const { record_fracture(flaws, s, out); }
 };
 
 /// A symmetric tensor as (xx yy zz xy xz yz).

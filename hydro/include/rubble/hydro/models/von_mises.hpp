@@ -6,22 +6,26 @@
 #pragma once
 
 #include <span>
+#include <vector>
 
+#include "rubble/hydro/models/input.hpp"
 #include "rubble/hydro/models/params.hpp"
 
 namespace rubble::hydro {
 
 struct VonMises {
   static constexpr const char* name = "von_mises";
-  double cohesion = 0.0;  ///< Y [Pa]
+  static constexpr const char* fields = "DeviatoricStress";
+  double cohesion = 0.0;              ///< Y [Pa]
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
+  static VonMises read(const ModelInput& in);
+  void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
+  double yield(double p, double D, double rho, const SolidModel& s) const;
 };
 
 inline constexpr Param<VonMises> von_mises_params[] = {
     {"cohesion", "Pa", &VonMises::cohesion, nullptr, Need::required},
 };
-
-/// [materials.NAME.strength] model = "von_mises" (the shear modulus is the material's: solid.hpp).
-VonMises read_von_mises(const config::Table& t, const VonMises* library);
 
 inline double yield_stress(const VonMises& m, double /*pressure*/, double /*damage*/) { return m.cohesion; }
 
