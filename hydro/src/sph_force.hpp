@@ -63,6 +63,221 @@ inline void keep_min(TimestepLimit& best, double dt, Criterion c, std::size_t i)
   }
 }
 
+// ------------------------------------------------------------------ the terms
+//
+// Each term of the pair loop is one function below, written for particle i
+// of a pair (i, j); j's share follows from the symmetry of the pair
+// (x_ji = -x_ij, v_ji = -v_ij) and is added to j's rates only with half
+// lists (`Half`). force_loop composes them by the PairTerms of the variant.
+namespace pair {
+
+// One pair as the loop sees it: x_ij and r = |x_ij|, the kernel gradient
+// factors dW/dr / r with h_i (gi), with h_j (gj) and their mean (g), and
+// v_ij = v_i - v_j with v_ij . x_ij.
+struct Geometry {
+  std::uint32_t j;
+  double dx, dy, dz, r2, r;
+  double gi, gj, g;
+  double ux, uy, uz, vdotr;
+};
+
+// Particle i's own sums over its pairs, added to its rates after the loop.
+struct Sums {
+  double ax = 0, ay = 0, az = 0, drho = 0, du = 0, mu_max = 0;
+  double sx = 0, sy = 0, sz = 0;  // XSPH
+};
+// Particle i's velocity-gradient sums L_ab = -sum m_j gi u_a x_b and their
+// correction C_ab = -sum m_j gi x_a x_b (strength without the reconstruction's pre-pass).
+struct GradientSums {
+  double xx = 0, xy = 0, xz = 0, yx = 0, yy = 0, yz = 0, zx = 0, zy = 0, zz = 0;
+  double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;
+};
+
+// The rate arrays j's share is added to (half lists).
+struct Rates {
+  double *ax, *ay, *az, *drho, *du, *sx, *sy, *sz, *mu_of;
+  double *L, *C;
+};
+
+// Artificial viscosity (Monaghan 1992) of approaching pairs (v_ij . x_ij <
+// 0; mu = 0 gives visc = 0 exactly, without a branch that would mispredict
+// half the time), with the Balsara (1995) switch or on the jump between the
+// linear reconstructions of v from i and from j (Rosswog 2020). Returns Pi_ij
+// and sets mu = -mu_ij >= 0 for the signal speed.
+struct ViscosityInputs {
+  double alpha, beta, eta_crit;
+  const double *h, *hinv, *rho, *cv, *balsara, *L;
+  double hi, hii, rhoi, cvi;
+  double e0, e1, e2, e3, e4, e5;  // reconstruction: x.(grad v)_i.x coefficients
+};
+template <ViscosityLimiter Limiter>
+[[gnu::always_inline]] inline double viscosity(const Geometry& q, const ViscosityInputs& v, std::size_t i,
+                                               double& mu_out) {
+  const std::uint32_t j = q.j;
+  const double hbar = 0.5 * (v.hi + v.h[j]);
+  double jump = q.vdotr;
+  if constexpr (Limiter == ViscosityLimiter::reconstruction) {
+    // The jump between the linear reconstructions of v from i and from j at
+    // the midpoint: v_ij.x_ij - phi (q_i + q_j)/2 with q = x_ij.(grad v).x_ij,
+    // so zero for a linear field. The van Leer limiter phi = 4 q_i q_j /
+    // (q_i + q_j)^2 (= 4A/(1+A)^2, A = q_i/q_j) falls to 0 where the two
+    // slopes disagree (a shock), and neighbours closer than a mean spacing get
+    // less reconstruction (exp(-((r/h - eta_crit)/0.2)^2)), so the full
+    // viscosity stops them interpenetrating (Rosswog 2020). The jump is never
+    // larger than v_ij.x_ij, so the heating stays >= 0.
+    const double dx = q.dx, dy = q.dy, dz = q.dz;
+    const double* lj = v.L + 9 * j;
+    const double qi =
+        v.e0 * dx * dx + v.e1 * dy * dy + v.e2 * dz * dz + v.e3 * dx * dy + v.e4 * dx * dz + v.e5 * dy * dz;
+    const double qj = lj[0] * dx * dx + lj[4] * dy * dy + lj[8] * dz * dz + (lj[1] + lj[3]) * dx * dy +
+                      (lj[2] + lj[6]) * dx * dz + (lj[5] + lj[7]) * dy * dz;
+    const double qs = qi + qj;
+    const double close = std::min(q.r * std::min(v.hii, v.hinv[j]) - v.eta_crit, 0.0);
+    const double phi = std::max(4.0 * qi * qj, 0.0) / (qs * qs + 1e-300) * std::exp(-25.0 * close * close);
+    jump = std::max(q.vdotr - 0.5 * phi * qs, q.vdotr);
+  }
+  const double mu = hbar * std::min(jump, 0.0) / (q.r2 + 0.01 * hbar * hbar);
+  double visc = (-v.alpha * 0.5 * (v.cvi + v.cv[j]) * mu + v.beta * mu * mu) / (0.5 * (v.rhoi + v.rho[j]));
+  if constexpr (Limiter == ViscosityLimiter::balsara) visc *= 0.5 * (v.balsara[i] + v.balsara[j]);
+  mu_out = -mu;
+  return visc;
+}
+
+// A fluid pair: each particle's pressure with its own kernel (Springel &
+// Hernquist 2002, without grad-h terms), the viscosity with the mean
+// gradient; momentum, continuity and energy.
+template <bool Half>
+[[gnu::always_inline]] inline void pressure(const Geometry& q, double Pi_rho2, double Pj_rho2, double visc, double mi,
+                                            double mj, Sums& s, const Rates& out) {
+  const double f = Pi_rho2 * q.gi + Pj_rho2 * q.gj + visc * q.g;
+  const double fx = f * q.dx, fy = f * q.dy, fz = f * q.dz;
+  s.ax -= mj * fx, s.ay -= mj * fy, s.az -= mj * fz;
+  s.drho += mj * q.gi * q.vdotr;
+  s.du += mj * (Pi_rho2 * q.gi + 0.5 * visc * q.g) * q.vdotr;
+  if constexpr (Half) {
+    const std::uint32_t j = q.j;
+    out.ax[j] += mi * fx, out.ay[j] += mi * fy, out.az[j] += mi * fz;
+    out.drho[j] += mi * q.gj * q.vdotr;
+    out.du[j] += mi * (Pj_rho2 * q.gj + 0.5 * visc * q.g) * q.vdotr;
+  }
+}
+
+// Monaghan's (2000) artificial stress of a pair with the mean gradient: the
+// force (R_i + R_j) f^n . x_ij g, f = W(r, hbar)/W(dp); half of its work to
+// each particle.
+struct ArtificialStress {
+  const double* R;  // R/rho^2 of every particle (6 each)
+  double Ri[6];
+  double wdp_inv, n;
+};
+template <class K>
+[[gnu::always_inline]] inline void artificial_stress(const Geometry& q, const ArtificialStress& a, double hi, double hj,
+                                                     double& fx, double& fy, double& fz, double& work_i,
+                                                     double& work_j) {
+  const double hbar_inv = 2.0 / (hi + hj);
+  const double f1 = K::w(q.r * hbar_inv) * a.wdp_inv;
+  const double fn = std::pow(f1, a.n);
+  const double* rj = a.R + 6 * q.j;
+  const double q0 = a.Ri[0] + rj[0], q1 = a.Ri[1] + rj[1], q2 = a.Ri[2] + rj[2], q3 = a.Ri[3] + rj[3],
+               q4 = a.Ri[4] + rj[4], q5 = a.Ri[5] + rj[5];
+  const double dx = q.dx, dy = q.dy, dz = q.dz;
+  const double ex = (q0 * dx + q3 * dy + q4 * dz) * fn * q.g, ey = (q3 * dx + q1 * dy + q5 * dz) * fn * q.g,
+               ez = (q4 * dx + q5 * dy + q2 * dz) * fn * q.g;
+  fx += ex;
+  fy += ey;
+  fz += ez;
+  const double half_work = 0.5 * (ex * q.ux + ey * q.uy + ez * q.uz);
+  work_i -= half_work;
+  work_j -= half_work;
+}
+
+// The velocity-gradient and correction sums of one side of a pair
+// (w = -m gi for i, -m_i gj for j; L_ab = sum w u_a x_b, C_ab = sum w x_a x_b):
+// i's into its GradientSums, j's into its rows of the arrays.
+[[gnu::always_inline]] inline void gradient_sums(const Geometry& q, double w, GradientSums& g) {
+  const double ux = q.ux, uy = q.uy, uz = q.uz, dx = q.dx, dy = q.dy, dz = q.dz;
+  g.xx += w * ux * dx, g.xy += w * ux * dy, g.xz += w * ux * dz;
+  g.yx += w * uy * dx, g.yy += w * uy * dy, g.yz += w * uy * dz;
+  g.zx += w * uz * dx, g.zy += w * uz * dy, g.zz += w * uz * dz;
+  g.cxx += w * dx * dx, g.cyy += w * dy * dy, g.czz += w * dz * dz;
+  g.cxy += w * dx * dy, g.cxz += w * dx * dz, g.cyz += w * dy * dz;
+}
+[[gnu::always_inline]] inline void gradient_sums(const Geometry& q, double w, double* L, double* C) {
+  const double ux = q.ux, uy = q.uy, uz = q.uz, dx = q.dx, dy = q.dy, dz = q.dz;
+  L[0] += w * ux * dx, L[1] += w * ux * dy, L[2] += w * ux * dz;
+  L[3] += w * uy * dx, L[4] += w * uy * dy, L[5] += w * uy * dz;
+  L[6] += w * uz * dx, L[7] += w * uz * dy, L[8] += w * uz * dz;
+  C[0] += w * dx * dx, C[1] += w * dy * dy, C[2] += w * dz * dz;
+  C[3] += w * dx * dy, C[4] += w * dx * dz, C[5] += w * dy * dz;
+}
+
+// A solid pair: the full stress sigma/rho^2 of each particle with its own
+// kernel, the viscosity with the mean one, the artificial stress where it is
+// on, the work of the pair on each particle (x and v both change sign from
+// j's side, so t_j . v_ij is j's own term), and the velocity-gradient sums
+// for Hooke's law unless the reconstruction's pre-pass has them.
+struct Stress {
+  double xx, yy, zz, xy, xz, yz;
+};
+template <class K, bool Half, bool WithArtificialStress, bool SumGradient>
+[[gnu::always_inline]] inline void stress(const Geometry& q, const Stress& si, const double* sig,
+                                          const ArtificialStress& as, double hi, double hj, double visc, double mi,
+                                          double mj, Sums& s, GradientSums& gs, const Rates& out) {
+  const std::uint32_t j = q.j;
+  const double dx = q.dx, dy = q.dy, dz = q.dz, gi = q.gi, gj = q.gj, g = q.g;
+  // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
+  const double* sj = sig + 6 * j;
+  const double tix = si.xx * dx + si.xy * dy + si.xz * dz, tiy = si.xy * dx + si.yy * dy + si.yz * dz,
+               tiz = si.xz * dx + si.yz * dy + si.zz * dz;
+  const double tjx = sj[0] * dx + sj[3] * dy + sj[4] * dz, tjy = sj[3] * dx + sj[1] * dy + sj[5] * dz,
+               tjz = sj[4] * dx + sj[5] * dy + sj[2] * dz;
+  double fx = tix * gi + tjx * gj - visc * g * dx, fy = tiy * gi + tjy * gj - visc * g * dy,
+         fz = tiz * gi + tjz * gj - visc * g * dz;
+  const double shared = 0.5 * visc * g * q.vdotr;
+  double work_i = -gi * (tix * q.ux + tiy * q.uy + tiz * q.uz) + shared;
+  double work_j = -gj * (tjx * q.ux + tjy * q.uy + tjz * q.uz) + shared;
+  if constexpr (WithArtificialStress) artificial_stress<K>(q, as, hi, hj, fx, fy, fz, work_i, work_j);
+  s.ax += mj * fx, s.ay += mj * fy, s.az += mj * fz;
+  s.du += mj * work_i;
+  if constexpr (SumGradient) gradient_sums(q, -mj * gi, gs);
+  s.drho += mj * gi * q.vdotr;
+  if constexpr (Half) {
+    out.ax[j] -= mi * fx, out.ay[j] -= mi * fy, out.az[j] -= mi * fz;
+    out.du[j] += mi * work_j;
+    if constexpr (SumGradient) gradient_sums(q, -mi * gj, out.L + 9 * j, out.C + 6 * j);
+    out.drho[j] += mi * gj * q.vdotr;
+  }
+}
+
+// Artificial conductivity (Price 2008): heat flows down the energy jump at
+// the signal speed sqrt(|P_i - P_j| / rho_bar).
+template <bool Half>
+[[gnu::always_inline]] inline void conductivity(const Geometry& q, double alpha_u, double Pi, double Pj, double rhoi,
+                                                double rhoj, double ui, double uj, double mi, double mj, Sums& s,
+                                                const Rates& out) {
+  const double rhobar = 0.5 * (rhoi + rhoj);
+  const double vsig = std::sqrt(std::fabs(Pi - Pj) / rhobar);
+  const double cond = alpha_u * vsig * (ui - uj) / rhobar * q.g * q.r;  // g r = dW/dr (symmetrised)
+  s.du += mj * cond;
+  if constexpr (Half) out.du[q.j] -= mi * cond;
+}
+
+// XSPH (Monaghan 1989): the velocity the particles move with is smoothed
+// towards their neighbours' with the mean kernel over the mean density.
+template <class K, bool Half>
+[[gnu::always_inline]] inline void xsph(const Geometry& q, double hii, double hij, double rhoi, double rhoj, double mi,
+                                        double mj, Sums& s, const Rates& out) {
+  const double w =
+      0.5 * K::sigma * (hii * hii * hii * K::w(q.r * hii) + hij * hij * hij * K::w(q.r * hij)) / (0.5 * (rhoi + rhoj));
+  s.sx -= mj * w * q.ux, s.sy -= mj * w * q.uy, s.sz -= mj * w * q.uz;
+  if constexpr (Half) {
+    const std::uint32_t j = q.j;
+    out.sx[j] += mi * w * q.ux, out.sy[j] += mi * w * q.uy, out.sz[j] += mi * w * q.uz;
+  }
+}
+
+}  // namespace pair
+
 // Each pair is computed once (the half lists of CellList) and added to both
 // particles (with few slabs, once from each side: see `half` below): the
 // terms are written for i, and j's follow from the symmetry of the pair
@@ -133,6 +348,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         for (int k = 0; k < 6; ++k) Cm[6 * i + k] = 0.0;
       }
     }
+    [[maybe_unused]] const pair::Rates rates{ax, ay, az, drho, du, sx, sy, sz, mu_of, L, Cm};
     // The particle at cell position k with its half list (adding to both
     // particles of each pair) or its full list (adding to its own sums only).
     auto particle_pass = [&]<bool Half>(std::size_t k) {
@@ -141,170 +357,62 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       const std::size_t nj = cells_.gather(k, nb, Half);
       const std::uint32_t* nb_j = nb.j.data();
       const double *nb_dx = nb.dx.data(), *nb_dy = nb.dy.data(), *nb_dz = nb.dz.data(), *nb_r2 = nb.r2.data();
-      const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), cvi = cv[i], mi = m[i];
+      const double hi = h[i], rhoi = rho[i], Pi_rho2 = P[i] / (rhoi * rhoi), mi = m[i];
       const double vxi = vx[i], vyi = vy[i], vzi = vz[i], hii = hinv[i];
-      double axi = 0, ayi = 0, azi = 0, drhoi = 0, dui = 0, mu_max = 0;
-      double sxi = 0, syi = 0, szi = 0;
-      // Solid: sigma_i/rho_i^2 and the velocity-gradient sums.
-      double s0 = 0, s1 = 0, s2 = 0, s3 = 0, s4 = 0, s5 = 0;
-      double r0 = 0, r1 = 0, r2i = 0, r3 = 0, r4 = 0, r5 = 0;
-      double lxx = 0, lxy = 0, lxz = 0, lyx = 0, lyy = 0, lyz = 0, lzx = 0, lzy = 0, lzz = 0;
-      double cxx = 0, cyy = 0, czz = 0, cxy = 0, cxz = 0, cyz = 0;  // C = -sum m_j gi x_ij x_ij
-      double e0 = 0, e1 = 0, e2 = 0, e3 = 0, e4 = 0, e5 = 0;        // reconstruction: x.(grad v)_i.x coefficients
+      pair::Sums sum;
+      [[maybe_unused]] pair::GradientSums gsum;
+      [[maybe_unused]] pair::ViscosityInputs vin{
+          alpha, beta, eta_crit, h, hinv, rho, cv, Balsara ? balsara_.data() : nullptr, L, hi, hii, rhoi,
+          cv[i], 0,    0,        0, 0,    0,   0};
       if constexpr (Reconstruct) {
         const double* gi = L + 9 * i;
-        e0 = gi[0], e1 = gi[4], e2 = gi[8], e3 = gi[1] + gi[3], e4 = gi[2] + gi[6], e5 = gi[5] + gi[7];
+        vin.e0 = gi[0], vin.e1 = gi[4], vin.e2 = gi[8];
+        vin.e3 = gi[1] + gi[3], vin.e4 = gi[2] + gi[6], vin.e5 = gi[5] + gi[7];
       }
-      if constexpr (Solid) {
-        const double* si = sig + 6 * i;
-        s0 = si[0], s1 = si[1], s2 = si[2], s3 = si[3], s4 = si[4], s5 = si[5];
-      }
-      if constexpr (ArtificialStress) {
-        const double* ri = R + 6 * i;
-        r0 = ri[0], r1 = ri[1], r2i = ri[2], r3 = ri[3], r4 = ri[4], r5 = ri[5];
-      }
+      [[maybe_unused]] pair::Stress si{};  // sigma_i/rho_i^2, held for the whole list
+      if constexpr (Solid)
+        si = {sig[6 * i], sig[6 * i + 1], sig[6 * i + 2], sig[6 * i + 3], sig[6 * i + 4], sig[6 * i + 5]};
+      [[maybe_unused]] pair::ArtificialStress as{R, {}, wdp_inv, as_n};
+      if constexpr (ArtificialStress)
+        for (int c = 0; c < 6; ++c) as.Ri[c] = R[6 * i + static_cast<std::size_t>(c)];
       for (std::size_t q = 0; q < nj; ++q) {
         const std::uint32_t j = nb_j[q];
         const double dx = nb_dx[q], dy = nb_dy[q], dz = nb_dz[q], r2 = nb_r2[q];
         if constexpr (Half) ++count[j];
         if (r2 == 0.0) continue;
         const double r = std::sqrt(r2), rinv = 1.0 / r;
-        const double hj = h[j];
-        // Each particle's pressure term with its own kernel (Springel &
-        // Hernquist 2002, without grad-h terms); viscosity with the mean
-        // gradient.
         const double hij = hinv[j];
         const double gi = K::sigma * hii * hii * hii * hii * K::dw(r * hii) * rinv;
         const double gj = K::sigma * hij * hij * hij * hij * K::dw(r * hij) * rinv;
-        const double g = 0.5 * (gi + gj);
         const double ux = vxi - vx[j], uy = vyi - vy[j], uz = vzi - vz[j];
-        const double vdotr = ux * dx + uy * dy + uz * dz;
+        const pair::Geometry pg{j, dx, dy, dz, r2, r, gi, gj, 0.5 * (gi + gj), ux, uy, uz, ux * dx + uy * dy + uz * dz};
         double visc = 0.0;
         if constexpr (Visc) {
-          // Only approaching pairs (v_ij . x_ij < 0); mu = 0 gives visc = 0
-          // exactly, without a branch that would mispredict half the time.
-          const double hbar = 0.5 * (hi + hj);
-          double jump = vdotr;
-          if constexpr (Reconstruct) {
-            // The jump between the linear reconstructions of v from i and
-            // from j at the midpoint: v_ij.x_ij - phi (q_i + q_j)/2 with
-            // q = x_ij.(grad v).x_ij, so zero for a linear field. The van
-            // Leer limiter phi = 4 q_i q_j / (q_i + q_j)^2 (= 4A/(1+A)^2,
-            // A = q_i/q_j) falls to 0 where the two slopes disagree (a
-            // shock), and neighbours closer than a mean spacing get less
-            // reconstruction (exp(-((r/h - eta_crit)/0.2)^2)), so the full
-            // viscosity stops them interpenetrating (Rosswog 2020). The jump
-            // is never larger than v_ij.x_ij, so the heating stays >= 0.
-            const double* lj = L + 9 * j;
-            const double qi = e0 * dx * dx + e1 * dy * dy + e2 * dz * dz + e3 * dx * dy + e4 * dx * dz + e5 * dy * dz;
-            const double qj = lj[0] * dx * dx + lj[4] * dy * dy + lj[8] * dz * dz + (lj[1] + lj[3]) * dx * dy +
-                              (lj[2] + lj[6]) * dx * dz + (lj[5] + lj[7]) * dy * dz;
-            const double qs = qi + qj;
-            const double close = std::min(r * std::min(hii, hij) - eta_crit, 0.0);
-            const double phi = std::max(4.0 * qi * qj, 0.0) / (qs * qs + 1e-300) * std::exp(-25.0 * close * close);
-            jump = std::max(vdotr - 0.5 * phi * qs, vdotr);
-          }
-          const double mu = hbar * std::min(jump, 0.0) / (r2 + 0.01 * hbar * hbar);
-          visc = (-alpha * 0.5 * (cvi + cv[j]) * mu + beta * mu * mu) / (0.5 * (rhoi + rho[j]));
-          if constexpr (Balsara) visc *= 0.5 * (balsara_[i] + balsara_[j]);
-          mu_max = std::max(mu_max, -mu);
-          if constexpr (Half) mu_of[j] = std::max(mu_of[j], -mu);
+          double mu = 0.0;
+          visc = pair::viscosity<T.limiter>(pg, vin, i, mu);
+          sum.mu_max = std::max(sum.mu_max, mu);
+          if constexpr (Half) mu_of[j] = std::max(mu_of[j], mu);
         }
         const double mj = m[j];
-        if constexpr (!Solid) {
-          const double Pj_rho2 = P[j] / (rho[j] * rho[j]);
-          const double f = Pi_rho2 * gi + Pj_rho2 * gj + visc * g;
-          const double fx = f * dx, fy = f * dy, fz = f * dz;
-          axi -= mj * fx, ayi -= mj * fy, azi -= mj * fz;
-          drhoi += mj * gi * vdotr;
-          dui += mj * (Pi_rho2 * gi + 0.5 * visc * g) * vdotr;
-          if constexpr (Half) {
-            ax[j] += mi * fx, ay[j] += mi * fy, az[j] += mi * fz;
-            drho[j] += mi * gj * vdotr;
-            du[j] += mi * (Pj_rho2 * gj + 0.5 * visc * g) * vdotr;
-          }
-        } else {
-          // (sigma_i/rho_i^2) . x_ij and (sigma_j/rho_j^2) . x_ij
-          const double* sj = sig + 6 * j;
-          const double tix = s0 * dx + s3 * dy + s4 * dz, tiy = s3 * dx + s1 * dy + s5 * dz,
-                       tiz = s4 * dx + s5 * dy + s2 * dz;
-          const double tjx = sj[0] * dx + sj[3] * dy + sj[4] * dz, tjy = sj[3] * dx + sj[1] * dy + sj[5] * dz,
-                       tjz = sj[4] * dx + sj[5] * dy + sj[2] * dz;
-          double fx = tix * gi + tjx * gj - visc * g * dx, fy = tiy * gi + tjy * gj - visc * g * dy,
-                 fz = tiz * gi + tjz * gj - visc * g * dz;
-          // The work of the pair on each particle (x and v both change sign
-          // from j's side, so t_j . v_ij is j's own term).
-          const double shared = 0.5 * visc * g * vdotr;
-          double work_i = -gi * (tix * ux + tiy * uy + tiz * uz) + shared;
-          double work_j = -gj * (tjx * ux + tjy * uy + tjz * uz) + shared;
-          if constexpr (ArtificialStress) {
-            // Artificial stress with the mean gradient; half of its work to each particle.
-            const double hbar_inv = 2.0 / (hi + hj);
-            const double f1 = K::w(r * hbar_inv) * wdp_inv;
-            const double fn = std::pow(f1, as_n);
-            const double* rj = R + 6 * j;
-            const double q0 = r0 + rj[0], q1 = r1 + rj[1], q2 = r2i + rj[2], q3 = r3 + rj[3], q4 = r4 + rj[4],
-                         q5 = r5 + rj[5];
-            const double ex = (q0 * dx + q3 * dy + q4 * dz) * fn * g, ey = (q3 * dx + q1 * dy + q5 * dz) * fn * g,
-                         ez = (q4 * dx + q5 * dy + q2 * dz) * fn * g;
-            fx += ex;
-            fy += ey;
-            fz += ez;
-            const double half_work = 0.5 * (ex * ux + ey * uy + ez * uz);
-            work_i -= half_work;
-            work_j -= half_work;
-          }
-          axi += mj * fx, ayi += mj * fy, azi += mj * fz;
-          dui += mj * work_i;
-          if constexpr (SumGradient) {
-            const double w = -mj * gi;
-            lxx += w * ux * dx, lxy += w * ux * dy, lxz += w * ux * dz;
-            lyx += w * uy * dx, lyy += w * uy * dy, lyz += w * uy * dz;
-            lzx += w * uz * dx, lzy += w * uz * dy, lzz += w * uz * dz;
-            cxx += w * dx * dx, cyy += w * dy * dy, czz += w * dz * dz;
-            cxy += w * dx * dy, cxz += w * dx * dz, cyz += w * dy * dz;
-          }
-          drhoi += mj * gi * vdotr;
-          if constexpr (Half) {
-            ax[j] -= mi * fx, ay[j] -= mi * fy, az[j] -= mi * fz;
-            du[j] += mi * work_j;
-            if constexpr (SumGradient) {
-              const double wj = -mi * gj;
-              double* Lj = L + 9 * j;
-              Lj[0] += wj * ux * dx, Lj[1] += wj * ux * dy, Lj[2] += wj * ux * dz;
-              Lj[3] += wj * uy * dx, Lj[4] += wj * uy * dy, Lj[5] += wj * uy * dz;
-              Lj[6] += wj * uz * dx, Lj[7] += wj * uz * dy, Lj[8] += wj * uz * dz;
-              double* Cj = Cm + 6 * j;
-              Cj[0] += wj * dx * dx, Cj[1] += wj * dy * dy, Cj[2] += wj * dz * dz;
-              Cj[3] += wj * dx * dy, Cj[4] += wj * dx * dz, Cj[5] += wj * dy * dz;
-            }
-            drho[j] += mi * gj * vdotr;
-          }
-        }
-        if constexpr (Cond) {
-          const double rhobar = 0.5 * (rhoi + rho[j]);
-          const double vsig = std::sqrt(std::fabs(P[i] - P[j]) / rhobar);
-          const double cond = alpha_u * vsig * (u[i] - u[j]) / rhobar * g * r;  // g r = dW/dr (symmetrised)
-          dui += mj * cond;
-          if constexpr (Half) du[j] -= mi * cond;
-        }
-        if constexpr (Xsph) {
-          const double w = 0.5 * K::sigma * (hii * hii * hii * K::w(r * hii) + hij * hij * hij * K::w(r * hij)) /
-                           (0.5 * (rhoi + rho[j]));
-          sxi -= mj * w * ux, syi -= mj * w * uy, szi -= mj * w * uz;
-          if constexpr (Half) sx[j] += mi * w * ux, sy[j] += mi * w * uy, sz[j] += mi * w * uz;
-        }
+        if constexpr (!Solid) pair::pressure<Half>(pg, Pi_rho2, P[j] / (rho[j] * rho[j]), visc, mi, mj, sum, rates);
+        else
+          pair::stress<K, Half, ArtificialStress, SumGradient>(pg, si, sig, as, hi, h[j], visc, mi, mj, sum, gsum,
+                                                               rates);
+        if constexpr (Cond)
+          pair::conductivity<Half>(pg, alpha_u, P[i], P[j], rhoi, rho[j], u[i], u[j], mi, mj, sum, rates);
+        if constexpr (Xsph) pair::xsph<K, Half>(pg, hii, hij, rhoi, rho[j], mi, mj, sum, rates);
       }
-      ax[i] += axi, ay[i] += ayi, az[i] += azi, drho[i] += drhoi, du[i] += dui;
-      sx[i] += sxi, sy[i] += syi, sz[i] += szi;
-      mu_of[i] = std::max(mu_of[i], mu_max);
+      ax[i] += sum.ax, ay[i] += sum.ay, az[i] += sum.az, drho[i] += sum.drho, du[i] += sum.du;
+      sx[i] += sum.sx, sy[i] += sum.sy, sz[i] += sum.sz;
+      mu_of[i] = std::max(mu_of[i], sum.mu_max);
       count[i] += static_cast<std::uint32_t>(nj);
       if constexpr (SumGradient) {
         double* Li = L + 9 * i;
-        Li[0] += lxx, Li[1] += lxy, Li[2] += lxz, Li[3] += lyx, Li[4] += lyy, Li[5] += lyz;
-        Li[6] += lzx, Li[7] += lzy, Li[8] += lzz;
+        Li[0] += gsum.xx, Li[1] += gsum.xy, Li[2] += gsum.xz, Li[3] += gsum.yx, Li[4] += gsum.yy, Li[5] += gsum.yz;
+        Li[6] += gsum.zx, Li[7] += gsum.zy, Li[8] += gsum.zz;
         double* Ci = Cm + 6 * i;
-        Ci[0] += cxx, Ci[1] += cyy, Ci[2] += czz, Ci[3] += cxy, Ci[4] += cxz, Ci[5] += cyz;
+        Ci[0] += gsum.cxx, Ci[1] += gsum.cyy, Ci[2] += gsum.czz, Ci[3] += gsum.cxy, Ci[4] += gsum.cxz,
+            Ci[5] += gsum.cyz;
       }
     };
     if (half) {
