@@ -9,7 +9,9 @@ namespace rubble::mpi {
 class Session {
  public:
   /// Initialises MPI (thread level "funneled": only the main thread calls MPI)
-  /// unless it already is; tells the logger this process's rank.
+  /// when an MPI launcher started the process and MPI is not initialised
+  /// yet; a process started without one is a single rank without MPI. Tells
+  /// the logger this process's rank.
   Session(int& argc, char**& argv);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
