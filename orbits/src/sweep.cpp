@@ -33,7 +33,7 @@ struct SweepConfig {
   std::string population = "pha";
   SamplingMode mode = SamplingMode::marginal;
   Bounds bounds;
-  std::size_t orbit_count = 0;
+  std::size_t orbit_count = 4;
   std::string branch, node;
   // cloud
   std::string parametric, fragments, cloud_from = "statistics";
@@ -52,7 +52,7 @@ std::pair<double, double> range_or(const config::Table& t, const char* key, doub
 SweepConfig read_config(config::Document& doc) {
   SweepConfig c;
   auto root = doc.root();
-  c.seed = static_cast<std::uint64_t>(root.get_or<std::int64_t>("seed", 1));
+  c.seed = static_cast<std::uint64_t>(root.get_or<std::int64_t>("seed", static_cast<std::int64_t>(c.seed)));
   auto sc = root.section("scenario");
   c.epoch_jd = parse_epoch(sc.get_or<std::string>("epoch", "2030-01-03"));
   c.ephemeris = sc.choice_or("ephemeris", ephemeris_models, EphemerisModel::erfa);
@@ -69,10 +69,11 @@ SweepConfig read_config(config::Document& doc) {
     c.node = o->choice_or("node", {"", "ascending", "descending"}, "");
   } else {
     auto p = root.section("population");
-    c.population = p.get_or<std::string>("source", "pha");
+    c.population = p.get_or<std::string>("source", c.population);
     c.mode = p.choice_or("mode", {"marginal", "joint"}, "marginal") == "joint" ? SamplingMode::joint
                                                                                : SamplingMode::marginal;
-    c.orbit_count = static_cast<std::size_t>(p.get_or<std::int64_t>("orbits", 4));
+    c.orbit_count =
+        static_cast<std::size_t>(p.get_or<std::int64_t>("orbits", static_cast<std::int64_t>(c.orbit_count)));
     std::tie(c.bounds.a_min_au, c.bounds.a_max_au) = range_or(p, "a_au", 0.0, 1e9);
     std::tie(c.bounds.e_min, c.bounds.e_max) = range_or(p, "e", 0.0, 1.0);
     std::tie(c.bounds.i_min_deg, c.bounds.i_max_deg) = range_or(p, "i_deg", 0.0, 180.0);
@@ -82,23 +83,25 @@ SweepConfig read_config(config::Document& doc) {
   c.fragments = cl.get_or<std::string>("fragments", "");
   if (c.parametric.empty() == c.fragments.empty())
     cl.fail("parametric", "give exactly one of cloud.parametric (\"count=1e4,speed=5 m/s,...\") and cloud.fragments");
-  c.fragment_count = static_cast<std::size_t>(cl.get_or<std::int64_t>("count", 10000));
-  c.cloud_from = cl.choice_or("from", {"statistics", "catalogue"}, "statistics");
-  c.recentre = cl.get_or<bool>("recentre", true);
+  c.fragment_count =
+      static_cast<std::size_t>(cl.get_or<std::int64_t>("count", static_cast<std::int64_t>(c.fragment_count)));
+  c.cloud_from = cl.choice_or("from", {"statistics", "catalogue"}, c.cloud_from);
+  c.recentre = cl.get_or<bool>("recentre", c.recentre);
   auto pr = root.section("propagation");
-  c.propagation.model = pr.choice_or("model", models, Model::patched_conics);
-  c.propagation.stepper = pr.choice_or("stepper", steppers, Stepper::dopri5);
-  c.propagation.tolerance = pr.get_or<double>("tolerance", 1e-10);
-  c.propagation.moon = pr.get_or<bool>("moon", false);
-  c.propagation.window = pr.quantity_or("window", units::time, 2 * constants::day);
-  c.propagation.approach_tolerance = pr.quantity_or("approach_tolerance", units::length, 1e3);
+  c.propagation.model = pr.choice_or("model", models, c.propagation.model);
+  c.propagation.stepper = pr.choice_or("stepper", steppers, c.propagation.stepper);
+  c.propagation.tolerance = pr.get_or<double>("tolerance", c.propagation.tolerance);
+  c.propagation.moon = pr.get_or<bool>("moon", c.propagation.moon);
+  c.propagation.window = pr.quantity_or("window", units::time, c.propagation.window);
+  c.propagation.approach_tolerance =
+      pr.quantity_or("approach_tolerance", units::length, c.propagation.approach_tolerance);
   if (!(c.propagation.approach_tolerance > 0)) pr.fail("approach_tolerance", "must be positive");
   auto se = root.section("search");
-  c.search.azimuth_step_deg = se.get_or<double>("azimuth_step_deg", 15.0);
-  c.search.elevation_step_deg = se.get_or<double>("elevation_step_deg", 15.0);
-  c.search.starts = static_cast<int>(se.get_or<std::int64_t>("starts", 3));
-  c.search.max_iterations = static_cast<int>(se.get_or<std::int64_t>("max_iterations", 60));
-  c.search.refine = se.get_or<bool>("refine", true);
+  c.search.azimuth_step_deg = se.get_or<double>("azimuth_step_deg", c.search.azimuth_step_deg);
+  c.search.elevation_step_deg = se.get_or<double>("elevation_step_deg", c.search.elevation_step_deg);
+  c.search.starts = static_cast<int>(se.get_or<std::int64_t>("starts", c.search.starts));
+  c.search.max_iterations = static_cast<int>(se.get_or<std::int64_t>("max_iterations", c.search.max_iterations));
+  c.search.refine = se.get_or<bool>("refine", c.search.refine);
   doc.check_unknown_keys();
   return c;
 }
