@@ -153,21 +153,16 @@ void run_materials() {
     };
     add("shear_modulus", d.shear_modulus, "Pa");
     add("bulk_modulus", d.bulk_modulus, "Pa");
-    if (d.von_mises) add("cohesion", d.von_mises->cohesion, "Pa");
-    if (d.collins) {
-      add("friction_angle_intact", d.collins->friction_angle_intact, "rad");
-      add("friction_angle_damaged", d.collins->friction_angle_damaged, "rad");
-      add("yield_max", d.collins->yield_max, "Pa");
-    }
-    if (d.weibull) {
-      add("weibull_k", d.weibull->weibull_k, "m^-3");
-      add("weibull_m", d.weibull->weibull_m, "");
-    }
-    if (d.p_alpha) {
-      add("p_e", d.p_alpha->p_e, "Pa");
-      add("p_s", d.p_alpha->p_s, "Pa");
-      add("c_e", d.p_alpha->c_e, "m/s");
-    }
+    // Each model's set, printed through its own parameter list.
+    auto add_set = [&](const auto& params, const auto& set) {
+      if (!set) return;
+      for (const auto& p : params)
+        if (p.number) add(p.key, (*set).*p.number, std::string(p.unit) == "1" ? "" : p.unit);
+    };
+    add_set(von_mises_params, d.von_mises);
+    add_set(collins_params, d.collins);
+    add_set(weibull_params, d.weibull);
+    add_set(p_alpha_params, d.p_alpha);
     if (!solid.empty()) std::printf("%-14s %-14s solid defaults: %s\n", "", "", solid.c_str());
   }
 }

@@ -419,8 +419,8 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
         const std::uint32_t active =
             std::max(opened_flaws(p, i, scalar_strain(max_principal(ls.sigma), ls.damage, s.youngs_modulus())),
                      static_cast<std::uint32_t>(p.active_flaws[i]));
-        const double rate = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
-        dd = scalar_damage_rate(d, active, nf, rate);
+        if (scalar_damage_grows(d, active, nf))
+          dd = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
       }
     }
     if (l.damage_tensor >= 0) {

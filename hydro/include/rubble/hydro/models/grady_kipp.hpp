@@ -30,12 +30,12 @@ inline double scalar_strain(double max_principal_stress, double damage, double y
   return damage < 1.0 ? max_principal_stress / ((1.0 - damage) * youngs_modulus) : 0.0;
 }
 
-/// d D^(1/3)/dt of particle i whose D^(1/3) is d, with `active` flaws open
-/// (the most ever) of its flaw count: the crack rate while d is below the
-/// cap (active / n_flaws)^(1/3), zero otherwise.
-inline double scalar_damage_rate(double d, std::uint32_t active, std::uint32_t n_flaws, double rate) {
+/// Whether particle i's D^(1/3), d, grows: it has `active` flaws open (the
+/// most ever) of its flaw count and d is below the cap (active / n_flaws)^(1/3).
+/// It then grows at the crack rate (flaws.hpp), and not at all otherwise.
+inline bool scalar_damage_grows(double d, std::uint32_t active, std::uint32_t n_flaws) {
   const double cap = n_flaws ? std::cbrt(static_cast<double>(active) / n_flaws) : 1.0;
-  return active > 0 && d < cap ? rate : 0.0;
+  return active > 0 && d < cap;
 }
 
 }  // namespace rubble::hydro
