@@ -265,6 +265,11 @@ add_test(NAME examples.colliding_rings
                  ${CMAKE_SOURCE_DIR}/examples/colliding_rings colliding_rings.toml
                  ${CMAKE_CURRENT_BINARY_DIR}/examples/colliding_rings)
 set_tests_properties(examples.colliding_rings PROPERTIES LABELS "verification")
+add_test(NAME examples.spinning_cylinder
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/examples/spinning_cylinder spinning_cylinder.toml
+                 ${CMAKE_CURRENT_BINARY_DIR}/examples/spinning_cylinder)
+set_tests_properties(examples.spinning_cylinder PROPERTIES LABELS "verification")
 add_test(NAME examples.elastic_wave
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/example.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
                  ${CMAKE_SOURCE_DIR}/examples/elastic_wave elastic_wave.toml

@@ -61,4 +61,22 @@ double energy_at_pressure(const EquationOfState& eos, double rho, double p) {
   return u;
 }
 
+double density_at_pressure(const EquationOfState& eos, double u, double p, double guess) {
+  auto pressure = [&](double rho) { return evaluate(eos, rho, u).pressure; };
+  double lo = guess, hi = guess;
+  for (int k = 0; pressure(lo) > p; ++k) {
+    if (k > 400) throw std::invalid_argument("no density below the guess gives " + std::to_string(p) + " Pa");
+    lo /= 1.05;
+  }
+  for (int k = 0; pressure(hi) < p; ++k) {
+    if (k > 400) throw std::invalid_argument("no density above the guess gives " + std::to_string(p) + " Pa");
+    hi *= 1.05;
+  }
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (pressure(mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 }  // namespace rubble::hydro

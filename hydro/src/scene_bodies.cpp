@@ -177,6 +177,24 @@ void read_bodies(Scene& sc, const config::Table& root) {
       b.wave.phase = w->quantity_or("phase", units::dimensionless, b.wave.phase);
     }
     if (auto sec = t.optional_table("sections")) read_sections(sc, b, mi, *sec);
+    if (t.choice_or("initial_stress", {"none", "spin_equilibrium"}, "none") == "spin_equilibrium") {
+      // The long rotating cylinder's elastic equilibrium: one elastic
+      // material spinning about the cylinder's own axis.
+      const auto& w = b.angular_velocity;
+      const int a = b.shape.axis;
+      if (b.shape.kind != ShapeKind::cylinder)
+        t.fail("initial_stress", "spin_equilibrium is the solution for a cylinder; give shape = \"cylinder\"");
+      if (!(w[a] != 0.0) || w[(a + 1) % 3] != 0.0 || w[(a + 2) % 3] != 0.0)
+        t.fail("initial_stress", "spin_equilibrium needs an angular_velocity along the cylinder's axis");
+      const SolidModel& s = sc.materials[mi].solid;
+      if (!s.has_strength() || s.porous() || s.filling())
+        t.fail("initial_stress", "spin_equilibrium needs a material with strength and without porosity ('" +
+                                     sc.materials[mi].name + "' is not)");
+      if (!b.section_seeds.empty() || t.has("pressure"))
+        t.fail("initial_stress", "spin_equilibrium sets the stress and density of one material; remove " +
+                                     std::string(b.section_seeds.empty() ? "'pressure'" : "[sections]"));
+      b.spin_equilibrium = true;
+    }
     if (auto bt = t.optional_table("boulders")) b.boulders = place_boulders(b.shape, *bt, sc.seed, b.name);
     if (auto imp = t.optional_table("impact")) {
       if (t.has("velocity")) t.fail("velocity", "an impactor placed by [impact] gets its velocity from 'speed'");

@@ -205,8 +205,81 @@ std::vector<EquationOfState> scene_eos(const Scene& sc) {
   return eos;
 }
 
+namespace {
+
+// A long cylinder (plane strain: the box is periodic along its axis)
+// spinning at omega about its axis, in its elastic equilibrium (Timoshenko &
+// Goodier 1970, section 32, with nu -> nu/(1-nu) for plane strain), for a
+// bore of radius a (0: solid) and an outer radius b:
+//   sigma_r     = rho w^2 (3 - 2 nu)/(8 (1 - nu)) (b^2 + a^2 - a^2 b^2/r^2 - r^2)
+//   sigma_theta = rho w^2 / (8 (1 - nu)) ((3 - 2 nu)(b^2 + a^2 + a^2 b^2/r^2) - (1 + 2 nu) r^2)
+//   sigma_z     = nu (sigma_r + sigma_theta)
+// with nu from the EOS's bulk modulus K = rho dp/drho at the body's state
+// and the strength model's shear modulus. Each particle gets the deviator
+// S = sigma + P I and the density at which the EOS gives P = -tr(sigma)/3
+// at its energy; its mass follows the density (its volume is kept).
+void apply_spin_equilibrium(const Scene& sc, std::size_t bi, Particles& p) {
+  const SceneBody& b = sc.bodies[bi];
+  const int a = b.shape.axis;
+  const std::string where = sc.file.string() + ": [bodies." + b.name + "] initial_stress = \"spin_equilibrium\": ";
+  const auto& box = sc.sph.box;
+  const char* axis = a == 0 ? "x" : a == 1 ? "y" : "z";
+  if (!box.periodic[a] || b.shape.height < (box.hi[a] - box.lo[a]) * (1 - 1e-12))
+    throw InputError(where + "the solution holds for a long cylinder (plane strain): make the box periodic along " +
+                     axis + " ([boundaries] periodic_" + axis + " = true) and the cylinder's height span it");
+  const std::size_t mi = b.material;
+  const EquationOfState& eos = sc.materials[mi].eos;
+  const SolidModel& solid = sc.materials[mi].solid;
+  const EosState ref = evaluate(eos, b.density, b.energy);
+  const double K = b.density * ref.dp_drho, mu = solid.shear_modulus;
+  if (!(K > 0) || !(mu > 0))
+    throw InputError(where + "material '" + sc.materials[mi].name +
+                     "' needs a positive bulk modulus (from its EOS) and " + "shear modulus");
+  const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
+  const double w = b.angular_velocity[a], rw2 = b.density * w * w;
+  const double R2 = b.shape.radius * b.shape.radius, a2 = b.shape.inner_radius * b.shape.inner_radius;
+  const int st = p.layout.stress;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    if (p.body[i] != static_cast<std::int32_t>(bi)) continue;
+    Vec3 e_r{0, 0, 0};
+    for (int d = 0; d < 3; ++d)
+      if (d != a) e_r[d] = p.var(X + d)[i] - b.shape.center[d];
+    const double r = std::sqrt(e_r[0] * e_r[0] + e_r[1] * e_r[1] + e_r[2] * e_r[2]);
+    if (r > 0)
+      for (auto& c : e_r) c /= r;
+    else e_r[(a + 1) % 3] = 1.0;
+    Vec3 e_a{0, 0, 0};
+    e_a[a] = 1.0;
+    const Vec3 e_t{e_a[1] * e_r[2] - e_a[2] * e_r[1], e_a[2] * e_r[0] - e_a[0] * e_r[2],
+                   e_a[0] * e_r[1] - e_a[1] * e_r[0]};
+    const double r2 = r * r, bore = r > 0 ? a2 * R2 / r2 : 0.0;
+    const double s_r = rw2 * (3 - 2 * nu) / (8 * (1 - nu)) * (R2 + a2 - bore - r2);
+    const double s_t = rw2 / (8 * (1 - nu)) * ((3 - 2 * nu) * (R2 + a2 + bore) - (1 + 2 * nu) * r2);
+    const double s_z = nu * (s_r + s_t);
+    auto sigma = [&](int m, int n) { return s_r * e_r[m] * e_r[n] + s_t * e_t[m] * e_t[n] + s_z * e_a[m] * e_a[n]; };
+    const double P = -(s_r + s_t + s_z) / 3.0;
+    p.var(st)[i] = sigma(0, 0) + P;
+    p.var(st + 1)[i] = sigma(1, 1) + P;
+    p.var(st + 2)[i] = sigma(0, 1);
+    p.var(st + 3)[i] = sigma(0, 2);
+    p.var(st + 4)[i] = sigma(1, 2);
+    double rho;
+    try {
+      rho = density_at_pressure(eos, p.var(U)[i], P, p.var(RHO)[i]);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(where + e.what() + " (material '" + sc.materials[mi].name + "')");
+    }
+    p.mass[i] *= rho / p.var(RHO)[i];
+    p.var(RHO)[i] = rho;
+  }
+}
+
+}  // namespace
+
 Particles initial_particles(const Scene& sc, Sph& sph) {
   Particles p = build_particles(sc);
+  for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi)
+    if (sc.bodies[bi].spin_equilibrium) apply_spin_equilibrium(sc, bi, p);
   if (sc.initial_density_summation) {
     auto rho = sph.summed_density(p, p.state.data());
     std::copy(rho.begin(), rho.end(), p.var(RHO));

@@ -774,3 +774,112 @@ radial_velocity = -2
   }
   EXPECT_LT(worst, 1e-12) << "largest velocity error";
 }
+
+// initial_stress = "spin_equilibrium" on a tube spinning about x in a box
+// periodic along x, checked against the properties that define the long
+// rotating cylinder's equilibrium (Timoshenko & Goodier 1970, section 32)
+// rather than against the formula itself: (1) the SPH acceleration of the
+// interior particles (more than a support radius from either surface) is
+// the centripetal -w^2 r; (2) the radial stress, which has the form
+// A + B/r^2 + C r^2, vanishes on both free surfaces; (3) plane strain,
+// sigma_x = nu (sigma_r + sigma_theta); (4) each particle's density gives the
+// pressure -tr(sigma)/3 through the EOS. Without the prestress (1) fails by
+// 100 %; the tube's bore terms (B/r^2) are what (2) checks.
+TEST(Scene, SpinEquilibriumHoldsTheRotatingTubeInBalance) {
+  const std::string head = R"(
+[run]
+end_time = 1
+[numerics]
+h_max = 0.1
+[boundaries]
+periodic_x = true
+box_min = [0, -2, -2]
+box_max = [0.4, 2, 2]
+[materials.matrix]
+eos = "murnaghan"
+rho0 = 1000
+K0 = 5e7
+n = 4
+[materials.matrix.strength]
+model = "von_mises"
+shear_modulus = 2.5e7
+cohesion = 1e12
+[bodies.tube]
+shape = "cylinder"
+axis = "x"
+radius = 1
+inner_radius = 0.4
+height = 0.4
+center = [0.2, 0, 0]
+material = "matrix"
+spacing = 0.05
+)";
+  const double w = 20.0, a = 0.4, b = 1.0, rho0 = 1000.0, K = 5e7, mu = 2.5e7;
+  const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu)), scale = rho0 * w * w * b * b;
+  auto doc = config::Document::from_string(
+      head + "angular_velocity = [20, 0, 0]\ninitial_stress = \"spin_equilibrium\"\n", "scene.toml");
+  const Scene sc = read_scene(doc, "scene.toml");
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  std::vector<double> d(p.state.size());
+  sph.derivatives(p, p.state.data(), d.data());
+  const double support = 2 * p.var(H)[0];
+  double acc = 0, plane = 0, eos = 0;
+  std::size_t inner = 0;
+  Eigen::MatrixXd basis(static_cast<Eigen::Index>(p.n), 3);
+  Eigen::VectorXd radial(static_cast<Eigen::Index>(p.n));
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double y = p.var(Y)[i], z = p.var(Z)[i], r = std::hypot(y, z), c = y / r, s = z / r;
+    const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+    const auto& sg = st.sigma;  // xx yy zz xy xz yz
+    const double s_r = sg[1] * c * c + sg[2] * s * s + 2 * sg[5] * c * s;
+    const double s_t = sg[1] * s * s + sg[2] * c * c - 2 * sg[5] * c * s;
+    const auto row = static_cast<Eigen::Index>(i);
+    basis(row, 0) = 1, basis(row, 1) = 1 / (r * r), basis(row, 2) = r * r;
+    radial(row) = s_r;
+    plane = std::max(plane, std::fabs(sg[0] - nu * (s_r + s_t)) / scale);
+    eos = std::max(eos, std::fabs(st.eos.pressure + (sg[0] + sg[1] + sg[2]) / 3) / scale);
+    if (r < a + support || r > b - support) continue;
+    const double a_r = d[VY * p.n + i] * c + d[VZ * p.n + i] * s;
+    acc += (a_r / (-w * w * r) - 1) * (a_r / (-w * w * r) - 1);
+    ++inner;
+  }
+  const Eigen::Vector3d fit = basis.colPivHouseholderQr().solve(radial);
+  const double at_a = (fit[0] + fit[1] / (a * a) + fit[2] * a * a) / scale, at_b = (fit[0] + fit[1] + fit[2]) / scale;
+  acc = std::sqrt(acc / static_cast<double>(inner));
+  std::printf(
+      "spinning tube (%zu particles, %zu interior): rms error of the centripetal acceleration %.3e; sigma_r on the "
+      "surfaces %.1e, %.1e; plane strain %.1e; EOS pressure %.1e (of rho w^2 R^2)\n",
+      p.n, inner, acc, at_a, at_b, plane, eos);
+  // Measured 1.9e-2 (the SPH gradient's error on the cubic lattice); 2.8e-2.
+  EXPECT_LT(acc, 2.8e-2) << "rms relative error of the interior particles' acceleration against -w^2 r";
+  EXPECT_LT(std::fabs(at_a), 1e-12) << "sigma_r on the bore";
+  EXPECT_LT(std::fabs(at_b), 1e-12) << "sigma_r on the outer surface";
+  EXPECT_LT(plane, 1e-12) << "sigma_x - nu (sigma_r + sigma_theta), largest";
+  EXPECT_LT(eos, 1e-9) << "EOS pressure against -tr(sigma)/3, largest";
+  auto refused = [&](const std::string& extra, const std::string& says) {
+    try {
+      auto bad = config::Document::from_string(head + extra, "scene.toml");
+      const Scene s = read_scene(bad, "scene.toml");
+      Sph sp = make_sph(s);
+      initial_particles(s, sp);
+      ADD_FAILURE() << "accepted: " << extra;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused("angular_velocity = [0, 0, 20]\ninitial_stress = \"spin_equilibrium\"\n", "along the cylinder's axis");
+  refused("angular_velocity = [20, 0, 0]\ninitial_stress = \"spin\"\n", "spin_equilibrium");
+  std::string open = head;
+  open.replace(open.find("periodic_x = true"), 17, "periodic_y = true");
+  try {
+    auto bad = config::Document::from_string(
+        open + "angular_velocity = [20, 0, 0]\ninitial_stress = \"spin_equilibrium\"\n", "scene.toml");
+    const Scene s = read_scene(bad, "scene.toml");
+    Sph sp = make_sph(s);
+    initial_particles(s, sp);
+    ADD_FAILURE() << "accepted a box that is not periodic along the axis";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("periodic_x = true"), std::string::npos) << e.what();
+  }
+}

@@ -37,6 +37,12 @@ inline EosState evaluate(const EquationOfState& eos, double rho, double u) {
 /// the pressure does not depend on u, as for Murnaghan).
 double energy_at_pressure(const EquationOfState& eos, double rho, double p);
 
+/// The density at which the EOS gives pressure p at specific energy u, found
+/// by bracketing outward from `guess` and bisection (p must rise with the
+/// density there, as it does near the reference density of every model).
+/// Throws std::invalid_argument when no bracket is found.
+double density_at_pressure(const EquationOfState& eos, double u, double p, double guess);
+
 /// The state of a porous material of bulk density rho and distention alpha:
 /// the matrix EOS at alpha rho, its pressure divided by alpha (Jutzi, Benz &
 /// Michel 2008; Rutz n.d. eq. 23). alpha = 1 is the EOS itself.

@@ -102,6 +102,12 @@ struct SceneBody {
   /// Speed along the direction from the body's centre [m/s] (negative:
   /// inflow, as in Noh's implosion); 0 at the centre itself.
   double radial_velocity = 0.0;
+  /// `initial_stress = "spin_equilibrium"`: a cylinder spinning about its
+  /// axis in a box periodic along it starts in its stressed equilibrium, the
+  /// plane-strain solution of a long rotating cylinder (Timoshenko & Goodier
+  /// 1970, section 32), density from the EOS at the local pressure (set in
+  /// initial_particles; checked by the reader and by apply_spin_equilibrium).
+  bool spin_equilibrium = false;
   /// [bodies.NAME.velocity_wave]: a plane wave added to the velocity,
   /// v += amplitude * polarisation * sin(2 pi x.direction / wavelength + phase)
   /// (x measured from the origin, so that it lines up with periodic boxes).
@@ -194,7 +200,9 @@ std::vector<SolidModel> scene_solids(const Scene& scene);
 /// The SPH evaluator of a scene (settings, equations of state, solid models).
 Sph make_sph(const Scene& scene);
 
-/// The initial state of a run: build_particles, then the kernel-summed
+/// The initial state of a run: build_particles, then the stressed
+/// equilibrium of the bodies with initial_stress = "spin_equilibrium"
+/// (their stress, density and mass), then the kernel-summed
 /// density when the scene asks for numerics.initial_density = "summation",
 /// then the internal energy of the bodies given a `pressure` (from each
 /// particle's density, so that it starts at that pressure).
