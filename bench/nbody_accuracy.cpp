@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
       s.tree.theta = c.theta > 0 ? c.theta : 0.5;
       s.tree.order = c.order;
       s.softening_length = 0.01;
-      s.collisions.model = CollisionModel::none;
+      s.collisions = NoCollisions{};
       s.dt = t_cr / per;
       // force error of this configuration at the start
       double med = 0, p99 = 0;
@@ -118,7 +118,7 @@ int main(int argc, char** argv) {
       Settings s;
       s.tree = gs;
       s.softening_length = 0.01;
-      s.collisions.model = CollisionModel::none;
+      s.collisions = NoCollisions{};
       s.eta = eta;
       s.block_levels = levels;
       s.block_limiter = variant == 1;

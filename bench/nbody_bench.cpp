@@ -105,9 +105,9 @@ int main(int argc, char** argv) {
       Settings s;
       s.tree.theta = theta;
       s.tree.softening = softening == "spline" ? octree::Softening::spline : octree::Softening::plummer;
-      s.collisions.model = model == "merge"    ? CollisionModel::merge
-                           : model == "bounce" ? CollisionModel::bounce
-                                               : CollisionModel::none;
+      s.collisions = model == "merge"    ? Collisions{Merge{}}
+                     : model == "bounce" ? Collisions{Bounce{}}
+                                         : Collisions{NoCollisions{}};
       System sys(uniform_cloud(n, M, R, rho, 0.0, 0.0, 1), s);
       sys.step(1e30);  // warm up
       std::size_t collisions = 0;

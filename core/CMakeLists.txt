@@ -11,6 +11,7 @@ add_library(rubble_core
   src/log.cpp
   src/mpi.cpp
   src/octree.cpp
+  src/params.cpp
   src/progress.cpp
   src/provenance.cpp
   src/random.cpp

@@ -16,7 +16,6 @@ add_library(rubble_hydro
   src/models/filling_factor.cpp
   src/models/flaws.cpp
   src/models/p_alpha.cpp
-  src/models/params.cpp
   src/models/tensor_damage.cpp
   src/models/von_mises.cpp
   src/neighbours.cpp

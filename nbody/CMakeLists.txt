@@ -3,6 +3,9 @@
 add_library(rubble_nbody
   src/bodies.cpp
   src/collisions.cpp
+  src/collisions/bounce.cpp
+  src/collisions/merge.cpp
+  src/collisions/soft_sphere.cpp
   src/run.cpp
   src/system.cpp)
 target_include_directories(rubble_nbody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -84,7 +84,7 @@ void read_kind(const char* table, std::optional<Kind> SolidModel::*member, const
                const SolidDefaults& lib, const EquationOfState& eos, SolidModel& s) {
   const auto t = material.optional_table(table);
   if (!t) return;
-  const std::string name = t->choice("model", model_names<Kind>());
+  const std::string name = t->choice("model", alternative_names<Kind>());
   const ModelInput in{*t, material, lib, eos, s};
   [&]<std::size_t... I>(std::index_sequence<I...>) {
     (void)((name == std::variant_alternative_t<I, Kind>::name &&

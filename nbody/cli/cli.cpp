@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// `rubble nbody`: options and their checks; the work is nbody::run.
+// `rubble nbody` (run, models): options and their checks; the work is nbody::run.
 #include "rubble/nbody/cli.hpp"
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -56,6 +57,24 @@ void add_nbody_command(CLI::App& parent, int& exit_code) {
     log::banner(current_provenance());
     RunSummary s = run(doc, toml ? fs::path() : in, ro);
     exit_code = s.interrupted ? 130 : 0;
+  });
+
+  auto tsv = std::make_shared<bool>(false);
+  auto* models = nb->add_subcommand("models", "List the collision models with their [collisions] keys and defaults");
+  models->add_flag("--tsv", *tsv, "One key per line: table, model, key, unit, default (tab-separated)");
+  models->callback([tsv] {
+    for (const auto& m : collision_model_registry()) {
+      if (*tsv) {
+        if (m.keys.empty()) std::printf("collisions\t%s\t\t\t\n", m.name);
+        for (const auto& k : m.keys)
+          std::printf("collisions\t%s\t%s\t%s\t%s\n", m.name, k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
+        continue;
+      }
+      std::printf("[collisions] model = \"%s\"\n", m.name);
+      if (m.keys.empty()) std::printf("    (no keys of its own)\n");
+      for (const auto& k : m.keys)
+        std::printf("    %-24s %-8s %s\n", k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
+    }
   });
 }
 

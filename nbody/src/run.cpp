@@ -55,27 +55,7 @@ Settings read_settings(config::Table root) {
   if (s.dt < 0) in.fail("dt", "must be positive (or absent for the automatic step)");
   if (!(s.eta > 0)) in.fail("eta", "must be positive");
 
-  auto c = root.section("collisions");
-  s.collisions.model = c.choice_or("model", collision_models, s.collisions.model);
-  auto& cs = s.collisions;
-  cs.restitution_normal = c.get_or<double>("restitution_normal", cs.restitution_normal);
-  cs.restitution_tangential = c.get_or<double>("restitution_tangential", cs.restitution_tangential);
-  if (!(cs.restitution_normal >= 0 && cs.restitution_normal <= 1)) c.fail("restitution_normal", "must be in [0, 1]");
-  if (!(cs.restitution_tangential >= -1 && cs.restitution_tangential <= 1))
-    c.fail("restitution_tangential", "must be in [-1, 1]");
-  cs.merge_speed_factor = c.get_or<double>("merge_speed_factor", cs.merge_speed_factor);
-  if (s.collisions.model == CollisionModel::soft) {
-    cs.youngs_modulus = c.quantity("youngs_modulus", units::pressure);
-    cs.friction = c.get_or<double>("friction", cs.friction);
-    cs.tangential_stiffness = c.get_or<double>("tangential_stiffness", cs.tangential_stiffness);
-    cs.cohesion = c.get_or<bool>("cohesion", cs.cohesion);
-    if (cs.cohesion) {
-      cs.cohesion_youngs_modulus = c.quantity("cohesion_youngs_modulus", units::pressure);
-      cs.cohesion_max_strain = c.get_or<double>("cohesion_max_strain", cs.cohesion_max_strain);
-      cs.cohesion_damping = c.get_or<double>("cohesion_damping", cs.cohesion_damping);
-      cs.cohesion_range = c.get_or<double>("cohesion_range", cs.cohesion_range);
-    }
-  }
+  s.collisions = read_collisions(root.section("collisions"));
   return s;
 }
 
@@ -217,7 +197,7 @@ RunSummary run(config::Document& doc, const fs::path& input, const RunOptions& o
                                                     : std::string(),
             ", softening ", settings.tree.softening == octree::Softening::spline ? "spline" : "plummer",
             settings.softening_length >= 0 ? " " + std::to_string(settings.softening_length) + " m" : " = body radius",
-            "; collisions: ", collision_model_name(settings.collisions.model), "; time steps: ",
+            "; collisions: ", collision_model_name(settings.collisions), "; time steps: ",
             settings.block_levels > 0 ? "block (" + std::to_string(settings.block_levels) + " levels, limiter " +
                                             (settings.block_limiter ? "on" : "off") + ")"
                                       : "global",
@@ -225,7 +205,8 @@ RunSummary run(config::Document& doc, const fs::path& input, const RunOptions& o
 
   System sys(std::move(bodies), settings, t0);
   sys.set_dissipated(dissipated0);
-  if (settings.collisions.cohesion) log::info("cohesive springs: ", sys.springs());
+  if (const auto* m = std::get_if<SoftSphere>(&settings.collisions); m && m->cohesion)
+    log::info("cohesive springs: ", sys.springs());
   const Totals tot0 = sys.totals();
   const double E0 = tot0.energy() + dissipated0;
 

@@ -11,91 +11,27 @@
 #include <unordered_map>
 
 #include "rubble/core/error.hpp"
-#include "rubble/nbody/nbody.hpp"
+#include "detail.hpp"
 
 namespace rubble::nbody {
 
-using Vec = Eigen::Vector3d;
-
-namespace {
-Vec get(const std::vector<double>& a, std::size_t i) { return Vec(a[3 * i], a[3 * i + 1], a[3 * i + 2]); }
-void add(std::vector<double>& a, std::size_t i, const Vec& v) {
-  a[3 * i] += v.x();
-  a[3 * i + 1] += v.y();
-  a[3 * i + 2] += v.z();
-}
-
-// Damping coefficient of a linear spring-dashpot of stiffness k and reduced
-// mass mu with coefficient of restitution e: γ = 2 ζ sqrt(mu k), with
-// ζ = -ln e / sqrt(π² + ln² e) (e.g. Schwartz, Richardson & Michel 2012).
-double damping(double e, double mu, double k) {
-  if (e >= 1) return 0.0;
-  const double l = std::log(std::max(e, 1e-12));
-  return 2 * (-l / std::sqrt(M_PI * M_PI + l * l)) * std::sqrt(mu * k);
-}
-
-std::uint64_t pair_key(std::int64_t a, std::int64_t b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(a) << 32) ^ static_cast<std::uint64_t>(b);
-}
-}  // namespace
-
-// Contact history (tangential springs) and cohesive springs of the soft model.
-struct System::Contacts {
-  struct Tangential {
-    Vec xi;     // the spring's stretch
-    double kt;  // its stiffness (for the energy it holds)
-  };
-  std::unordered_map<std::uint64_t, Tangential> tangential;  // by body-id pair
-  struct Spring {
-    std::uint32_t i, j;
-    double length0, k, c;
-    double energy = 0.0;  // held at the last evaluation (dissipated when it breaks)
-  };
-  std::vector<Spring> springs;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-  std::size_t broken = 0;
-  double elastic = 0;  // energy stored in contacts and springs at the last force evaluation
-  // The dashpot forces of the last evaluation (on body j; -F on i): their
-  // work in each kick is what the energy budget counts as dissipated.
-  struct Damper {
-    std::uint32_t i, j;
-    Vec force;
-  };
-  std::vector<Damper> dampers;
-  std::vector<Vec> before;  // relative velocities before a kick (reused)
-};
+using detail::add;
+using detail::get;
 
 System::System(Bodies bodies, Settings settings, double time)
     : b_(std::move(bodies)), s_(settings), time_(time), contacts_(std::make_unique<Contacts>()) {
   if (s_.block_levels < 0 || s_.block_levels > 30)
     throw InputError("integrator.block_levels: expected 0 (one global step) to 30");
-  if (s_.block_levels > 0 && s_.collisions.model == CollisionModel::soft)
+  if (s_.block_levels > 0 && soft_sphere())
     throw InputError(
         "integrator.block_levels: block steps are not built for the soft-sphere model (its contact "
         "forces act on both bodies of a pair at once); use 0");
   if (s_.block_levels > 0 && s_.dt > 0)
     throw InputError("integrator.block_levels: a fixed integrator.dt leaves nothing to choose per body; use one");
-  if (s_.collisions.model == CollisionModel::soft) {
-    if (!(s_.collisions.youngs_modulus > 0))
+  if (const SoftSphere* m = soft_sphere()) {
+    if (!(m->youngs_modulus > 0))
       throw InputError("collisions.youngs_modulus: the soft-sphere model needs a positive Young's modulus");
-    if (s_.collisions.cohesion) {
-      // springs between the bodies in contact now
-      std::vector<double> reach(b_.size());
-      for (std::size_t i = 0; i < b_.size(); ++i) reach[i] = 0.5 * s_.collisions.cohesion_range * 2 * b_.r[i];
-      octree::Octree t;
-      t.build(b_.x, {}, {}, reach);
-      std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;
-      t.close_pairs(pairs);
-      for (const auto& [i, j] : pairs) {
-        const double L0 = (get(b_.x, j) - get(b_.x, i)).norm();
-        if (!(L0 > 0)) continue;
-        const double rc = std::min(b_.r[i], b_.r[j]);
-        const double k = s_.collisions.cohesion_youngs_modulus * M_PI * rc * rc / L0;
-        const double mu = b_.m[i] * b_.m[j] / (b_.m[i] + b_.m[j]);
-        contacts_->springs.push_back({i, j, L0, k, 2 * s_.collisions.cohesion_damping * std::sqrt(mu * k)});
-      }
-    }
+    if (m->cohesion) make_springs(*m->cohesion);
   }
   forces(0.0);
 }
@@ -128,7 +64,7 @@ void System::forces(double contact_dt, const std::vector<char>* active) {
     a_.assign(3 * n, 0.0);
     pot_.assign(n, 0.0);
   }
-  if (s_.collisions.model == CollisionModel::soft) alpha_.assign(3 * n, 0.0);  // only contacts turn spins
+  if (soft_sphere()) alpha_.assign(3 * n, 0.0);  // only contacts turn spins
   // softening: each body's radius, or one length for all
   if (s_.softening_length >= 0) soft_.assign(n, s_.softening_length);
   const std::vector<double>& soft = s_.softening_length >= 0 ? soft_ : b_.r;
@@ -145,102 +81,7 @@ void System::forces(double contact_dt, const std::vector<char>* active) {
   } else if (s_.gravity == GravityMethod::direct) {
     octree::direct_gravity(s_.tree, b_.x, b_.m, soft, a_, pot_);
   }
-  if (s_.collisions.model == CollisionModel::soft) contact_forces(contact_dt);
-}
-
-// Soft-sphere contacts: a linear spring-dashpot along the normal and a
-// tangential spring limited by Coulomb friction (Cundall & Strack 1979, as in
-// pkdgrav's soft-sphere code, Schwartz et al. 2012), plus cohesive springs.
-// `dt` advances the tangential springs (0 for the first evaluation). The
-// energy the model removes besides the dashpots' work (counted in the kicks)
-// goes to the dissipated energy here: a tangential spring's energy lost when
-// it is turned into the new tangent plane, cut back to the Coulomb limit
-// (friction) or released when its contact ends, and a cohesive spring's
-// energy when it breaks.
-void System::contact_forces(double dt) {
-  Contacts& C = *contacts_;
-  const auto& cs = s_.collisions;
-  const std::size_t n = b_.size();
-  // the gravity tree of these positions, or a fresh one without gravity
-  if (s_.gravity != GravityMethod::tree) tree_.build(b_.x, {}, {}, b_.r);
-  else tree_.set_reach(b_.r);
-  tree_.close_pairs(C.pairs);
-  std::unordered_map<std::uint64_t, Contacts::Tangential> next;
-  next.reserve(C.pairs.size());
-  C.elastic = 0;
-  C.dampers.clear();
-  auto apply = [&](std::uint32_t i, std::uint32_t j, const Vec& Fj, const Vec& si, const Vec& sj) {
-    add(a_, j, Fj / b_.m[j]);
-    add(a_, i, -Fj / b_.m[i]);
-    add(alpha_, j, sj.cross(Fj) / (inertia_factor * b_.m[j] * b_.r[j] * b_.r[j]));
-    add(alpha_, i, si.cross(-Fj) / (inertia_factor * b_.m[i] * b_.r[i] * b_.r[i]));
-  };
-  for (const auto& [i, j] : C.pairs) {
-    const Vec d = get(b_.x, j) - get(b_.x, i);
-    const double dist = d.norm(), R = b_.r[i] + b_.r[j];
-    if (!(dist > 0) || dist >= R) continue;
-    const Vec nrm = d / dist;
-    const double overlap = R - dist, ai = dist * b_.r[i] / R, aj = dist - ai;
-    const Vec si = ai * nrm, sj = -aj * nrm;
-    const Vec u = (get(b_.v, j) + get(b_.w, j).cross(sj)) - (get(b_.v, i) + get(b_.w, i).cross(si));
-    const double un = u.dot(nrm);
-    const Vec ut = u - un * nrm;
-    const double mu = b_.m[i] * b_.m[j] / (b_.m[i] + b_.m[j]);
-    const double kn = cs.youngs_modulus * b_.r[i] * b_.r[j] / R, kt = cs.tangential_stiffness * kn;
-    // the classical linear model: the dashpot may pull briefly at the end of
-    // the contact, which makes the restitution exactly eps_n (clamping the
-    // force at zero would raise it, Schwager & Pöschel 2007)
-    const double cn = damping(cs.restitution_normal, mu, kn);
-    const double fn = kn * overlap - cn * un;
-    if (cn > 0) C.dampers.push_back({i, j, -cn * un * nrm});
-    // tangential spring: carried over from the last step, rotated into the
-    // current tangent plane, stretched by the tangential contact velocity
-    const std::uint64_t key = pair_key(b_.id[i], b_.id[j]);
-    Vec xi = Vec::Zero();
-    if (auto it = C.tangential.find(key); it != C.tangential.end()) {
-      const Vec& old = it->second.xi;
-      xi = old - old.dot(nrm) * nrm;
-      dissipated_ += 0.5 * kt * (old.squaredNorm() - xi.squaredNorm());
-    }
-    xi += ut * dt;
-    Vec ft = -kt * xi;
-    const double limit = cs.friction * std::max(fn, 0.0);  // no friction while the dashpot pulls
-    if (ft.norm() > limit) {                               // sliding: the spring is cut back to the Coulomb limit
-      const double stretched = xi.norm();
-      ft *= ft.norm() > 0 ? limit / ft.norm() : 0.0;
-      xi = -ft / kt;
-      dissipated_ += limit * (stretched - xi.norm());  // the Coulomb force over the slip
-    }
-    next[key] = {xi, kt};
-    C.elastic += 0.5 * kn * overlap * overlap + 0.5 * kt * xi.squaredNorm();
-    apply(i, j, fn * nrm + ft, si, sj);
-  }
-  for (const auto& [key, t] : C.tangential)  // contacts that ended release their springs
-    if (!next.count(key)) dissipated_ += 0.5 * t.kt * t.xi.squaredNorm();
-  C.tangential.swap(next);
-  // cohesive springs: broken beyond the maximum strain
-  std::size_t k = 0;
-  for (std::size_t s = 0; s < C.springs.size(); ++s) {
-    const auto& sp = C.springs[s];
-    if (sp.i >= n || sp.j >= n) continue;
-    const Vec d = get(b_.x, sp.j) - get(b_.x, sp.i);
-    const double L = d.norm(), strain = (L - sp.length0) / sp.length0;
-    if (std::abs(strain) > cs.cohesion_max_strain || !(L > 0)) {
-      ++C.broken;
-      dissipated_ += sp.energy;
-      continue;
-    }
-    const Vec nrm = d / L;
-    const double un = (get(b_.v, sp.j) - get(b_.v, sp.i)).dot(nrm);
-    const Vec Fj = -(sp.k * (L - sp.length0) + sp.c * un) * nrm;
-    if (sp.c > 0) C.dampers.push_back({sp.i, sp.j, -sp.c * un * nrm});
-    add(a_, sp.j, Fj / b_.m[sp.j]);
-    add(a_, sp.i, -Fj / b_.m[sp.i]);
-    C.springs[k] = sp;
-    C.springs[k].energy = 0.5 * sp.k * (L - sp.length0) * (L - sp.length0);
-    C.elastic += C.springs[k++].energy;
-  }
-  C.springs.resize(k);
+  if (const SoftSphere* m = soft_sphere()) contact_forces(*m, contact_dt);
 }
 
 // A body's own step: eta min(1/sqrt(G rho_i), sqrt(l_i/|a_i|)).
@@ -259,22 +100,7 @@ double System::next_dt() const {
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, body_dt(i));
   dt = std::min(dt, s_.eta_collision * t_collision_);
-  if (s_.collisions.model == CollisionModel::soft && n > 0) {
-    // contact duration of the stiffest, lightest pair: π sqrt(μ / k_n)
-    const double m_min = *std::min_element(b_.m.begin(), b_.m.end()),
-                 r_max = *std::max_element(b_.r.begin(), b_.r.end());
-    dt = std::min(dt, M_PI * std::sqrt(0.5 * m_min / (s_.collisions.youngs_modulus * 0.5 * r_max)) / 20);
-    for (const auto& sp : contacts_->springs) {
-      dt = std::min(dt, 2 * M_PI * std::sqrt(0.5 * m_min / sp.k) / 20);
-      // a spring stretches by at most eta_c of its breaking stretch per step,
-      // so that it breaks near its maximum strain and the energy it held then
-      // is what the budget counts as dissipated
-      if (sp.i >= n || sp.j >= n) continue;
-      const double un = std::abs((get(b_.v, sp.j) - get(b_.v, sp.i)).dot(get(b_.x, sp.j) - get(b_.x, sp.i))) /
-                        std::max((get(b_.x, sp.j) - get(b_.x, sp.i)).norm(), 1e-300);
-      if (un > 0) dt = std::min(dt, s_.eta_collision * s_.collisions.cohesion_max_strain * sp.length0 / un);
-    }
-  }
+  if (const SoftSphere* m = soft_sphere(); m && n > 0) dt = std::min(dt, contact_step_limit(*m));
   if (s_.dt_max > 0) dt = std::min(dt, s_.dt_max);
   return dt;
 }
@@ -517,18 +343,18 @@ std::vector<int> System::limiter_floor(double T, const std::vector<char>* from, 
 // are recognised by per-body version counters.
 void System::drift(double dt, StepReport& rep) {
   const std::size_t n = b_.size();
-  const auto model = s_.collisions.model;
+  const Bounce* bouncing = std::get_if<Bounce>(&s_.collisions);
   const bool block = s_.block_levels > 0;
   mergers_.clear();
   dead_.clear();
   touched_.clear();
   if (block) t_coll_.assign(n, std::numeric_limits<double>::infinity());
-  if (model == CollisionModel::none || model == CollisionModel::soft || n < 2) {
+  if (!(bouncing || std::holds_alternative<Merge>(s_.collisions)) || n < 2) {
     for (std::size_t k = 0; k < 3 * n; ++k) b_.x[k] += dt * b_.v[k];
     return;
   }
   const std::size_t merges_before = rep.merges;
-  const bool merging = model == CollisionModel::merge;
+  const bool merging = !bouncing;
   // contacts count when the pair approaches: overlapping bodies that separate
   // (fragments handed over from the SPH phase, ejecta leaving a remnant) are
   // left alone, and merge or bounce once gravity turns them round
@@ -616,10 +442,10 @@ void System::drift(double dt, StepReport& rep) {
     for (std::uint32_t k : {e.i, e.j})
       for (int d = 0; d < 3; ++d) b_.x[3 * k + d] = x0[3 * k + d] + b_.v[3 * k + d] * tau;
     bool merge_now = merging;
-    if (!merging && s_.collisions.merge_speed_factor > 0) {
+    if (bouncing && bouncing->merge_speed_factor > 0) {
       const double vrel = (get(b_.v, e.j) - get(b_.v, e.i)).norm();
       const double vesc = std::sqrt(2 * s_.tree.G * (b_.m[e.i] + b_.m[e.j]) / (b_.r[e.i] + b_.r[e.j]));
-      merge_now = vrel < s_.collisions.merge_speed_factor * vesc;
+      merge_now = vrel < bouncing->merge_speed_factor * vesc;
     }
     ++rep.collisions;
     if (merge_now) {
@@ -654,7 +480,7 @@ void System::drift(double dt, StepReport& rep) {
       // separate on its lines); the impulse J on j changes the orbit's
       // kinetic energy by J . ds more than the half-step one
       const Vec vj = get(b_.v, e.j), ds = shift(e.j, tau) - shift(e.i, tau);
-      dissipated_ += bounce(b_, e.i, e.j, s_.collisions.restitution_normal, s_.collisions.restitution_tangential);
+      dissipated_ += bounce(b_, e.i, e.j, bouncing->restitution_normal, bouncing->restitution_tangential);
       dissipated_ -= b_.m[e.j] * (get(b_.v, e.j) - vj).dot(ds);
       ++rep.bounces;
     }

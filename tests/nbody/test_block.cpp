@@ -50,7 +50,7 @@ Binaries two_binaries(int block_levels) {
   s.gravity = GravityMethod::direct;
   s.tree.G = 1.0;
   s.softening_length = 0;
-  s.collisions.model = CollisionModel::none;
+  s.collisions = NoCollisions{};
   s.block_levels = block_levels;
   System sys(std::move(a), s);
   const double Ea = pair_energy(sys.bodies(), 0), Eb = pair_energy(sys.bodies(), 2);
@@ -111,7 +111,7 @@ TEST(BlockSteps, PlummerSphereStaysInEquilibriumWithFewerForces) {
     s.tree.G = G;
     s.tree.softening = octree::Softening::plummer;
     s.softening_length = 0.01;
-    s.collisions.model = CollisionModel::none;
+    s.collisions = NoCollisions{};
     s.block_levels = mode == 1 ? 6 : 0;
     System sys(std::move(b), s);
     const Totals t0 = sys.totals();
@@ -144,7 +144,7 @@ TEST(BlockSteps, PlummerSphereStaysInEquilibriumWithFewerForces) {
 TEST(BlockSteps, ColdCloudReaccumulatesThroughMergers) {
   Bodies b = uniform_cloud(1000, 6.7e10, 500, 2000, 0.0, 2e-5, 4);
   Settings s;
-  s.collisions.model = CollisionModel::merge;
+  s.collisions = Merge{};
   s.block_levels = 6;
   System sys(std::move(b), s);
   const Totals t0 = sys.totals();
@@ -186,7 +186,7 @@ Flyby flyby(bool limiter) {
     s.gravity = GravityMethod::direct;
     s.tree.G = 1.0;
     s.softening_length = 0;
-    s.collisions.model = CollisionModel::none;
+    s.collisions = NoCollisions{};
     s.block_levels = block ? 10 : 0;
     s.block_limiter = limiter;
     System sys(std::move(b), s);
@@ -233,11 +233,12 @@ TEST(BlockSteps, TheLimiterWakesASlowBodyForAFastFlyby) {
 
 TEST(BlockSteps, SoftContactsAndFixedStepsAreRefused) {
   Settings s;
-  s.collisions.model = CollisionModel::soft;
-  s.collisions.youngs_modulus = 1e7;
+  SoftSphere contact;
+  contact.youngs_modulus = 1e7;
+  s.collisions = contact;
   s.block_levels = 4;
   EXPECT_THROW(System(uniform_cloud(10, 1e6, 50, 2000, 0, 0, 1), s), InputError);
-  s.collisions.model = CollisionModel::merge;
+  s.collisions = Merge{};
   s.dt = 1.0;
   EXPECT_THROW(System(uniform_cloud(10, 1e6, 50, 2000, 0, 0, 1), s), InputError);
 }

@@ -44,10 +44,17 @@ Bodies pair(const Vec& x1, const Vec& v1, const Vec& w1, double m1, double r1, c
   return b;
 }
 
-Settings no_gravity(CollisionModel model) {
+Bounce bouncing(double eps_n, double eps_t = 1.0) {
+  Bounce m;
+  m.restitution_normal = eps_n;
+  m.restitution_tangential = eps_t;
+  return m;
+}
+
+Settings no_gravity(Collisions model) {
   Settings s;
   s.gravity = GravityMethod::none;
-  s.collisions.model = model;
+  s.collisions = model;
   return s;
 }
 }  // namespace
@@ -158,7 +165,7 @@ TEST(Collisions, TwoBodyFallEnergyBudgetCloses) {
   // up to 1e-2 of E0 (merging, spline, eta 0.004; bouncing 1.5e-2), varying
   // with where in its step the contact fell. Measured now: at most 8.3e-5
   // (merging) and 1.2e-4 (bouncing).
-  for (auto model : {CollisionModel::merge, CollisionModel::bounce})
+  for (const Collisions& model : {Collisions{Merge{}}, Collisions{bouncing(0.5)}})
     for (auto soft : {octree::Softening::plummer, octree::Softening::spline})
       for (double eta : {0.004, 0.002, 0.001}) {
         Bodies b =
@@ -167,18 +174,16 @@ TEST(Collisions, TwoBodyFallEnergyBudgetCloses) {
         s.gravity = GravityMethod::direct;
         s.tree.softening = soft;
         s.eta = eta;
-        s.collisions.model = model;
-        s.collisions.restitution_normal = 0.5;
+        s.collisions = model;
         System sys(std::move(b), s);
         const double E0 = sys.totals().energy();
         int guard = 0;
         std::size_t bounces = 0;
         while (sys.bodies().size() > 1 && bounces == 0 && ++guard < 200000) bounces += sys.step(1e30).bounces;
-        if (model == CollisionModel::merge) ASSERT_EQ(sys.bodies().size(), 1u);
+        if (std::holds_alternative<Merge>(model)) ASSERT_EQ(sys.bodies().size(), 1u);
         else ASSERT_EQ(bounces, 1u);
         const double E = sys.totals().energy() + sys.dissipated();
-        std::printf("%s, %s eta %.3f: (E + D - E0) / |E0| = %.2e\n",
-                    model == CollisionModel::merge ? "merge" : "bounce",
+        std::printf("%s, %s eta %.3f: (E + D - E0) / |E0| = %.2e\n", collision_model_name(model),
                     soft == octree::Softening::spline ? "spline" : "plummer", eta, (E - E0) / std::abs(E0));
         EXPECT_NEAR(E, E0, 2e-4 * std::abs(E0));
       }
@@ -199,9 +204,7 @@ TEST(Collisions, OverlappingSpheresSeparateWithoutDoubleCounting) {
     const double x[3] = {20 * rnd(), 20 * rnd(), 20 * rnd()}, v[3] = {rnd() - 0.5, rnd() - 0.5, rnd() - 0.5};
     b.add(x, v, 1.0 + rnd(), 0.5 + 0.5 * rnd(), i);
   }
-  Settings st = no_gravity(CollisionModel::bounce);
-  st.collisions.restitution_normal = 1.0;
-  st.collisions.restitution_tangential = 1.0;
+  Settings st = no_gravity(bouncing(1.0, 1.0));
   st.dt = 0.05;
   System sys(std::move(b), st);
   const Budget before = budget(sys.bodies());
@@ -221,8 +224,7 @@ TEST(Collisions, HypervelocityPairCrossingInsideOneStepCollides) {
   // check would miss them (they would be 19 km past each other).
   Bodies b = pair(Vec(0, 0, 0), Vec(1e4, 0, 0), Vec::Zero(), 1.0, 1.0, Vec(1000, 0.5, 0), Vec(-1e4, 0, 0), Vec::Zero(),
                   1.0, 1.0);
-  Settings st = no_gravity(CollisionModel::bounce);
-  st.collisions.restitution_normal = 1.0;
+  Settings st = no_gravity(bouncing(1.0));
   st.dt = 1.0;
   System sys(std::move(b), st);
   const auto r = sys.step(1e30);
@@ -233,7 +235,7 @@ TEST(Collisions, HypervelocityPairCrossingInsideOneStepCollides) {
   // and with merging they become one body at the centre of mass
   Bodies c = pair(Vec(0, 0, 0), Vec(1e4, 0, 0), Vec::Zero(), 1.0, 1.0, Vec(1000, 0.5, 0), Vec(-1e4, 0, 0), Vec::Zero(),
                   1.0, 1.0);
-  Settings sm = no_gravity(CollisionModel::merge);
+  Settings sm = no_gravity(Merge{});
   sm.dt = 1.0;
   System m2(std::move(c), sm);
   EXPECT_EQ(m2.step(1e30).merges, 1u);
@@ -252,8 +254,7 @@ TEST(Collisions, NewtonsCradleResolvesSimultaneousContactsInOrder) {
   }
   const double x[3] = {-2.5, 0, 0}, v[3] = {1, 0, 0};
   b.add(x, v, 1.0, 1.0, 5);
-  Settings st = no_gravity(CollisionModel::bounce);
-  st.collisions.restitution_normal = 1.0;
+  Settings st = no_gravity(bouncing(1.0));
   st.dt = 1.0;
   System sys(std::move(b), st);
   const auto r = sys.step(1e30);

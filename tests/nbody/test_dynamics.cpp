@@ -35,7 +35,7 @@ double kepler(double e, int steps_per_orbit, double energy_bound) {
   s.gravity = GravityMethod::direct;
   s.tree.G = G;
   s.softening_length = 0;
-  s.collisions.model = CollisionModel::none;
+  s.collisions = NoCollisions{};
   s.dt = P / steps_per_orbit;
   System sys(std::move(b), s);
   const double E0 = sys.totals().energy();
@@ -111,7 +111,7 @@ TEST(Dynamics, PlummerSphereStaysInVirialEquilibrium) {
   s.tree.G = G;
   s.tree.softening = octree::Softening::plummer;
   s.softening_length = 0.01;
-  s.collisions.model = CollisionModel::none;
+  s.collisions = NoCollisions{};
   s.dt = t_cr / 100;
   System sys(std::move(b), s);
   const Totals t0 = sys.totals();
@@ -137,7 +137,7 @@ TEST(Dynamics, ColdCloudReaccumulatesIntoOneBody) {
   // mass, momentum and angular momentum; E + dissipated is conserved.
   Bodies b = uniform_cloud(1000, 6.7e10, 500, 2000, 0.0, 2e-5, 4);
   Settings s;
-  s.collisions.model = CollisionModel::merge;
+  s.collisions = Merge{};
   System sys(std::move(b), s);
   const Totals t0 = sys.totals();
   while (sys.time() < 5 * 3600 && sys.bodies().size() > 1) sys.step(5 * 3600 - sys.time());
@@ -163,9 +163,10 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
   // neighbours that are not approaching.)
   Bodies b = uniform_cloud(10000, 1e12, 1000, 2000, 0.0, 0.0, 8);
   Settings s;
-  s.collisions.model = CollisionModel::bounce;
-  s.collisions.restitution_normal = 0.5;
-  s.collisions.merge_speed_factor = 1.0;
+  Bounce bounce;
+  bounce.restitution_normal = 0.5;
+  bounce.merge_speed_factor = 1.0;
+  s.collisions = bounce;
   System sys(std::move(b), s);
   const Totals t0 = sys.totals();
   std::size_t collisions = 0, merges = 0;
@@ -203,7 +204,7 @@ TEST(Dynamics, RelativeOpeningCriterionTracksDirectSummation) {
     s.tree.relative_tolerance = 1e-3;
     s.tree.softening = octree::Softening::plummer;
     s.softening_length = 0.01;
-    s.collisions.model = CollisionModel::none;
+    s.collisions = NoCollisions{};
     s.dt = t_cr / 50;
     System sys(Bodies(ic), s);
     for (int k = 0; k < 50; ++k) sys.step(1e30);

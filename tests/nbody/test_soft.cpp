@@ -20,9 +20,10 @@ namespace {
 Settings soft(double E, double en) {
   Settings s;
   s.gravity = GravityMethod::none;
-  s.collisions.model = CollisionModel::soft;
-  s.collisions.youngs_modulus = E;
-  s.collisions.restitution_normal = en;
+  SoftSphere contact;
+  contact.youngs_modulus = E;
+  contact.restitution_normal = en;
+  s.collisions = contact;
   return s;
 }
 Bodies head_on(double speed) {
@@ -116,7 +117,7 @@ TEST(Soft, SlidingContactObeysCoulombFriction) {
   b.add(x1, v1, 1e6, 1.0, 0);
   b.add(x2, v2, 1.0, 1.0, 1);
   Settings s = soft(1e5, 1.0);
-  s.collisions.friction = 0.3;
+  std::get<SoftSphere>(s.collisions).friction = 0.3;
   System sys(std::move(b), s);
   const double E0 = sys.totals().energy();
   while (sys.time() < 1.0) sys.step(1e30);
@@ -144,10 +145,11 @@ TEST(Soft, CohesiveSpringHoldsBelowItsStrainAndBreaksAbove) {
     b.add(x1, v1, 1.0, 1.0, 0);
     b.add(x2, v2, 1.0, 1.0, 1);
     Settings s = soft(1e4, 0.5);
-    s.collisions.cohesion = true;
-    s.collisions.cohesion_youngs_modulus = 1e4;  // k = 1e4 pi / 2, omega = 177 1/s
-    s.collisions.cohesion_max_strain = 0.01;     // stretch limit 0.02 m: breaks for u / omega > 0.02
-    s.collisions.cohesion_damping = 0.0;
+    CohesiveSprings springs;
+    springs.youngs_modulus = 1e4;  // k = 1e4 pi / 2, omega = 177 1/s
+    springs.max_strain = 0.01;     // stretch limit 0.02 m: breaks for u / omega > 0.02
+    springs.damping = 0.0;
+    std::get<SoftSphere>(s.collisions).cohesion = springs;
     System sys(std::move(b), s);
     ASSERT_EQ(sys.springs(), 1u);
     const double E0 = sys.totals().energy();
@@ -180,10 +182,11 @@ TEST(Soft, SelfGravitatingRubblePileSettles) {
   Bodies b = rubble_pile(50.0, 5.0, 2000.0, 0.5, 3);
   const std::size_t n = b.size();
   Settings s;
-  s.collisions.model = CollisionModel::soft;
-  s.collisions.youngs_modulus = 1e5;
-  s.collisions.restitution_normal = 0.3;
-  s.collisions.friction = 0.6;
+  SoftSphere contact;
+  contact.youngs_modulus = 1e5;
+  contact.restitution_normal = 0.3;
+  contact.friction = 0.6;
+  s.collisions = contact;
   System sys(std::move(b), s);
   const double E0 = sys.totals().energy();
   double peak_ke = 0;
@@ -217,10 +220,11 @@ TEST(NbodyValidation, ColdCloudCollapsesIntoOneRubblePile) {
   Bodies b = uniform_cloud(300, 300 * 2000 * 4.0 / 3.0 * M_PI * 125, 110, 2000, 0.0, 0.0, 11);
   const double M = std::accumulate(b.m.begin(), b.m.end(), 0.0);
   Settings s;
-  s.collisions.model = CollisionModel::soft;
-  s.collisions.youngs_modulus = 1e5;
-  s.collisions.restitution_normal = 0.2;
-  s.collisions.friction = 0.6;
+  SoftSphere contact;
+  contact.youngs_modulus = 1e5;
+  contact.restitution_normal = 0.2;
+  contact.friction = 0.6;
+  s.collisions = contact;
   System sys(std::move(b), s);
   const double rho_mean = M / (4.0 / 3.0 * M_PI * 110 * 110 * 110);
   const double t_ff = std::sqrt(3 * M_PI / (32 * 6.6743e-11 * rho_mean)), t_end = 4 * t_ff;

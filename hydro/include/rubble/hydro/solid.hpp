@@ -38,15 +38,6 @@ using Strength = std::variant<VonMises, Collins, FillingFactorStrength>;
 using Fracture = std::variant<GradyKipp, TensorDamage>;
 using Porosity = std::variant<PAlpha, EpsilonAlpha, FillingFactor>;
 
-/// The names of a kind's models (what `model = "..."` accepts), in the variant's order.
-template <class Kind>
-std::vector<std::string> model_names() {
-  return []<std::size_t... I>(std::index_sequence<I...>) {
-    return std::vector<std::string>{std::variant_alternative_t<I, Kind>::name...};
-  }
-  (std::make_index_sequence<std::variant_size_v<Kind>>{});
-}
-
 /// The name of a material's model of one kind ("none" without one).
 template <class Kind>
 const char* model_name(const std::optional<Kind>& m) {

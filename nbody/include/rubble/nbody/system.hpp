@@ -42,7 +42,7 @@ struct Settings {
   /// step closed and reopened finer) at once.
   bool block_limiter = true;
   static constexpr int limiter_gap = 2;
-  CollisionSettings collisions;
+  Collisions collisions = Merge{};  ///< [collisions]: the model and its parameters
 };
 
 struct Totals {
@@ -101,7 +101,13 @@ class System {
   void check_finite() const;  ///< NumericalError naming the first body with a non-finite position or velocity
   void kick(double dt);
   void drift(double dt, StepReport& rep);
-  void contact_forces(double dt);
+  /// The soft-sphere model (src/collisions/soft_sphere.cpp): its model when
+  /// the run uses it; the contact forces and cohesive springs; cohesive
+  /// springs between the bodies touching now; the step its contacts allow.
+  const SoftSphere* soft_sphere() const { return std::get_if<SoftSphere>(&s_.collisions); }
+  void contact_forces(const SoftSphere& m, double dt);
+  void make_springs(const CohesiveSprings& c);
+  double contact_step_limit(const SoftSphere& m) const;
   double merger_potential(std::size_t i, std::size_t j, double tau, const std::vector<double>& x0,
                           const std::vector<char>& dead, const std::vector<std::uint32_t>& near) const;
 

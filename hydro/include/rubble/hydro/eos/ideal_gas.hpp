@@ -5,7 +5,7 @@
 #include <span>
 
 #include "rubble/hydro/eos/state.hpp"
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 
 namespace rubble::hydro {
 

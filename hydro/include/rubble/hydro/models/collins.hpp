@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "rubble/hydro/models/input.hpp"
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 
 namespace rubble::hydro {
 

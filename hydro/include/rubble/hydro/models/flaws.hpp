@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "rubble/hydro/models/input.hpp"
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 #include "rubble/hydro/particles.hpp"
 
 namespace rubble::hydro {

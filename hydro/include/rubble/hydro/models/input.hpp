@@ -8,7 +8,7 @@
 
 #include "rubble/core/config.hpp"
 #include "rubble/hydro/eos.hpp"
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 
 namespace rubble::hydro {
 

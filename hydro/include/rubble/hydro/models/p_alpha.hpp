@@ -16,7 +16,7 @@
 
 #include "rubble/hydro/eos.hpp"
 #include "rubble/hydro/models/input.hpp"
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 
 namespace rubble::hydro {
 

@@ -1,23 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The scene keys of a solid model, written once: each model lists its
+// The configuration keys of a physics model, written once: each model
+// (a solid model or EOS of hydro, a collision model of nbody) lists its
 // parameters as Param entries (key, units, the member it sets, whether it
-// is required), and the same list reads the model's scene table, documents
-// it (`rubble hydro models`) and is checked against docs/scenes.md. A
-// parameter's default is the initialiser of its member in the model's
-// struct, and nowhere else.
+// is required), and the same list reads the model's table, documents it
+// (`rubble hydro models`, `rubble nbody models`) and is checked against the
+// docs. A parameter's default is the initialiser of its member in the
+// model's struct, and nowhere else.
 #pragma once
 
 #include <span>
 #include <string>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "rubble/core/config.hpp"
 
-namespace rubble::hydro {
+namespace rubble {
 
 enum class Need {
   optional,  ///< left out: the model's default (its struct's initialiser)
-  required,  ///< must be given, unless the material's library entry has a value
+  required,  ///< must be given (hydro: unless the material's library entry has a value)
   derived,   ///< left out (0): derived from the material, as the Param's `derived` text says
 };
 
@@ -31,7 +34,7 @@ struct Param {
   const char* derived = nullptr;  ///< Need::derived: where the value comes from ("the EOS at rest")
 };
 
-/// One key of a registered model as `rubble hydro models` prints it:
+/// One key of a registered model as `rubble hydro|nbody models` prints it:
 /// `fallback` is "required", "required or library", a number in `unit`, a
 /// flag ("true"/"false") or the words of a derived default.
 struct KeyDoc {
@@ -84,4 +87,14 @@ std::vector<KeyDoc> describe(std::span<const Param<M>> ps) {
   return out;
 }
 
-}  // namespace rubble::hydro
+/// The names of a variant's models (what `model = "..."` accepts), in the
+/// variant's order: each alternative has a static `name`.
+template <class Variant>
+std::vector<std::string> alternative_names() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::vector<std::string>{std::variant_alternative_t<I, Variant>::name...};
+  }
+  (std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+}  // namespace rubble

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "rubble/hydro/models/params.hpp"
+#include "rubble/core/params.hpp"
 
-#include <cstdio>
+#include <charconv>
 
 #include "rubble/core/units.hpp"
 
-namespace rubble::hydro::params_detail {
+namespace rubble::params_detail {
 
 double read_number(const config::Table& t, const char* key, const char* unit, const double* fallback) {
   const auto dim = units::parse_unit(unit).dimension;
@@ -16,8 +16,8 @@ bool read_flag(const config::Table& t, const char* key, bool fallback) { return 
 
 std::string number_text(double v) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;  // the shortest text that reads back as v
+  return std::string(buf, end);
 }
 
-}  // namespace rubble::hydro::params_detail
+}  // namespace rubble::params_detail
