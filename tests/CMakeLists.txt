@@ -89,6 +89,12 @@ add_test(NAME docs.nbody_defaults
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_nbody_defaults.py $<TARGET_FILE:rubble>
                  ${CMAKE_SOURCE_DIR}/workflows/nbody/master.toml ${CMAKE_CURRENT_BINARY_DIR}/nbody_defaults)
 set_tests_properties(docs.nbody_defaults PROPERTIES LABELS "docs")
+# docs/orbits.md's sweep configuration block: every key the sweep reader
+# resolves, with its default.
+add_test(NAME docs.orbits_sweep_keys
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_orbits_sweep_keys.py $<TARGET_FILE:rubble>
+                 ${CMAKE_SOURCE_DIR}/docs/orbits.md ${CMAKE_CURRENT_BINARY_DIR}/orbits_sweep_keys)
+set_tests_properties(docs.orbits_sweep_keys PROPERTIES LABELS "docs")
 # The tree cites papers by author and year, never anything a user of the
 # repository does not have (internal source names, issue numbers, files
 # outside it).
