@@ -5,6 +5,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -688,6 +689,7 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
     if (a2 > 0) {
       const double dt = f * std::sqrt(h[i] / std::sqrt(a2));
       if (dt < limit.dt) limit = {dt, Criterion::acceleration, i};
+      if (record_steps_) particle_dt_[i] = std::min(particle_dt_[i], dt);
     }
   }
 }
@@ -697,7 +699,16 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
   if (p.layout != effects_.layout())
     throw std::logic_error("particles carry a variable layout that differs from the one the effects need");
   resize(n);
+  if (record_steps_) particle_dt_.resize(n);
   fault_ = NumericalFault{};
+  ++profile_.evaluations;
+  using Clock = std::chrono::steady_clock;
+  auto mark = Clock::now();
+  auto lap = [&](double& into) {  // adds the time since the last lap to `into`
+    const auto now = Clock::now();
+    into += std::chrono::duration<double>(now - mark).count();
+    mark = now;
+  };
   const double* h = y + H * n;
   // Positions and smoothing lengths must be finite before they go into the grid.
   for (int v : {X, Y, Z, H})
@@ -713,6 +724,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     hinv_[i] = 1.0 / h[i];
   }
   cells_.build(y + X * n, y + Y * n, y + Z * n, {h, n}, settings_.box, 2.0);  // support radius 2h
+  lap(profile_.grid);
 
   return with_kernel(settings_.kernel, [&](auto kernel) -> TimestepLimit {
     using K = decltype(kernel);
@@ -733,15 +745,20 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
       return {};
     }
     if (effects_.strength) stress_pass(p, y);
+    lap(profile_.eos);
     if (effects_.balsara) balsara_loop<K>(p, y);
     if (effects_.reconstruction) gradient_loop<K>(p, y);
+    lap(profile_.prepasses);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
+    lap(profile_.pairs);
     if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
+    lap(profile_.solid);
     if (effects_.self_gravity) {
       if (settings_.gravity_softening <= 0 && settings_.gravity_softening_correction)
         gravity_softening_correction<K>(p, y, dydt);
       gravity_pass(p, y, dydt, limit);
     }
+    lap(profile_.gravity);
     const std::size_t total = static_cast<std::size_t>(p.layout.nvar) * n;
     std::size_t first = total;
 #pragma omp parallel for schedule(static) reduction(min : first)

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <array>
@@ -323,6 +324,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   double *ax = dydt + VX * n, *ay = dydt + VY * n, *az = dydt + VZ * n, *drho = dydt + RHO * n, *du = dydt + U * n;
   double *sx = dydt + X * n, *sy = dydt + Y * n, *sz = dydt + Z * n, *mu_of = dydt + H * n;
   std::uint32_t* count = neighbours_.data();
+  double* own_dt = record_steps_ ? particle_dt_.data() : nullptr;
   const std::size_t slabs = cells_.slabs();
   // Half lists need one grid (no smoothing-length levels) and slabs to share
   // among threads. Where the grid has levels, or one slab holds more than a
@@ -459,18 +461,26 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0)) dh = 0.0;
       dydt[H * n + i] = dh;
 
+      // The particle's own limit: its criteria's smallest (kept per particle
+      // when recorded), and the run's step, the smallest over the particles.
+      double own = std::numeric_limits<double>::infinity();
+      auto consider = [&](double dt, Criterion why) {
+        keep_min(local, dt, why, i);
+        own = std::min(own, dt);
+      };
       double signal = ci + (Visc ? 0.6 * (alpha * ci + beta * mu_max) : 0.0);
-      keep_min(local, C * hi / signal, Criterion::courant, i);
+      consider(C * hi / signal, Criterion::courant);
       double a = std::sqrt(ax[i] * ax[i] + ay[i] * ay[i] + az[i] * az[i]);
-      if (a > 0.0) keep_min(local, fa * std::sqrt(hi / a), Criterion::acceleration, i);
+      if (a > 0.0) consider(fa * std::sqrt(hi / a), Criterion::acceleration);
       // dt <= f h / |dh/dt| = 3 f rho / |drho/dt|, also while h is held at a
       // bound: the density then keeps changing at its own rate.
-      if (d_rho != 0.0 && !floored) keep_min(local, 3.0 * fh * rhoi / std::fabs(d_rho), Criterion::smoothing_length, i);
+      if (d_rho != 0.0 && !floored) consider(3.0 * fh * rhoi / std::fabs(d_rho), Criterion::smoothing_length);
       // Hot material cools by at most the fraction f_h of u (+ 1 % of c^2) per
       // step: an expanding vapour's u falls (a + b) times as fast as its
       // density (2.1 for Tillotson aluminium), so the density limit alone lets
       // it overshoot through zero. Cold states (u <= 0) are not limited.
-      if (du[i] < 0.0 && u[i] > 0.0) keep_min(local, fh * (u[i] + 0.01 * ci * ci) / -du[i], Criterion::energy, i);
+      if (du[i] < 0.0 && u[i] > 0.0) consider(fh * (u[i] + 0.01 * ci * ci) / -du[i], Criterion::energy);
+      if (own_dt) own_dt[i] = own;
     }
 #pragma omp critical
     keep_min(best, local.dt, local.criterion, local.particle);

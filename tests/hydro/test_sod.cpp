@@ -101,3 +101,44 @@ TEST(Sod, ReconstructedViscosityKeepsTheProfiles) {
   EXPECT_NEAR(e.p_plateau, 0.30313, 0.05 * 0.30313);
   EXPECT_NEAR(e.u_plateau, 0.92745, 0.05 * 0.92745);
 }
+
+// Each particle's own step limit (Sph::record_particle_steps): their minimum
+// is the step the evaluation returns, at the particle it names; a particle
+// at rest in a uniform state, away from the interfaces (|x| in [0.3, 0.7]),
+// has no acceleration, density change or cooling, so its own limit is the
+// Courant one, C h / (c (1 + 0.6 alpha)) (docs/hydro.md). In the first
+// evaluation of Sod's tube the smallest limits sit at the interfaces.
+TEST(Sod, ParticleStepsAreEachParticlesOwnLimit) {
+  auto st = problems::sod(1.0 / 20);
+  Sph sph(st.settings, st.materials);
+  sph.record_particle_steps(true);
+  const Particles& p = st.particles;
+  std::vector<double> d(p.state.size());
+  const TimestepLimit limit = sph.derivatives(p, p.state.data(), d.data());
+  const std::vector<double>& own = sph.particle_steps();
+  ASSERT_EQ(own.size(), p.n);
+  std::size_t argmin = 0;
+  for (std::size_t i = 1; i < p.n; ++i)
+    if (own[i] < own[argmin]) argmin = i;
+  EXPECT_EQ(own[argmin], limit.dt) << "the smallest own limit is the returned step";
+  EXPECT_EQ(argmin, limit.particle);
+  const double xa = std::fabs(p.var(X)[argmin]);
+  EXPECT_LT(std::min(xa, 1.0 - xa), 0.1) << "the limiting particle should sit at an interface (x = " << xa << ")";
+  double worst = 0;
+  std::size_t checked = 0;
+  const double C = st.settings.courant, alpha = st.settings.alpha;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double ax = std::fabs(p.var(X)[i]);
+    if (ax < 0.3 || ax > 0.7) continue;
+    const double courant = C * p.var(H)[i] / (sph.sound_speed()[i] * (1.0 + 0.6 * alpha));
+    worst = std::max(worst, std::fabs(own[i] / courant - 1.0));
+    ++checked;
+  }
+  EXPECT_GT(checked, 0u);
+  // The same expression up to rounding (measured 2.2e-16): a few ulps.
+  EXPECT_LT(worst, 1e-14) << "largest relative difference from the Courant limit of particles at rest";
+  std::printf(
+      "Sod 1/20: %zu particles, step %.4e s at x = %.3f; %zu particles at rest on their Courant limit "
+      "(worst %.1e)\n",
+      p.n, limit.dt, p.var(X)[argmin], checked, worst);
+}

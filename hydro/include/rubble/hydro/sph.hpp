@@ -214,6 +214,27 @@ class Sph {
   /// Total pair interactions in the last evaluation (for benchmarks).
   std::size_t pair_count() const { return pairs_; }
 
+  /// With `on`, each evaluation also keeps every particle's own step limit,
+  /// the smallest of its own criteria (Courant, acceleration, smoothing
+  /// length, energy; self-gravity's acceleration), whose minimum is the
+  /// step derivatives() returns: what each particle would take on its own
+  /// (the time-bin histogram of a scene, `rubble_hydro_scene_bench`).
+  void record_particle_steps(bool on) { record_steps_ = on; }
+  /// Those limits of the last evaluation (empty unless recorded).
+  const std::vector<double>& particle_steps() const { return particle_dt_; }
+
+  /// Wall time of each part of the evaluations so far [s] (for benchmarks).
+  struct Profile {
+    double grid = 0;       ///< finite-state checks and the neighbour grid
+    double eos = 0;        ///< density summation, EOS, stress pass
+    double prepasses = 0;  ///< Balsara factors, the reconstruction's velocity gradient
+    double pairs = 0;      ///< the pair loop (rates and the step limit)
+    double solid = 0;      ///< the solid rates
+    double gravity = 0;    ///< self-gravity
+    std::uint64_t evaluations = 0;
+  };
+  const Profile& profile() const { return profile_; }
+
  private:
   void resize(std::size_t n);
   template <class K>
@@ -259,6 +280,9 @@ class Sph {
   const double* density_ = nullptr;
   NumericalFault fault_;
   std::size_t pairs_ = 0;
+  bool record_steps_ = false;
+  std::vector<double> particle_dt_;  // record_particle_steps only
+  Profile profile_;
 };
 
 }  // namespace rubble::hydro
