@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     while (t < after) t += in.step(after - t, Criterion::end_time).dt;
     sph.record_particle_steps(true);
     const Sph::Profile before = sph.profile();
-    const std::size_t evals_before = in.evaluations();
+    const std::uint64_t updates_before = in.impl().updates();
     using Clock = std::chrono::steady_clock;
     double wall = 0.0, simulated = 0.0, block_updates = 0.0;
     std::vector<double> histogram(static_cast<std::size_t>(levels) + 1, 0.0);
@@ -91,15 +91,15 @@ int main(int argc, char** argv) {
       }
     }
     const Sph::Profile& pr = sph.profile();
-    const double evals = static_cast<double>(in.evaluations() - evals_before), n = static_cast<double>(p.n);
+    const double updates = static_cast<double>(in.impl().updates() - updates_before), n = static_cast<double>(p.n);
     const double in_eval = (pr.grid - before.grid) + (pr.eos - before.eos) + (pr.prepasses - before.prepasses) +
                            (pr.pairs - before.pairs) + (pr.solid - before.solid) + (pr.gravity - before.gravity);
     const double ms = simulated * 1e3;
     std::printf("scene %s: %zu particles, %d threads, %d steps after t = %.3e s, simulated %.4e s\n",
                 scene.name.c_str(), p.n, threads, steps, after, simulated);
     std::printf("  mean step %.3e s; wall %.3f s; updates per core-second %.3e\n", simulated / steps, wall,
-                n * evals / (wall * threads));
-    std::printf("  updates per simulated ms %.3e; wall seconds per simulated ms %.3f\n", n * evals / ms, wall / ms);
+                updates / (wall * threads));
+    std::printf("  updates per simulated ms %.3e; wall seconds per simulated ms %.3f\n", updates / ms, wall / ms);
     std::printf(
         "  time shares: grid %.1f %%, density+EOS+stress %.1f %%, pre-passes %.1f %%, pair loop %.1f %%, "
         "solid rates %.1f %%, gravity %.1f %%, integrator and bookkeeping %.1f %%\n",

@@ -113,7 +113,8 @@ set_tests_properties(format.check PROPERTIES LABELS "docs" SKIP_RETURN_CODE 77)
 
 add_executable(rubble_hydro_tests hydro/test_eos.cpp hydro/test_kernels.cpp hydro/test_neighbours.cpp hydro/test_scene.cpp hydro/test_solid.cpp
                hydro/test_sources.cpp)
-add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_gravity.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp hydro/test_strength.cpp)
+add_executable(rubble_hydro_verification hydro/test_arkode.cpp hydro/test_conservation.cpp hydro/test_gravity.cpp hydro/test_noh.cpp hydro/test_run.cpp hydro/test_sedov.cpp hydro/test_sod.cpp hydro/test_strength.cpp
+  hydro/test_time_bins.cpp)
 target_compile_definitions(rubble_hydro_verification PRIVATE RUBBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(rubble_hydro_verification PRIVATE rubble_hydro_problems GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(rubble_hydro_verification TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)

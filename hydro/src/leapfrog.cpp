@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace rubble::hydro {
 
@@ -17,15 +18,17 @@ std::string describe_fault(const NumericalFault& f, const Particles& p) {
 
 Leapfrog::Leapfrog(Sph& sph, Particles& particles) : sph_(sph), p_(particles) {}
 
-void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit) {
+void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit, const char* active) {
   d.resize(p_.state.size());
-  limit = sph_.derivatives(p_, y, d.data());
+  limit = sph_.derivatives(p_, y, d.data(), active);
   ++evaluations_;
   // Keep only the XSPH part of dx/dt: the drift adds the current velocity,
   // which after the correction differs from the one this evaluation saw.
   const std::size_t n = p_.n;
   for (int k = 0; k < 3; ++k)
-    for (std::size_t i = 0; i < n; ++i) d[(X + k) * n + i] -= y[(VX + k) * n + i];
+    for (std::size_t i = 0; i < n; ++i)
+      if (!active || active[i]) d[(X + k) * n + i] -= y[(VX + k) * n + i];
+  updates_ += active ? static_cast<std::uint64_t>(std::count(active, active + n, 1)) : n;
 }
 
 void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
@@ -36,6 +39,11 @@ void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
     double* d = d_old_.data() + static_cast<std::size_t>(v) * n;
     for (std::size_t k = 0; k < n; ++k) tmp[k] = d[order[k]];
     std::copy(tmp.begin(), tmp.end(), d);
+  }
+  for (std::vector<double>* v : {&own_, &last_}) {
+    if (v->size() != n) continue;
+    for (std::size_t k = 0; k < n; ++k) tmp[k] = (*v)[order[k]];
+    std::copy(tmp.begin(), tmp.end(), v->begin());
   }
   // The limit's particle index refers to the old order.
   for (std::size_t k = 0; k < n; ++k)
@@ -55,13 +63,20 @@ void Leapfrog::cap_growth(TimestepLimit& next, double last) const {
 
 void Leapfrog::start() {
   const double last = limit_.dt;  // kept across a restart from a changed state (energy sources)
+  const bool bins = sph_.settings().time_bins > 0;
+  if (bins) sph_.record_particle_steps(true);
   evaluate(p_.state.data(), d_old_, limit_);
+  if (bins) {
+    own_ = sph_.particle_steps();
+    if (last_.size() != p_.n) last_.assign(p_.n, std::numeric_limits<double>::infinity());
+  }
   cap_growth(limit_, last);
   if (sph_.fault().found)
     throw NumericalError("initial state: " + describe_fault(sph_.fault(), p_), sph_.fault().particle);
 }
 
 StepReport Leapfrog::step(double dt_max, Criterion why_max) {
+  if (sph_.settings().time_bins > 0) return block_step(dt_max, why_max);
   StepReport r;
   r.limit = limit_;
   r.dt = limit_.dt;
@@ -117,6 +132,192 @@ NumericalFault Leapfrog::attempt(double dt) {
   std::swap(d_old_, d_new_);
   cap_growth(next, limit_.dt);
   limit_ = next;
+  return {};
+}
+
+// ------------------------------------------------------------------ individual time steps
+
+StepReport Leapfrog::block_step(double dt_max, Criterion why_max) {
+  const std::size_t n = p_.n;
+  const int L = sph_.settings().time_bins;
+  const double growth = sph_.settings().dt_growth, inf = std::numeric_limits<double>::infinity();
+  sph_.record_particle_steps(true);
+  if (own_.size() != n) own_.assign(n, limit_.dt);  // no own limits (a restart without them): the finest bin
+  if (last_.size() != n) last_.assign(n, inf);
+  StepReport r;
+  r.limit = limit_;  // the finest particle's limit
+  double w_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) w_max = std::max(w_max, std::min(own_[i], growth * last_[i]));
+  // T: the finest limit times the largest power of two within the slowest
+  // particle's, so that the fastest particle steps at exactly its limit, as
+  // with one global step; at most 2^(L-1), which leaves one bin below the
+  // finest for a particle whose limit falls inside the block.
+  int top = 0;
+  while (top < L - 1 && std::ldexp(limit_.dt, top + 1) <= w_max) ++top;
+  double T = std::ldexp(limit_.dt, top);
+  if (dt_max < T) {
+    T = dt_max;
+    r.limit.criterion = why_max;
+  }
+  backup_ = p_.state;
+  const std::vector<double> d_start = d_old_, own_start = own_, last_start = last_;
+  constexpr int max_halvings = 10;
+  for (int halvings = 0;; ++halvings) {
+    TimestepLimit next;
+    double end = T;
+    const NumericalFault f = block_attempt(T, next, end);
+    if (!f.found) {
+      if (end < T) r.limit.criterion = Criterion::retry;  // the block ended early: a limit fell below its finest step
+      T = end;
+      cap_growth(next, limit_.dt);
+      limit_ = next;
+      break;
+    }
+    p_.state = backup_;
+    d_old_ = d_start, own_ = own_start, last_ = last_start;
+    if (halvings == max_halvings) throw NumericalError(describe_fault(f, p_), f.particle);
+    T *= 0.5;
+    r.limit.criterion = Criterion::retry;
+  }
+  r.dt = T;
+  return r;
+}
+
+NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& end) {
+  const std::size_t n = p_.n;
+  const int nvar = p_.layout.nvar, L = sph_.settings().time_bins, gap = sph_.settings().time_bin_gap;
+  const double growth = sph_.settings().dt_growth;
+  auto wanted = [&](std::size_t i, double last) { return std::min(own_[i], growth * last); };
+  // The coarsest level at most `finest` whose step is within w.
+  auto level_for = [&](double w, int finest) {
+    int k = 0;
+    while (k < finest && std::ldexp(T, -k) > w) ++k;
+    return k;
+  };
+  level_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) level_[i] = level_for(wanted(i, last_[i]), L);
+  sph_.limit_levels(p_, p_.state.data(), level_, gap);
+  int K = 0;
+  for (int k : level_) K = std::max(K, k);
+  std::int64_t S = std::int64_t{1} << K;
+  double dl = std::ldexp(T, -K);
+  y0_ = backup_;
+  d0_ = d_old_;
+  t0_.assign(n, 0.0);
+  double* y = p_.state.data();
+  std::vector<char> active(n), woken(n);
+  std::vector<int> lv(n), lv_in(n);
+  for (std::int64_t s = 1; s <= S; ++s) {
+    const double t = s == S ? T : static_cast<double>(s) * dl;
+    const double *Y0 = y0_.data(), *D0 = d0_.data();
+    // Every particle at t, predicted from the start of its own step.
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const double tau = t - t0_[i];
+      for (int k = 0; k < 3; ++k)
+        y[(X + k) * n + i] =
+            Y0[(X + k) * n + i] + (Y0[(VX + k) * n + i] + D0[(X + k) * n + i] + 0.5 * tau * D0[(VX + k) * n + i]) * tau;
+      for (int v = VX; v < nvar; ++v) y[v * n + i] = Y0[v * n + i] + D0[v * n + i] * tau;
+    }
+    sph_.wrap_and_clamp(p_, y);
+    for (std::size_t i = 0; i < n; ++i) active[i] = s % (std::int64_t{1} << (K - level_[i])) == 0;
+    TimestepLimit lim;
+    evaluate(y, d_new_, lim, active.data());
+    if (sph_.fault().found) return sph_.fault();
+    const std::vector<double>& own = sph_.particle_steps();
+    // The active particles' next levels (aligned: their step starts here),
+    // then the limiter: a running particle more than `gap` bins coarser
+    // than a neighbour's new bin is woken, its step ending now.
+    // A particle whose new limit is shorter than the finest step: the
+    // substeps split (every level keeps its step; a finer one opens), down
+    // to L levels below T. A limit below half of that finest step fits no
+    // step of this block: every particle ends its step here (woken), and
+    // the block ends at t.
+    bool cut = false;
+    if (s < S) {
+      int need = K;
+      for (std::size_t i = 0; i < n; ++i)
+        if (active[i]) {
+          need = std::max(need, level_for(std::min(own[i], growth * (t - t0_[i])), L));
+          cut = cut || own[i] < 0.5 * std::ldexp(T, -L);
+        }
+      if (need > K && !cut) {
+        s <<= need - K;
+        S <<= need - K;
+        K = need;
+        dl = std::ldexp(T, -K);
+      }
+    }
+    if (cut) {
+      for (std::size_t i = 0; i < n; ++i) woken[i] = !active[i];
+      TimestepLimit lim_woken;
+      evaluate(y, d_new_, lim_woken, woken.data());
+      if (sph_.fault().found) return sph_.fault();
+      if (lim_woken.dt < lim.dt || (lim_woken.dt == lim.dt && lim_woken.particle < lim.particle)) lim = lim_woken;
+      for (std::size_t i = 0; i < n; ++i) woken_ += woken[i], active[i] = 1;
+    } else if (s < S) {
+      for (std::size_t i = 0; i < n; ++i) {
+        lv_in[i] = level_[i];
+        if (!active[i]) continue;
+        int k = level_for(std::min(own[i], growth * (t - t0_[i])), K);
+        while (s % (std::int64_t{1} << (K - k)) != 0) ++k;
+        lv_in[i] = k;
+      }
+      sph_.raise_around(p_, active.data(), lv_in, lv, gap);
+      bool any = false;
+      for (std::size_t i = 0; i < n; ++i) {
+        woken[i] = !active[i] && lv[i] > level_[i];
+        any = any || woken[i];
+      }
+      if (any) {
+        TimestepLimit lim_woken;
+        evaluate(y, d_new_, lim_woken, woken.data());
+        if (sph_.fault().found) return sph_.fault();
+        for (std::size_t i = 0; i < n; ++i) {
+          if (!woken[i]) continue;
+          int k = std::max(lv[i], level_for(std::min(own[i], growth * (t - t0_[i])), K));
+          while (s % (std::int64_t{1} << (K - k)) != 0) ++k;
+          lv[i] = k;
+          active[i] = 1;
+          ++woken_;
+        }
+      }
+    }
+    // Correct the particles whose step ends here over the step they ran.
+    const double* dn = d_new_.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active[i]) continue;
+      const double D = t - t0_[i];
+      for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * D * (dn[v * n + i] - D0[v * n + i]);
+    }
+    sph_.project(p_, y, y0_.data(), active.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active[i]) continue;
+      for (int v = 0; v < nvar; ++v)
+        if (!std::isfinite(y[v * n + i])) return NumericalFault{true, i, var_name(p_.layout, v), y[v * n + i]};
+      if (!(y[H * n + i] > 0.0)) return NumericalFault{true, i, var_name(p_.layout, H), y[H * n + i]};
+    }
+    // Reopen them: this state, these derivatives, their new level.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active[i]) continue;
+      for (int v = 0; v < nvar; ++v) {
+        y0_[v * n + i] = y[v * n + i];
+        d0_[v * n + i] = dn[v * n + i];
+      }
+      last_[i] = t - t0_[i];
+      overshoot_ = std::max(overshoot_, last_[i] / own[i]);
+      t0_[i] = t;
+      own_[i] = own[i];
+      if (s < S && !cut) level_[i] = lv[i];
+    }
+    if (s == S || cut) {  // every particle was active: the limit of the whole state
+      next = lim;
+      end = t;
+      break;
+    }
+  }
+  d_old_ = d0_;
   return {};
 }
 

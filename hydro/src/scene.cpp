@@ -95,6 +95,12 @@ void read_numerics(Scene& sc, const config::Table& root) {
   sc.sph.smoothing_factor = num.get_or<double>("smoothing_factor", sc.sph.smoothing_factor);
   sc.sph.dt_growth = num.get_or<double>("dt_growth", sc.sph.dt_growth);
   if (!(sc.sph.dt_growth > 1)) num.fail("dt_growth", "expected a factor > 1");
+  sc.sph.time_bins = static_cast<int>(num.get_or<std::int64_t>("time_bins", sc.sph.time_bins));
+  if (sc.sph.time_bins < 0 || sc.sph.time_bins > 20) num.fail("time_bins", "expected 0 (one global step) to 20");
+  if (sc.sph.time_bins > 0 && sc.integrator != "leapfrog")
+    num.fail("time_bins", "individual time steps are built for the leapfrog; ARKODE runs take one global step (0)");
+  sc.sph.time_bin_gap = static_cast<int>(num.get_or<std::int64_t>("time_bin_gap", sc.sph.time_bin_gap));
+  if (sc.sph.time_bin_gap < 1) num.fail("time_bin_gap", "expected at least 1 (bins between neighbours)");
   sc.sph.h_min = num.quantity_or("h_min", units::length, sc.sph.h_min);
   sc.sph.h_max = num.quantity_or("h_max", units::length, sc.sph.h_max);
   sc.dt_min = num.quantity_or("dt_min", units::time, 1e-12 * sc.end_time);
@@ -119,6 +125,10 @@ void read_physics(Scene& sc, const config::Table& root) {
   if (sc.sph.artificial_stress < 0) phys.fail("artificial_stress", "must not be negative (0: off, 0.3 typical)");
   sc.sph.artificial_stress_n = phys.get_or<double>("artificial_stress_n", sc.sph.artificial_stress_n);
   sc.sph.self_gravity = phys.get_or<bool>("self_gravity", sc.sph.self_gravity);
+  if (sc.sph.self_gravity && sc.sph.time_bins > 0)
+    phys.fail("self_gravity",
+              "individual time steps (numerics.time_bins) are not built for self-gravity yet; "
+              "set numerics.time_bins = 0");
   if (sc.sph.self_gravity) {
     sc.sph.gravity.theta = phys.get_or<double>("gravity_theta", sc.sph.gravity.theta);
     if (!(sc.sph.gravity.theta > 0 && sc.sph.gravity.theta < 1.5)) phys.fail("gravity_theta", "must be in (0, 1.5)");

@@ -165,6 +165,10 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
       r.set_attribute("LimitDt", lf->limit().dt);
       r.set_attribute("LimitCriterion", static_cast<std::int64_t>(lf->limit().criterion));
       r.set_attribute("LimitParticle", static_cast<std::int64_t>(lf->limit().particle));
+      if (lf->particle_limits().size() == p.n) {  // individual time steps: what sets each particle's next bin
+        r.write<double>("ParticleLimits", lf->particle_limits(), 1);
+        r.write<double>("LastSteps", lf->particle_last_steps(), 1);
+      }
     }
   }
   w.commit();
@@ -216,6 +220,13 @@ StateFile read_state(const std::filesystem::path& path, const Scene& scene) {
       s.limit.dt = r.attribute_double("LimitDt");
       s.limit.criterion = static_cast<Criterion>(r.attribute_int("LimitCriterion"));
       s.limit.particle = static_cast<std::size_t>(r.attribute_int("LimitParticle"));
+      if (r.has_dataset("ParticleLimits") && r.has_dataset("LastSteps")) {
+        s.particle_limits = r.dataset("ParticleLimits").read<double>();
+        s.last_steps = r.dataset("LastSteps").read<double>();
+        if (s.particle_limits.size() != n || s.last_steps.size() != n)
+          throw InputError(path.string() +
+                           ": /Restart/ParticleLimits or LastSteps does not hold one value per particle");
+      }
     }
   } else {  // a state file without restart data (another tool wrote it): start from its fields
     if (layout.nvar != NVAR)
@@ -253,6 +264,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   std::int64_t step = 0;
   std::optional<std::vector<double>> saved_derivatives;
   TimestepLimit saved_limit;
+  std::vector<double> saved_limits, saved_last;
   if (!opt.restart.empty()) {
     StateFile s = read_state(opt.restart, scene);
     p = std::move(s.particles);
@@ -260,6 +272,8 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
     step = s.step;
     saved_derivatives = std::move(s.derivatives);
     saved_limit = s.limit;
+    saved_limits = std::move(s.particle_limits);
+    saved_last = std::move(s.last_steps);
     log::info("restart from ", opt.restart.string(), " at t = ", format_sim_time(t), ", step ", step,
               saved_derivatives ? " (with integrator state: continues bit for bit)" : " (without integrator state)");
   } else {
@@ -268,6 +282,10 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   log::info("scene '", scene.name, "': ", p.n, " particles, ", scene.bodies.size(), " bodies, ", scene.materials.size(),
             " materials; integrator ", scene.integrator, ", kernel ", kernel_name(scene.sph.kernel));
   log::info("effects: ", sph.effects().describe());
+  if (scene.sph.time_bins > 0)
+    log::info("time steps: individual, up to ", scene.sph.time_bins,
+              " power-of-two bins below each block, limiter gap ", scene.sph.time_bin_gap,
+              " (steps.csv: one row per block)");
   log::info("fields: ", sph.effects().fields(), " (", static_cast<int>(p.bytes_per_particle()),
             " bytes per particle of state)");
   for (std::size_t k = 0; k < scene.materials.size(); ++k) {
@@ -282,7 +300,9 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   auto integrator = make_integrator(scene, sph, p);
   Integrator& in = *integrator;
   auto* leap = dynamic_cast<LeapfrogIntegrator*>(integrator.get());
-  if (saved_derivatives && leap) leap->impl().set_derivatives(std::move(*saved_derivatives), saved_limit);
+  if (saved_derivatives && leap)
+    leap->impl().set_derivatives(std::move(*saved_derivatives), saved_limit, std::move(saved_limits),
+                                 std::move(saved_last));
   else in.start(t);
 
   // Energy sources (docs/scenes.md): the particles source_shares chooses at

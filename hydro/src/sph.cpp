@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -397,6 +398,7 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
   const Layout& l = p.layout;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (active_ && !active_[i]) continue;
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
     const double rho = density_[i];
     SolidState ls;
@@ -503,7 +505,7 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   return changed;
 }
 
-bool Sph::project(Particles& p, double* y, const double* y_old) {
+bool Sph::project(Particles& p, double* y, const double* y_old, const char* active) {
   const bool moved = wrap_and_clamp(p, y);
   if (!effects_.strength && !effects_.fracture && !effects_.porosity && !effects_.filling_factor) return moved;
   const std::size_t n = p.n;
@@ -512,6 +514,7 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
   int changed = 0;
 #pragma omp parallel for schedule(static) reduction(| : changed)
   for (std::size_t i = 0; i < n; ++i) {
+    if (active && !active[i]) continue;
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
     // 1 <= alpha <= alpha0, and never above the crush curve (epsilon-alpha: alpha(eps_v)).
     if (const EpsilonAlpha* m = s.epsilon_alpha()) {
@@ -578,6 +581,59 @@ bool Sph::project(Particles& p, double* y, const double* y_old) {
     }
   }
   return moved || changed != 0;
+}
+
+std::size_t Sph::limit_levels(const Particles& p, const double* y, std::vector<int>& level, int gap) {
+  const std::size_t n = p.n;
+  if (y) {
+    resize(n);
+    cells_.build(y + X * n, y + Y * n, y + Z * n, {y + H * n, n}, settings_.box, 2.0);
+  }
+  // Sweeps of raise_around from the particles the last sweep raised: the
+  // constraints are monotone, so this reaches their least solution above
+  // the start, whatever the order of the raises. The neighbour relation is
+  // symmetric (a pair is in when either support reaches), so only particles
+  // finer than `gap` constrain anyone, and only they start.
+  std::vector<char> source(n);
+  for (std::size_t i = 0; i < n; ++i) source[i] = level[i] > gap;
+  std::vector<int> out;
+  std::size_t raised = 0;
+  for (;;) {
+    raise_around(p, source.data(), level, out, gap);
+    std::size_t changed = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      source[i] = out[i] != level[i];
+      changed += source[i];
+    }
+    if (changed == 0) break;
+    raised += changed;
+    level.swap(out);
+  }
+  return raised;
+}
+
+void Sph::raise_around(const Particles& p, const char* active, const std::vector<int>& in, std::vector<int>& out,
+                       int gap) {
+  const std::size_t n = p.n;
+  out = in;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = cells_.particle(k);
+    if (!active[i]) continue;
+    NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    const std::size_t nj = cells_.gather(k, nb, false);
+    int finest = in[i];
+    for (std::size_t q = 0; q < nj; ++q) {
+      const std::uint32_t j = nb.j[q];
+      finest = std::max(finest, in[j]);
+      std::atomic_ref<int> o(out[j]);  // max is order-free: the same result whatever the threads
+      for (int cur = o.load(std::memory_order_relaxed); cur < in[i] - gap;)
+        if (o.compare_exchange_weak(cur, in[i] - gap, std::memory_order_relaxed)) break;
+    }
+    std::atomic_ref<int> o(out[i]);
+    for (int cur = o.load(std::memory_order_relaxed); cur < finest - gap;)
+      if (o.compare_exchange_weak(cur, finest - gap, std::memory_order_relaxed)) break;
+  }
 }
 
 std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
@@ -680,6 +736,7 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
   const double* h = y + H * n;
   const double f = settings_.acceleration_factor;
   for (std::size_t i = 0; i < n; ++i) {
+    if (active_ && !active_[i]) continue;
     double a2 = 0;
     for (int d = 0; d < 3; ++d) {
       double& dv = dydt[static_cast<std::size_t>(VX + d) * n + i];
@@ -694,8 +751,9 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
   }
 }
 
-TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt) {
+TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt, const char* active) {
   const std::size_t n = p.n;
+  active_ = active;
   if (p.layout != effects_.layout())
     throw std::logic_error("particles carry a variable layout that differs from the one the effects need");
   resize(n);
@@ -763,7 +821,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     std::size_t first = total;
 #pragma omp parallel for schedule(static) reduction(min : first)
     for (std::size_t k = 0; k < total; ++k)
-      if (!std::isfinite(dydt[k])) first = std::min(first, k);
+      if (!std::isfinite(dydt[k]) && (!active || active[k % n])) first = std::min(first, k);
     if (first < total)
       fault_ = {true, first % n, "rate of " + var_name(p.layout, static_cast<int>(first / n)), dydt[first]};
     return limit;

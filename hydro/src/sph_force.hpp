@@ -325,6 +325,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   double *sx = dydt + X * n, *sy = dydt + Y * n, *sz = dydt + Z * n, *mu_of = dydt + H * n;
   std::uint32_t* count = neighbours_.data();
   double* own_dt = record_steps_ ? particle_dt_.data() : nullptr;
+  const char* active = active_;  // individual steps: only these particles get rates
   const std::size_t slabs = cells_.slabs();
   // Half lists need one grid (no smoothing-length levels) and slabs to share
   // among threads. Where the grid has levels, or one slab holds more than a
@@ -332,7 +333,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   // full list instead: every pair is computed twice, but the threads share
   // particles. The choice depends on the state only, never on the thread
   // count.
-  const bool half = cells_.half_lists() && cells_.largest_slab() * 6 <= n;
+  // With active particles only (individual steps), each gathers its full list.
+  const bool half = !active && cells_.half_lists() && cells_.largest_slab() * 6 <= n;
   slab_tokens_.resize(slabs);
   char* tok = slab_tokens_.data();  // task dependencies, one address per slab
   TimestepLimit best;
@@ -342,6 +344,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
     TimestepLimit local;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
+      if (active && !active[i]) continue;  // another evaluation's rates may be there
       ax[i] = ay[i] = az[i] = drho[i] = du[i] = mu_of[i] = 0.0;
       sx[i] = sy[i] = sz[i] = 0.0;
       count[i] = 0;
@@ -441,11 +444,13 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
         }
     } else {
 #pragma omp for schedule(dynamic, 64)
-      for (std::size_t k = 0; k < n; ++k) particle_pass.template operator()<false>(k);
+      for (std::size_t k = 0; k < n; ++k)
+        if (!active || active[cells_.particle(k)]) particle_pass.template operator()<false>(k);
     }
     // Every pair is in: the rates, the velocity gradient and the time step.
 #pragma omp for schedule(static) reduction(+ : pairs)
     for (std::size_t i = 0; i < n; ++i) {
+      if (active && !active[i]) continue;
       pairs += count[i];
       const double hi = h[i], rhoi = rho[i], ci = c[i];
       if constexpr (SumGradient) corrected_gradient(L + 9 * i, Cm + 6 * i, rhoi, correct);

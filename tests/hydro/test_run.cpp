@@ -87,9 +87,15 @@ model = "von_mises"
 )";
 }
 
+// Also with individual time steps (numerics.time_bins = 3): the restart file
+// carries each particle's own limit and last step, which set its next bin.
 TEST(Run, RestartContinuesBitForBit) {
-  for (const std::string& text : {std::string(kSmallImpact), small_solid_impact()}) {
-    const bool solid = text != kSmallImpact;
+  auto binned = [](std::string s) { return s.replace(s.find("sort_every = 7"), 14, "sort_every = 7\ntime_bins = 3"); };
+  for (const std::string& text :
+       {std::string(kSmallImpact), small_solid_impact(), binned(kSmallImpact), binned(small_solid_impact())}) {
+    const bool solid = text.find("[materials.rock]") != std::string::npos;
+    SCOPED_TRACE(std::string(solid ? "solid" : "fluid") +
+                 (text.find("time_bins") != std::string::npos ? ", time bins" : ", one step"));
     auto dir = temp_dir();
     auto doc = config::Document::from_string(text, "small_impact.toml");
     Scene scene = read_scene(doc, "small_impact.toml");

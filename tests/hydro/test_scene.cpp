@@ -883,3 +883,37 @@ spacing = 0.05
     EXPECT_NE(std::string(e.what()).find("periodic_x = true"), std::string::npos) << e.what();
   }
 }
+
+// numerics.time_bins: read and checked; individual steps are refused where
+// they are not built (ARKODE, self-gravity), naming the key.
+TEST(Scene, TimeBinsAreReadAndRefusedWhereNotBuilt) {
+  const std::string head = R"(
+[run]
+end_time = 1
+[bodies.ball]
+shape = "sphere"
+radius = 1
+material = "basalt"
+spacing = 0.5
+)";
+  auto read = [&](const std::string& extra) {
+    auto doc = config::Document::from_string(head + extra, "scene.toml");
+    return read_scene(doc, "scene.toml");
+  };
+  const Scene sc = read("[numerics]\ntime_bins = 4\ntime_bin_gap = 2\n");
+  EXPECT_EQ(sc.sph.time_bins, 4);
+  EXPECT_EQ(sc.sph.time_bin_gap, 2);
+  EXPECT_EQ(read("").sph.time_bins, 0) << "one global step by default";
+  auto refused = [&](const std::string& extra, const std::string& says) {
+    try {
+      read(extra);
+      ADD_FAILURE() << "accepted: " << extra;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  refused("[numerics]\ntime_bins = 21\n", "numerics.time_bins");
+  refused("[numerics]\ntime_bins = 2\ntime_bin_gap = 0\n", "numerics.time_bin_gap");
+  refused("[numerics]\nintegrator = \"arkode\"\ntime_bins = 2\n", "built for the leapfrog");
+  refused("[numerics]\ntime_bins = 2\n[physics]\nself_gravity = true\n", "not built for self-gravity");
+}

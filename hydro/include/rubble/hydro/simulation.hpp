@@ -68,6 +68,9 @@ struct StateFile {
   std::int64_t step = 0;
   std::optional<std::vector<double>> derivatives;
   TimestepLimit limit;
+  /// Individual time steps: each particle's own limit and last step (empty
+  /// for one global step).
+  std::vector<double> particle_limits, last_steps;
 };
 StateFile read_state(const std::filesystem::path& path, const Scene& scene);
 

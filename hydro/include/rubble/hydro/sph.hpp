@@ -66,12 +66,17 @@ struct SphSettings {
   double acceleration_factor = 0.25;  ///< dt <= f sqrt(h / |a|)
   double smoothing_factor = 0.2;      ///< dt <= f h / |dh/dt|
   double dt_growth = 2.0;             ///< leapfrog: a step at most this factor longer than the last step's limit
-  double artificial_stress = 0.0;     ///< Monaghan (2000) epsilon (0: off; 0.3 in Gray et al. 2001)
-  double artificial_stress_n = 4.0;   ///< exponent n of f_ij
-  double eta = 1.3;                   ///< h = eta (m/rho)^(1/3) (scenes); the dp of the artificial stress
-  bool gradient_correction = true;    ///< strength: corrected velocity gradient L_raw C^-1 (Randles & Libersky 1996)
-  bool self_gravity = false;          ///< tree gravity in the momentum equation (spline softening, support 2h)
-  double gravity_softening = 0.0;     ///< > 0: a fixed spline support [m] instead of 2h
+  /// Leapfrog with individual time steps: particles in up to this many
+  /// power-of-two bins below each block step (0: one global step).
+  int time_bins = 0;
+  int time_bin_gap =
+      2;  ///< the limiter: no neighbour more than this many bins finer (Saitoh & Makino 2009: a factor 4)
+  double artificial_stress = 0.0;    ///< Monaghan (2000) epsilon (0: off; 0.3 in Gray et al. 2001)
+  double artificial_stress_n = 4.0;  ///< exponent n of f_ij
+  double eta = 1.3;                  ///< h = eta (m/rho)^(1/3) (scenes); the dp of the artificial stress
+  bool gradient_correction = true;   ///< strength: corrected velocity gradient L_raw C^-1 (Randles & Libersky 1996)
+  bool self_gravity = false;         ///< tree gravity in the momentum equation (spline softening, support 2h)
+  double gravity_softening = 0.0;    ///< > 0: a fixed spline support [m] instead of 2h
   /// softening tied to h: the Price & Monaghan (2007) terms for the work of the changing softening
   bool gravity_softening_correction = true;
   octree::GravitySettings gravity;  ///< θ, multipole order, opening criterion of the self-gravity tree
@@ -166,7 +171,13 @@ class Sph {
   /// into dydt, and returns the time-step limit of this state. Pressure, sound
   /// speed and the density used are kept for output. A non-finite derivative
   /// or a non-positive density is reported in fault() (dydt is then unusable).
-  TimestepLimit derivatives(const Particles& p, const double* y, double* dydt);
+  ///
+  /// With `active` (one flag per particle; individual time steps), only the
+  /// flagged particles get rates and enter the step limit: their pair sums
+  /// run over full neighbour lists, with the other particles as they stand
+  /// in y (their predicted state); the rates of the others are left
+  /// unspecified.
+  TimestepLimit derivatives(const Particles& p, const double* y, double* dydt, const char* active = nullptr);
 
   /// Kernel-summed densities rho_i = sum_j m_j W(x_ij, h_i) of the state y
   /// (self term included), whatever the density method of the run.
@@ -177,7 +188,23 @@ class Sph {
   /// limiter on S, damage monotone within [0, min(1, (n_active/n_flaws))],
   /// activated flaws counted, distention within [1, alpha0]. Returns true if
   /// it changed a value (an integrator with history then restarts).
-  bool project(Particles& p, double* y, const double* y_old);
+  /// With `active`, only the flagged particles (after the wrap and the h
+  /// bounds, which apply to all).
+  bool project(Particles& p, double* y, const double* y_old, const char* active = nullptr);
+
+  /// The time-step limiter of individual steps (Saitoh & Makino 2009): raises
+  /// `level` (a particle's step is T / 2^level) until no particle is more
+  /// than `gap` levels coarser than a neighbour within its support: over a
+  /// grid built at the positions in y, or (y null) the grid of the last
+  /// evaluation. Returns how many levels it raised. Deterministic (Jacobi
+  /// sweeps): the result does not depend on the thread count.
+  std::size_t limit_levels(const Particles& p, const double* y, std::vector<int>& level, int gap);
+  /// The limiter inside a block, around the `active` particles only (over
+  /// the grid of the last evaluation): out starts as a copy of in; each
+  /// active particle is raised to its neighbours' finest level in `in` less
+  /// `gap`, and raises each neighbour to its own level in `in` less `gap`.
+  /// One hop; the result does not depend on the thread count.
+  void raise_around(const Particles& p, const char* active, const std::vector<int>& in, std::vector<int>& out, int gap);
   /// Only the periodic wrap and the h bounds (for predicted states); true if
   /// it changed a value.
   bool wrap_and_clamp(const Particles& p, double* y) const;
@@ -281,6 +308,7 @@ class Sph {
   NumericalFault fault_;
   std::size_t pairs_ = 0;
   bool record_steps_ = false;
+  const char* active_ = nullptr;     // the evaluation's active particles (null: all)
   std::vector<double> particle_dt_;  // record_particle_steps only
   Profile profile_;
 };
