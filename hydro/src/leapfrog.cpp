@@ -25,10 +25,14 @@ void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& 
   // Keep only the XSPH part of dx/dt: the drift adds the current velocity,
   // which after the correction differs from the one this evaluation saw.
   const std::size_t n = p_.n;
-  for (int k = 0; k < 3; ++k)
-    for (std::size_t i = 0; i < n; ++i)
-      if (!active || active[i]) d[(X + k) * n + i] -= y[(VX + k) * n + i];
-  updates_ += active ? static_cast<std::uint64_t>(std::count(active, active + n, 1)) : n;
+  std::uint64_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (active && !active[i]) continue;
+    for (int k = 0; k < 3; ++k) d[(X + k) * n + i] -= y[(VX + k) * n + i];
+    ++count;
+  }
+  updates_ += count;
 }
 
 void Leapfrog::reorder(const std::vector<std::uint32_t>& order) {
@@ -220,6 +224,7 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       for (int v = VX; v < nvar; ++v) y[v * n + i] = Y0[v * n + i] + D0[v * n + i] * tau;
     }
     sph_.wrap_and_clamp(p_, y);
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) active[i] = s % (std::int64_t{1} << (K - level_[i])) == 0;
     TimestepLimit lim;
     evaluate(y, d_new_, lim, active.data());
@@ -292,13 +297,24 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * D * (dn[v * n + i] - D0[v * n + i]);
     }
     sph_.project(p_, y, y0_.data(), active.data());
+    // The first impossible value (lowest index, whatever the threads).
+    std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
     for (std::size_t i = 0; i < n; ++i) {
-      if (!active[i]) continue;
+      if (!active[i] || i >= bad) continue;
+      bool ok = y[H * n + i] > 0.0;
+      for (int v = 0; v < nvar; ++v) ok = ok && std::isfinite(y[v * n + i]);
+      if (!ok) bad = i;
+    }
+    if (bad < n) {
       for (int v = 0; v < nvar; ++v)
-        if (!std::isfinite(y[v * n + i])) return NumericalFault{true, i, var_name(p_.layout, v), y[v * n + i]};
-      if (!(y[H * n + i] > 0.0)) return NumericalFault{true, i, var_name(p_.layout, H), y[H * n + i]};
+        if (!std::isfinite(y[v * n + bad])) return NumericalFault{true, bad, var_name(p_.layout, v), y[v * n + bad]};
+      return NumericalFault{true, bad, var_name(p_.layout, H), y[H * n + bad]};
     }
     // Reopen them: this state, these derivatives, their new level.
+    double over = overshoot_;
+    const bool relevel = s < S && !cut;
+#pragma omp parallel for schedule(static) reduction(max : over)
     for (std::size_t i = 0; i < n; ++i) {
       if (!active[i]) continue;
       for (int v = 0; v < nvar; ++v) {
@@ -306,11 +322,12 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
         d0_[v * n + i] = dn[v * n + i];
       }
       last_[i] = t - t0_[i];
-      overshoot_ = std::max(overshoot_, last_[i] / own[i]);
+      over = std::max(over, last_[i] / own[i]);
       t0_[i] = t;
       own_[i] = own[i];
-      if (s < S && !cut) level_[i] = lv[i];
+      if (relevel) level_[i] = lv[i];
     }
+    overshoot_ = over;
     if (s == S || cut) {  // every particle was active: the limit of the whole state
       next = lim;
       end = t;
