@@ -616,10 +616,16 @@ void Sph::raise_around(const Particles& p, const char* active, const std::vector
                        int gap) {
   const std::size_t n = p.n;
   out = in;
+  if (n == 0) return;
+  // A particle no neighbour can raise (its level within the gap of the
+  // finest) and that raises none (within the gap of the coarsest) needs no
+  // gather.
+  const auto [lo, hi] = std::minmax_element(in.begin(), in.end());
+  const int coarsest = *lo, finest_any = *hi;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = cells_.particle(k);
-    if (!active[i]) continue;
+    if (!active[i] || (in[i] >= finest_any - gap && in[i] - gap <= coarsest)) continue;
     NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     const std::size_t nj = cells_.gather(k, nb, false);
     int finest = in[i];

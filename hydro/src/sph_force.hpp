@@ -333,8 +333,14 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   // full list instead: every pair is computed twice, but the threads share
   // particles. The choice depends on the state only, never on the thread
   // count.
-  // With active particles only (individual steps), each gathers its full list.
-  const bool half = !active && cells_.half_lists() && cells_.largest_slab() * 6 <= n;
+  // With active particles only (individual steps): where most particles are
+  // active, the half lists of every particle (a pair with an inactive side
+  // adds to that side's unused rate slots too, harmlessly); where few are,
+  // each active particle gathers its full list. The choice depends on the
+  // state and the active set only, never on the thread count.
+  std::size_t n_active = n;
+  if (active) n_active = static_cast<std::size_t>(std::count(active, active + n, 1));
+  const bool half = cells_.half_lists() && cells_.largest_slab() * 6 <= n && 2 * n_active > n;
   slab_tokens_.resize(slabs);
   char* tok = slab_tokens_.data();  // task dependencies, one address per slab
   TimestepLimit best;

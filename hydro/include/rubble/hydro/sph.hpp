@@ -173,9 +173,10 @@ class Sph {
   /// or a non-positive density is reported in fault() (dydt is then unusable).
   ///
   /// With `active` (one flag per particle; individual time steps), only the
-  /// flagged particles get rates and enter the step limit: their pair sums
-  /// run over full neighbour lists, with the other particles as they stand
-  /// in y (their predicted state); the rates of the others are left
+  /// flagged particles get rates and enter the step limit, with the other
+  /// particles as they stand in y (their predicted state); the pair loop
+  /// runs everyone's half lists where most particles are flagged, the
+  /// flagged ones' full lists otherwise; the rates of the others are left
   /// unspecified.
   TimestepLimit derivatives(const Particles& p, const double* y, double* dydt, const char* active = nullptr);
 
