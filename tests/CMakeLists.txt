@@ -200,6 +200,9 @@ rubble_cli_test(nbody_from_bodies_file 0 "bodies from .*bodies.h5, t = 1.000 h t
                 ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/file --duration 1h --set collisions.model=\"bounce\")
 rubble_cli_test(nbody_unknown_key 2 "unknown key 'gravity.thetta'.*did you mean 'theta'"
                 ${RUBBLE} nbody run ${RUBBLE_TEST_FILES}/bodies.h5 --out ${NBODY_OUT}/bad --duration 1h --set gravity.thetta=0.3)
+rubble_cli_test(hydro_impact_solid_time_bins 0 "time steps: individual, up to 3 power-of-two bins.*material 'rock': strength collins, fracture grady_kipp.*hydro: finished at t = [0-9.e+-]+ s after 4 steps"
+                ${RUBBLE} hydro run ${SCENES}/impact_solid.toml --out ${CMAKE_CURRENT_BINARY_DIR}/impact_solid_bins
+                --set run.max_steps=4 --set numerics.time_bins=3)
 rubble_cli_test(nbody_key_of_another_model 2 "'collisions.friction'.*is a key of collision model 'soft', not of 'merge'; set collisions.model = \"soft\""
                 ${RUBBLE} nbody run ${NBODY_CONFIGS}/cloud_collapse.toml --out ${NBODY_OUT}/other_model --set collisions.friction=0.3)
 rubble_cli_test(nbody_models 0 "model = \"bounce\".*restitution_tangential +1 +1.*model = \"soft\".*youngs_modulus +Pa +required.*cohesion_range +1 +1.05"
