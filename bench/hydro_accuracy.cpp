@@ -65,6 +65,14 @@ double energy(const Particles& p) {
   return e;
 }
 
+// The densities of the final state: one more evaluation (kernel-summed or
+// evolved, as the run uses them).
+const double* final_density(Sph& sph, const Particles& p) {
+  std::vector<double> d(p.state.size());
+  sph.derivatives(p, p.state.data(), d.data());
+  return sph.density();
+}
+
 // Runs to t_end; `change` gets the relative change of the total energy (a
 // step past the stability limit shows there first).
 double run(Integrator& in, const Particles& p, double t_end, double& change) {
@@ -134,14 +142,13 @@ int main(int argc, char** argv) {
                 auto in = make(c, sph, st.particles);
                 double t = run(*in, st.particles, 0.2, change);
                 evals = in->evaluations();
-                std::vector<double> d(st.particles.state.size());
-                sph.derivatives(st.particles, st.particles.state.data(), d.data());
+                const double* rho = final_density(sph, st.particles);
                 problems::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
                 std::size_t m = 0;
                 for (std::size_t i = 0; i < st.particles.n; ++i) {
                   double x = st.particles.var(X)[i];
                   if (std::fabs(x) >= 0.5) continue;
-                  error += std::fabs(sph.density()[i] - ex.sample(x / t).rho);
+                  error += std::fabs(rho[i] - ex.sample(x / t).rho);
                   ++m;
                 }
                 error /= m;
@@ -170,10 +177,9 @@ int main(int argc, char** argv) {
                 auto in = make(c, sph, b.particles);
                 double t = run(*in, b.particles, 0.035, change);
                 evals = in->evaluations();
-                std::vector<double> d(b.particles.state.size());
-                sph.derivatives(b.particles, b.particles.state.data(), d.data());
+                const double* rho = final_density(sph, b.particles);
                 // L1 density error of the radial profile against the similarity solution.
-                error = problems::sedov_density_l1(b.particles, sph.density(), 5.0 / 3.0, 1.0, t);
+                error = problems::sedov_density_l1(b.particles, rho, 5.0 / 3.0, 1.0, t);
                 n = b.particles.n;
               } else if (prob == "noh") {
                 auto b = problems::noh(r, 1.2, 5.0 / 3.0, kernel);
@@ -182,8 +188,7 @@ int main(int argc, char** argv) {
                 auto in = make(c, sph, b.particles);
                 const double t = run(*in, b.particles, 0.6, change);
                 evals = in->evaluations();
-                std::vector<double> d(b.particles.state.size());
-                sph.derivatives(b.particles, b.particles.state.data(), d.data());
+                const double* rho = final_density(sph, b.particles);
                 const Particles& p = b.particles;
                 const double rs = t / 3.0;
                 double sum = 0;
@@ -191,7 +196,7 @@ int main(int argc, char** argv) {
                 for (std::size_t i = 0; i < p.n; ++i) {
                   const double q =
                       std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
-                  if (q > 0.25 * rs && q < 0.75 * rs) sum += sph.density()[i], ++m;
+                  if (q > 0.25 * rs && q < 0.75 * rs) sum += rho[i], ++m;
                 }
                 error = m ? std::fabs(sum / static_cast<double>(m) / 64.0 - 1.0) : 1.0;
                 n = p.n;

@@ -164,7 +164,8 @@ StepReport Leapfrog::block_step(double dt_max, Criterion why_max) {
     r.limit.criterion = why_max;
   }
   backup_ = p_.state;
-  const std::vector<double> d_start = d_old_, own_start = own_, last_start = last_;
+  // (d_old_ changes only when a block succeeds; own_ and last_ as it runs.)
+  const std::vector<double> own_start = own_, last_start = last_;
   constexpr int max_halvings = 10;
   for (int halvings = 0;; ++halvings) {
     TimestepLimit next;
@@ -178,7 +179,7 @@ StepReport Leapfrog::block_step(double dt_max, Criterion why_max) {
       break;
     }
     p_.state = backup_;
-    d_old_ = d_start, own_ = own_start, last_ = last_start;
+    own_ = own_start, last_ = last_start;
     if (halvings == max_halvings) throw NumericalError(describe_fault(f, p_), f.particle);
     T *= 0.5;
     r.limit.criterion = Criterion::retry;
@@ -211,6 +212,18 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
   double* y = p_.state.data();
   std::vector<char> active(n), woken(n);
   std::vector<int> lv(n), lv_in(n);
+  // Derivatives of the woken particles, in a buffer of their own: with half
+  // lists their evaluation adds to every other particle's rate slots, which
+  // hold the active particles' rates of this substep.
+  auto wake = [&](TimestepLimit& lim) {
+    evaluate(y, d_wake_, lim, woken.data());
+    if (sph_.fault().found) return false;
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      if (woken[i])
+        for (int v = 0; v < nvar; ++v) d_new_[v * n + i] = d_wake_[v * n + i];
+    return true;
+  };
   for (std::int64_t s = 1; s <= S; ++s) {
     const double t = s == S ? T : static_cast<double>(s) * dl;
     const double *Y0 = y0_.data(), *D0 = d0_.data();
@@ -256,8 +269,7 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
     if (cut) {
       for (std::size_t i = 0; i < n; ++i) woken[i] = !active[i];
       TimestepLimit lim_woken;
-      evaluate(y, d_new_, lim_woken, woken.data());
-      if (sph_.fault().found) return sph_.fault();
+      if (!wake(lim_woken)) return sph_.fault();
       if (lim_woken.dt < lim.dt || (lim_woken.dt == lim.dt && lim_woken.particle < lim.particle)) lim = lim_woken;
       for (std::size_t i = 0; i < n; ++i) woken_ += woken[i], active[i] = 1;
     } else if (s < S) {
@@ -276,8 +288,7 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       }
       if (any) {
         TimestepLimit lim_woken;
-        evaluate(y, d_new_, lim_woken, woken.data());
-        if (sph_.fault().found) return sph_.fault();
+        if (!wake(lim_woken)) return sph_.fault();
         for (std::size_t i = 0; i < n; ++i) {
           if (!woken[i]) continue;
           int k = std::max(lv[i], level_for(std::min(own[i], growth * (t - t0_[i])), K));

@@ -113,7 +113,7 @@ class Leapfrog {
   std::uint64_t updates_ = 0, woken_ = 0;
   double overshoot_ = 0.0;
   // individual steps: own limits, last steps, levels, each particle's step start (time, state, derivatives)
-  std::vector<double> own_, last_, t0_, y0_, d0_;
+  std::vector<double> own_, last_, t0_, y0_, d0_, d_wake_;
   std::vector<int> level_;
 };
 
