@@ -9,6 +9,11 @@
 //
 //   rubble_nbody_bench [--n 1e4,1e5] [--threads 1,2] [--steps 5] [--theta 0.5]
 //                      [--model merge|bounce|none] [--softening spline|plummer]
+//                      [--filling 0.01] [--sigma 0]
+// --filling: the share of the cloud's volume the bodies fill; --sigma: the
+// bodies' random velocity per axis, in units of the escape speed from the
+// cloud's edge, sqrt(2 G M / R) (0: a cold cloud; the collision-heavy case
+// of docs/performance.md uses 0.2, about 850 merges per step at N = 1e5).
 #include <omp.h>
 
 #include <algorithm>
@@ -65,12 +70,13 @@ int main(int argc, char** argv) {
   int steps = 5;
   double theta = 0.5;
   std::string model = "merge", softening = "spline";
+  double filling = 0.01, sigma = 0;
   for (int a = 1; a < argc; ++a) {
     std::string k = argv[a];
     if (a + 1 >= argc) {
       std::fprintf(stderr,
                    "usage: %s [--n LIST] [--threads LIST] [--steps S] [--theta T] [--model merge|bounce|none] "
-                   "[--softening spline|plummer]\n",
+                   "[--softening spline|plummer] [--filling F] [--sigma S]\n",
                    argv[0]);
       return 2;
     }
@@ -81,6 +87,8 @@ int main(int argc, char** argv) {
     else if (k == "--theta") theta = std::stod(v);
     else if (k == "--model") model = v;
     else if (k == "--softening") softening = v;
+    else if (k == "--filling") filling = std::stod(v);
+    else if (k == "--sigma") sigma = std::stod(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", k.c_str());
       return 2;
@@ -91,15 +99,16 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::printf(
-      "# cold uniform cloud (filling factor 1 %%), tree gravity theta %.2f quadrupole, %s softening "
+      "# uniform cloud (filling factor %g %%, velocity dispersion %g escape speeds), tree gravity theta %.2f "
+      "quadrupole, %s softening "
       "(the radii), collisions %s; %d steps\n",
-      theta, softening.c_str(), model.c_str(), steps);
+      100 * filling, sigma, theta, softening.c_str(), model.c_str(), steps);
   std::printf("%10s %8s %12s %14s %10s %12s %12s\n", "N", "threads", "s/step", "steps/s", "steps/core-s", "collisions",
               "peak B/body");
   for (double nd : ns) {
     const auto n = static_cast<std::size_t>(nd);
-    // cloud radius so that the bodies fill 1 % of it
-    const double rho = 2000, M = 1e12, rb = std::cbrt(3 * M / n / (4 * M_PI * rho)), R = rb * std::cbrt(n / 0.01);
+    // cloud radius so that the bodies fill `filling` of it
+    const double rho = 2000, M = 1e12, rb = std::cbrt(3 * M / n / (4 * M_PI * rho)), R = rb * std::cbrt(n / filling);
     for (double th : threads) {
       omp_set_num_threads(static_cast<int>(th));
       Settings s;
@@ -108,7 +117,8 @@ int main(int argc, char** argv) {
       s.collisions = model == "merge"    ? Collisions{Merge{}}
                      : model == "bounce" ? Collisions{Bounce{}}
                                          : Collisions{NoCollisions{}};
-      System sys(uniform_cloud(n, M, R, rho, 0.0, 0.0, 1), s);
+      const double v_esc = std::sqrt(2 * s.tree.G * M / R);
+      System sys(uniform_cloud(n, M, R, rho, sigma * v_esc, 0.0, 1), s);
       sys.step(1e30);  // warm up
       std::size_t collisions = 0;
       const auto t0 = std::chrono::steady_clock::now();

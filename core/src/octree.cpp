@@ -380,12 +380,56 @@ void Octree::build(std::span<const double> x, std::span<const double> m, std::sp
   M_ = mass > 0 ? mass : 1.0;
   // The node arrays at their exact size (grown by doubling they would hold up
   // to twice the nodes, the largest part of the tree's memory).
-  const std::size_t nodes = count_nodes(0, 0, static_cast<std::uint32_t>(n_));
-  nodes_.reserve(nodes);
-  if (has_mass_) moments_.reserve(nodes);
-  node_box_.reserve(6 * nodes);
-  if (!reach_is_eps_) node_reach_.reserve(nodes);
-  build_node(0, 0, static_cast<std::uint32_t>(n_), std::numeric_limits<std::uint32_t>::max());
+  const auto n32 = static_cast<std::uint32_t>(n_), root_parent = std::numeric_limits<std::uint32_t>::max();
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<Subtree> subtrees;
+  std::uint32_t top_count = n32, top_nodes = 0;
+  std::size_t nodes = 0;
+  if (threads > 1 && n_ > parallel_threshold) {
+    top_count = static_cast<std::uint32_t>(std::max(leaf_size_, n_ / (8 * threads)));
+    collect_subtrees(0, 0, n32, root_parent, top_count, subtrees, top_nodes);
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t t = 0; t < subtrees.size(); ++t) {
+      Subtree& st = subtrees[t];
+      st.size = static_cast<std::uint32_t>(count_nodes(st.level, st.first, st.last));
+    }
+    nodes = top_nodes;
+    for (Subtree& st : subtrees) {
+      st.offset = static_cast<std::uint32_t>(nodes - top_nodes + st.top_before);
+      nodes += st.size;
+    }
+  } else {
+    nodes = count_nodes(0, 0, n32);
+  }
+  nodes_.resize(nodes);
+  if (has_mass_) moments_.resize(nodes);
+  node_box_.resize(6 * nodes);
+  if (!reach_is_eps_) node_reach_.resize(nodes);
+  if (!subtrees.empty()) {
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t t = 0; t < subtrees.size(); ++t) {
+      Subtree& st = subtrees[t];
+      BuildCursor own{st.offset, &st.groups, nullptr, 0, 0};
+      st.built = build_node(st.level, st.first, st.last, st.parent_count, own);
+    }
+  }
+  BuildCursor top{0, &groups_, subtrees.empty() ? nullptr : &subtrees, 0, top_count};
+  build_node(0, 0, n32, root_parent, top);
+}
+
+// The subtrees of at most top_count points (or leaves) depth first, and how
+// many nodes above them precede each.
+void Octree::collect_subtrees(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count,
+                              std::uint32_t top_count, std::vector<Subtree>& out, std::uint32_t& top_nodes) const {
+  const std::uint32_t count = last - first;
+  if (count <= leaf_size_ || level == max_level || count <= top_count) {
+    out.push_back(Subtree{level, first, last, parent_count, top_nodes, 0, 0, {}, {}});
+    return;
+  }
+  ++top_nodes;
+  for_each_child(level, first, last, [&](std::uint32_t b, std::uint32_t e) {
+    collect_subtrees(level + 1, b, e, count, top_count, out, top_nodes);
+  });
 }
 
 template <class F>
@@ -408,22 +452,27 @@ std::size_t Octree::count_nodes(int level, std::uint32_t first, std::uint32_t la
   return total;
 }
 
-Octree::Built Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count) {
-  const auto node = static_cast<std::uint32_t>(nodes_.size());
+Octree::Built Octree::build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count,
+                                 BuildCursor& cur) {
   const std::uint32_t count = last - first;
   const bool leaf = count <= leaf_size_ || level == max_level;
-  nodes_.push_back(Node{{0, 0, 0}, 0, 0, 0, first, count, 0, leaf ? 1u : 0u});
-  node_box_.insert(node_box_.end(), 6, 0.0);
-  if (has_mass_) moments_.emplace_back();
-  if (!reach_is_eps_) node_reach_.push_back(0.0);
+  if (cur.subtrees && (leaf || count <= cur.top_count)) {
+    // built beforehand: its nodes and groups are in place
+    const Subtree& st = (*cur.subtrees)[cur.next_subtree++];
+    cur.next += st.size;
+    cur.groups->insert(cur.groups->end(), st.groups.begin(), st.groups.end());
+    return st.built;
+  }
+  const std::uint32_t node = cur.next++;
+  nodes_[node] = Node{{0, 0, 0}, 0, 0, 0, first, count, 0, leaf ? 1u : 0u};
 
   Built children[8];
   int nchildren = 0;
   if (!leaf)
     for_each_child(level, first, last, [&](std::uint32_t b, std::uint32_t e) {
-      children[nchildren++] = build_node(level + 1, b, e, count);
+      children[nchildren++] = build_node(level + 1, b, e, count, cur);
     });
-  nodes_[node].next = static_cast<std::uint32_t>(nodes_.size());
+  nodes_[node].next = cur.next;
 
   // Moments: leaves from their particles, cells from their children (parallel-axis theorem).
   Built out{node, 0.0, 0.0, {0, 0, 0, 0, 0, 0}};
@@ -512,17 +561,18 @@ Octree::Built Octree::build_node(int level, std::uint32_t first, std::uint32_t l
   // its own; otherwise runs of consecutive small children of a big node,
   // merged while they hold at most group_size points together (siblings, so
   // the group's box stays compact).
-  if (parent_count == std::numeric_limits<std::uint32_t>::max() && count <= group_size_) add_group(node, node + 1);
+  if (parent_count == std::numeric_limits<std::uint32_t>::max() && count <= group_size_)
+    add_group(node, node + 1, *cur.groups);
   if (count > group_size_) {
     if (leaf) {
-      add_group(node, node + 1);
+      add_group(node, node + 1, *cur.groups);
     } else {
       int run = 0;
       std::uint32_t run_count = 0;
       for (int c = 0; c <= nchildren; ++c) {
         const bool small = c < nchildren && nodes_[children[c].node].count <= group_size_;
         if (run > 0 && (!small || run_count + nodes_[children[c].node].count > group_size_)) {
-          add_group(children[c - run].node, children[c - 1].node + 1);
+          add_group(children[c - run].node, children[c - 1].node + 1, *cur.groups);
           run = 0;
           run_count = 0;
         }
@@ -535,7 +585,7 @@ Octree::Built Octree::build_node(int level, std::uint32_t first, std::uint32_t l
 
 // A group of the nodes [a, b) whose particle ranges follow each other
 // (siblings in order, or one node): their box and largest softening.
-void Octree::add_group(std::uint32_t a, std::uint32_t last_node) {
+void Octree::add_group(std::uint32_t a, std::uint32_t last_node, std::vector<Group>& groups) const {
   const std::uint32_t b = last_node - 1;
   Group g{nodes_[a].first, nodes_[b].first + nodes_[b].count, {}, {}, 0.0};
   for (int d = 0; d < 3; ++d) {
@@ -549,7 +599,7 @@ void Octree::add_group(std::uint32_t a, std::uint32_t last_node) {
     }
     g.eps = std::max(g.eps, nodes_[i].eps);
   }
-  groups_.push_back(g);
+  groups.push_back(g);
 }
 
 WalkStats Octree::gravity(const GravitySettings& s, std::span<double> acc, std::span<double> pot,
@@ -701,6 +751,7 @@ void Octree::set_reach(const std::function<double(std::uint32_t)>& reach_of) {
   reach_is_eps_ = false;
   preach_.resize(n_);
   node_reach_.resize(nodes_.size());
+#pragma omp parallel for schedule(static) if (n_ > parallel_threshold)
   for (std::size_t k = 0; k < n_; ++k) preach_[k] = reach_of(order_[k]);
   // children follow their parent in depth-first order: bottom-up is backwards
   for (std::size_t ii = nodes_.size(); ii-- > 0;) {
@@ -789,7 +840,12 @@ void Octree::close_pairs(std::vector<std::pair<std::uint32_t, std::uint32_t>>& o
     }
   }
   for (const auto& s : scratch_) out.insert(out.end(), s.pairs.begin(), s.pairs.end());
-  std::sort(out.begin(), out.end());
+    // each pair is found once: any sort gives the same list
+#if defined(__GLIBCXX__) && defined(_OPENMP)
+  if (out.size() > 65536) __gnu_parallel::sort(out.begin(), out.end(), __gnu_parallel::balanced_quicksort_tag());
+  else
+#endif
+    std::sort(out.begin(), out.end());
 }
 
 void Octree::visit_close_pairs(const std::function<void(std::uint32_t, std::uint32_t)>& visit) const {

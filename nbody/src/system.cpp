@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "rubble/core/error.hpp"
+#include "drift_state.hpp"
 #include "detail.hpp"
 
 namespace rubble::nbody {
@@ -98,6 +99,7 @@ double System::next_dt() const {
   if (s_.dt > 0) return s_.dt;
   const std::size_t n = b_.size();
   double dt = std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(min : dt) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i) dt = std::min(dt, body_dt(i));
   dt = std::min(dt, s_.eta_collision * t_collision_);
   if (const SoftSphere* m = soft_sphere(); m && n > 0) dt = std::min(dt, contact_step_limit(*m));
@@ -113,6 +115,7 @@ void System::kick(double dt) {
   auto& before = contacts_->before;
   before.clear();
   for (const auto& d : D) before.push_back(get(b_.v, d.j) - get(b_.v, d.i));
+#pragma omp parallel for schedule(static) if (n3 > 12288)
   for (std::size_t k = 0; k < n3; ++k) b_.v[k] += dt * a_[k];
   for (std::size_t k = 0; k < D.size(); ++k) {
     const Vec after = get(b_.v, D[k].j) - get(b_.v, D[k].i);
@@ -142,11 +145,15 @@ StepReport System::step(double dt_limit) {
 }
 
 void System::check_finite() const {
-  for (std::size_t k = 0; k < 3 * b_.size(); ++k)
-    if (!std::isfinite(b_.x[k]) || !std::isfinite(b_.v[k]))
-      throw NumericalError("nbody: body id " + std::to_string(b_.id[k / 3]) + " has a non-finite " +
-                           (std::isfinite(b_.x[k]) ? "velocity" : "position") + " after step " +
-                           std::to_string(steps_));
+  const std::size_t n3 = 3 * b_.size();
+  std::size_t bad = n3;  // the first non-finite component
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n3 > 12288)
+  for (std::size_t k = 0; k < n3; ++k)
+    if (!std::isfinite(b_.x[k]) || !std::isfinite(b_.v[k])) bad = std::min(bad, k);
+  if (bad < n3)
+    throw NumericalError("nbody: body id " + std::to_string(b_.id[bad / 3]) + " has a non-finite " +
+                         (std::isfinite(b_.x[bad]) ? "velocity" : "position") + " after step " +
+                         std::to_string(steps_));
 }
 
 // Block time steps (hierarchical kick-drift-kick, as in Gadget-2 or PKDGRAV):
@@ -339,7 +346,8 @@ std::vector<int> System::limiter_floor(double T, const std::vector<char>* from, 
 // (radius + |v| dt) overlap (the collision tree); each pair's contact time is
 // predicted and the events are resolved in time order. After a resolution the
 // bodies involved get new lines and are predicted again against the tree's
-// bodies and against every body whose line changed this step. Stale events
+// bodies and against the bodies whose changed lines can reach them (the
+// grid of detail::ChangedLines; the tree holds the lines of the start). Stale events
 // are recognised by per-body version counters.
 void System::drift(double dt, StepReport& rep) {
   const std::size_t n = b_.size();
@@ -382,37 +390,68 @@ void System::drift(double dt, StepReport& rep) {
   std::priority_queue<Event, std::vector<Event>, std::greater<Event>> queue;
   std::vector<std::uint32_t> version(n, 0);
   std::vector<char> dead(n, 0), changed_flag(n, 0);
-  std::vector<std::uint32_t> changed;
+  // the changed lines' grid, its cells twice the mean reach
+  double mean_reach = 0;
+  for (std::uint32_t i = 0; i < n; ++i) mean_reach += reach(i);
+  mean_reach /= static_cast<double>(n);
+  detail::ChangedLines lines(mean_reach > 0 && std::isfinite(mean_reach) ? 2 * mean_reach : 1.0);
 
-  auto predict = [&](std::uint32_t i, std::uint32_t j, double now) {
+  // the time after `now` at which the pair's lines touch (negative: not in this drift)
+  auto contact = [&](std::uint32_t i, std::uint32_t j, double now) {
     double d[3], u[3];
     for (int k = 0; k < 3; ++k) {
       u[k] = b_.v[3 * j + k] - b_.v[3 * i + k];
       d[k] = (x0[3 * j + k] + b_.v[3 * j + k] * now) - (x0[3 * i + k] + b_.v[3 * i + k] * now);
     }
-    const double tc = contact_time(d, u, b_.r[i] + b_.r[j], dt - now, false);
+    return contact_time(d, u, b_.r[i] + b_.r[j], dt - now, false);
+  };
+  auto predict = [&](std::uint32_t i, std::uint32_t j, double now) {
+    const double tc = contact(i, j, now);
     if (tc >= 0) {
       const std::uint32_t a = std::min(i, j), c = std::max(i, j);
       queue.push(Event{now + tc, a, c, version[a], version[c]});
     }
   };
-  for (const auto& [i, j] : pairs) predict(i, j, 0.0);
+  {
+    // the candidate pairs' first predictions, in parallel (the queue's order
+    // is the events' total order, whatever order they are pushed in)
+    std::vector<Event> first;
+#pragma omp parallel if (pairs.size() > 4096)
+    {
+      std::vector<Event> mine;
+#pragma omp for schedule(static) nowait
+      for (std::int64_t p = 0; p < static_cast<std::int64_t>(pairs.size()); ++p) {
+        const auto [i, j] = pairs[static_cast<std::size_t>(p)];
+        const double tc = contact(i, j, 0.0);
+        if (tc >= 0) mine.push_back(Event{tc, std::min(i, j), std::max(i, j), 0, 0});
+      }
+#pragma omp critical(rubble_nbody_first_events)
+      first.insert(first.end(), mine.begin(), mine.end());
+    }
+    queue = decltype(queue)(std::greater<Event>(), std::move(first));
+  }
   // collisional time scale for the next step: the time an approaching
   // candidate pair needs to close the smaller radius, for pairs whose mutual
   // gravity matters (closing slower than ten mutual escape speeds); faster
   // pairs are left to the event-driven detection, their approach is not
   // shaped by gravity
-  t_collision_ = std::numeric_limits<double>::infinity();
-  for (const auto& [i, j] : pairs) {
-    const Vec u = get(b_.v, j) - get(b_.v, i), d = get(b_.x, j) - get(b_.x, i);
-    if (u.dot(d) >= 0) continue;
-    const double u2 = u.squaredNorm(), vesc2 = 2 * s_.tree.G * (b_.m[i] + b_.m[j]) / (b_.r[i] + b_.r[j]);
-    if (s_.gravity != GravityMethod::none && u2 < 100 * vesc2) {
-      const double t = std::min(b_.r[i], b_.r[j]) / std::sqrt(u2);
-      t_collision_ = std::min(t_collision_, t);
-      if (block) t_coll_[i] = std::min(t_coll_[i], t), t_coll_[j] = std::min(t_coll_[j], t);
+  // (a minimum: the same on any thread count; block steps keep one per body)
+  double t_collision = std::numeric_limits<double>::infinity();
+  if (s_.gravity != GravityMethod::none) {
+#pragma omp parallel for schedule(static) reduction(min : t_collision) if (!block && pairs.size() > 4096)
+    for (std::size_t p = 0; p < pairs.size(); ++p) {
+      const auto [i, j] = pairs[p];
+      const Vec u = get(b_.v, j) - get(b_.v, i), d = get(b_.x, j) - get(b_.x, i);
+      if (u.dot(d) >= 0) continue;
+      const double u2 = u.squaredNorm(), vesc2 = 2 * s_.tree.G * (b_.m[i] + b_.m[j]) / (b_.r[i] + b_.r[j]);
+      if (u2 < 100 * vesc2) {
+        const double t = std::min(b_.r[i], b_.r[j]) / std::sqrt(u2);
+        t_collision = std::min(t_collision, t);
+        if (block) t_coll_[i] = std::min(t_coll_[i], t), t_coll_[j] = std::min(t_coll_[j], t);
+      }
     }
   }
+  t_collision_ = t_collision;
 
   // A kick-drift-kick drift moves bodies with their half-step velocities; at
   // tau into the drift the orbit's velocity is that plus this shift,
@@ -428,7 +467,20 @@ void System::drift(double dt, StepReport& rep) {
 
   const std::size_t max_events = 100 * n + 100000;
   std::size_t events = 0;
-  std::vector<std::uint32_t> candidates, near;
+  std::vector<std::uint32_t> candidates;
+  // the energy each merger moves out of the bodies' potential is summed over
+  // its neighbours after the drift (in parallel), from the records of what
+  // the merger saw
+  const bool gravity = s_.gravity != GravityMethod::none;
+  auto len = [&](std::size_t k) { return s_.softening_length >= 0 ? s_.softening_length : b_.r[k]; };
+  detail::LineHistory history(gravity ? n : 0);
+  std::vector<MergerRecord> merger_records;
+  auto state = [&](std::uint32_t k, bool is_dead) {
+    detail::LineHistory::State st{};
+    for (int d = 0; d < 3; ++d) st.x0[d] = x0[3 * k + d], st.v[d] = b_.v[3 * k + d];
+    st.m = b_.m[k], st.len = len(k), st.dead = is_dead;
+    return st;
+  };
   while (!queue.empty()) {
     const Event e = queue.top();
     queue.pop();
@@ -439,8 +491,11 @@ void System::drift(double dt, StepReport& rep) {
                      " s (an inelastic collapse?): use collisions.model = \"soft\", a "
                      "larger collisions.merge_speed_factor, or a shorter time step");
     const double tau = e.t;
-    for (std::uint32_t k : {e.i, e.j})
+    const auto seq = static_cast<std::uint32_t>(events);
+    for (std::uint32_t k : {e.i, e.j}) {
+      if (gravity && !history.recorded(k)) history.record(k, 0, state(k, false));  // its line from the start
       for (int d = 0; d < 3; ++d) b_.x[3 * k + d] = x0[3 * k + d] + b_.v[3 * k + d] * tau;
+    }
     bool merge_now = merging;
     if (bouncing && bouncing->merge_speed_factor > 0) {
       const double vrel = (get(b_.v, e.j) - get(b_.v, e.i)).norm();
@@ -454,17 +509,15 @@ void System::drift(double dt, StepReport& rep) {
       // internal and self-gravitational energy) and the change of the
       // potential energy with the neighbours, whose partner mass moved to the
       // centre of mass (summed over the bodies within 10 contact distances;
-      // beyond, it falls off as the cube of the distance).
-      const bool gravity = s_.gravity != GravityMethod::none;
+      // beyond, it falls off as the cube of the distance). The potential
+      // terms are recorded here and summed after the drift.
+      MergerRecord q{};
       if (gravity) {
-        near.clear();
-        const double here[3] = {b_.x[3 * e.i], b_.x[3 * e.i + 1], b_.x[3 * e.i + 2]};
-        tree.query(here, 10 * (b_.r[e.i] + b_.r[e.j]), near);
-        near.insert(near.end(), changed.begin(), changed.end());
-        std::sort(near.begin(), near.end());
-        near.erase(std::unique(near.begin(), near.end()), near.end());
+        q.seq = seq, q.i = e.i, q.j = e.j, q.lines = lines.size(), q.tau = tau;
+        q.radius = 10 * (b_.r[e.i] + b_.r[e.j]);
+        for (int d = 0; d < 3; ++d) q.xi[d] = b_.x[3 * e.i + d], q.xj[d] = b_.x[3 * e.j + d];
+        q.mi = b_.m[e.i], q.mj = b_.m[e.j], q.li = len(e.i), q.lj = len(e.j);
       }
-      const double W_before = gravity ? merger_potential(e.i, e.j, tau, x0, dead, near) : 0.0;
       if (block) mergers_.push_back({e.i, e.j, b_.m[e.i], b_.m[e.j]});
       // the merger itself with the half-step velocities (so that angular
       // momentum is kept exactly); its loss of relative kinetic energy,
@@ -473,7 +526,11 @@ void System::drift(double dt, StepReport& rep) {
       const Vec u = get(b_.v, e.j) - get(b_.v, e.i), ds = shift(e.j, tau) - shift(e.i, tau);
       dissipated_ += merge(b_, e.i, e.j) + 0.5 * mu * ((u + ds).squaredNorm() - u.squaredNorm());
       dead[e.j] = 1;
-      if (gravity) dissipated_ += W_before - merger_potential(e.i, e.i, tau, x0, dead, near);
+      if (gravity) {
+        for (int d = 0; d < 3; ++d) q.X[d] = b_.x[3 * e.i + d];
+        q.M = b_.m[e.i], q.L = len(e.i);
+        merger_records.push_back(q);
+      }
       ++rep.merges;
     } else {
       // resolved with the half-step velocities (the drift's: the pair must
@@ -486,24 +543,45 @@ void System::drift(double dt, StepReport& rep) {
     }
     for (std::uint32_t k : {e.i, e.j}) {
       ++version[k];
-      if (dead[k]) continue;
+      if (dead[k]) {
+        if (gravity) history.record(k, seq, state(k, true));
+        continue;
+      }
       for (int d = 0; d < 3; ++d) x0[3 * k + d] = b_.x[3 * k + d] - b_.v[3 * k + d] * tau;
-      if (!changed_flag[k]) changed_flag[k] = 1, changed.push_back(k);
+      changed_flag[k] = 1;
+      lines.add(k, &b_.x[3 * k], b_.r[k] + get(b_.v, k).norm() * (dt - tau));
+      if (gravity) history.record(k, seq, state(k, false));
     }
-    // new predictions for the bodies whose lines changed
+    // new predictions for the bodies whose lines changed: against the
+    // tree's lines and the changed ones
     for (std::uint32_t k : {e.i, e.j}) {
       if (dead[k]) continue;
       candidates.clear();
       const double here[3] = {x0[3 * k] + b_.v[3 * k] * tau, x0[3 * k + 1] + b_.v[3 * k + 1] * tau,
                               x0[3 * k + 2] + b_.v[3 * k + 2] * tau};
-      tree.query(here, b_.r[k] + get(b_.v, k).norm() * (dt - tau), candidates);
-      candidates.insert(candidates.end(), changed.begin(), changed.end());
+      const double radius = b_.r[k] + get(b_.v, k).norm() * (dt - tau);
+      tree.query(here, radius, candidates);
+      lines.query(here, radius, candidates);
       std::sort(candidates.begin(), candidates.end());
       candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
       for (std::uint32_t c : candidates)
         if (c != k && !dead[c]) predict(k, c, tau);
     }
   }
+  if (!merger_records.empty()) {
+    // in the order of the events, whatever thread summed each
+    std::vector<double> moved(merger_records.size());
+#pragma omp parallel if (merger_records.size() > 8)
+    {
+      std::vector<std::uint32_t> near;
+#pragma omp for schedule(dynamic, 4)
+      for (std::int64_t q = 0; q < static_cast<std::int64_t>(moved.size()); ++q)
+        moved[static_cast<std::size_t>(q)] =
+            merger_potential_change(merger_records[static_cast<std::size_t>(q)], x0, history, lines, near);
+    }
+    for (const double w : moved) dissipated_ += w;
+  }
+#pragma omp parallel for schedule(static) if (n > 4096)
   for (std::size_t i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) b_.x[3 * i + d] = x0[3 * i + d] + b_.v[3 * i + d] * dt;
   if (block) {
@@ -513,23 +591,41 @@ void System::drift(double dt, StepReport& rep) {
   if (rep.merges > merges_before) b_.remove(dead);
 }
 
-// The potential energy of bodies i and j (one body if i == j) with each other
-// and with the live bodies of `near` at time tau of the drift.
-double System::merger_potential(std::size_t i, std::size_t j, double tau, const std::vector<double>& x0,
-                                const std::vector<char>& dead, const std::vector<std::uint32_t>& near) const {
-  auto len = [&](std::size_t k) { return s_.softening_length >= 0 ? s_.softening_length : b_.r[k]; };
-  auto pos = [&](std::size_t k) { return (k == i || k == j) ? get(b_.x, k) : Vec(get(x0, k) + get(b_.v, k) * tau); };
-  auto pair_w = [&](std::size_t a, std::size_t c) {
-    const double d2 = (pos(a) - pos(c)).squaredNorm();
-    return -s_.tree.G * b_.m[a] * b_.m[c] * octree::pair_kernel(s_.tree.softening, d2, std::max(len(a), len(c))).p;
+// The potential energy a merger moved out of the bodies' budget: that of the
+// pair with each other and with its neighbours (the bodies within 10 contact
+// distances, as the merger saw them) less that of the merged body with the
+// same neighbours.
+double System::merger_potential_change(const MergerRecord& q, const std::vector<double>& x0,
+                                       const detail::LineHistory& history, const detail::ChangedLines& lines,
+                                       std::vector<std::uint32_t>& near) const {
+  near.clear();
+  tree_.query(q.xi, q.radius, near);
+  lines.query(q.xi, q.radius, near, q.lines);
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  const Vec xi(q.xi[0], q.xi[1], q.xi[2]), xj(q.xj[0], q.xj[1], q.xj[2]), X(q.X[0], q.X[1], q.X[2]);
+  auto pair_w = [&](double ma, const Vec& xa, double la, double mc, const Vec& xc, double lc) {
+    return -s_.tree.G * ma * mc * octree::pair_kernel(s_.tree.softening, (xa - xc).squaredNorm(), std::max(la, lc)).p;
   };
-  double w = i != j ? pair_w(i, j) : 0.0;
-  for (std::uint32_t k : near) {
-    if (k == i || k == j || dead[k]) continue;
-    w += pair_w(i, k);
-    if (j != i) w += pair_w(j, k);
+  double before = pair_w(q.mi, xi, q.li, q.mj, xj, q.lj), after = 0;
+  for (const std::uint32_t k : near) {
+    if (k == q.i || k == q.j) continue;
+    Vec xk;
+    double mk, lk;
+    if (history.recorded(k)) {
+      const detail::LineHistory::State& st = history.seen_by(k, q.seq);
+      if (st.dead) continue;
+      xk = Vec(st.x0[0], st.x0[1], st.x0[2]) + Vec(st.v[0], st.v[1], st.v[2]) * q.tau;
+      mk = st.m, lk = st.len;
+    } else {
+      xk = get(x0, k) + get(b_.v, k) * q.tau;
+      mk = b_.m[k], lk = s_.softening_length >= 0 ? s_.softening_length : b_.r[k];
+    }
+    before += pair_w(q.mi, xi, q.li, mk, xk, lk);
+    before += pair_w(q.mj, xj, q.lj, mk, xk, lk);
+    after += pair_w(q.M, X, q.L, mk, xk, lk);
   }
-  return w;
+  return before - after;
 }
 
 Totals System::totals() const {

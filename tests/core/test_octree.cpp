@@ -182,21 +182,31 @@ TEST(Octree, RelativeOpeningCriterionMeetsItsTolerance) {
 }
 
 TEST(Octree, ResultsDoNotDependOnTheThreadCount) {
+  // The walk shares groups between threads and the build makes subtrees in
+  // parallel on several threads (one recursion on one): trees built and
+  // walked on one and two threads give the same nodes and the same sums.
   const std::size_t n = 5000;
   auto x = clustered(n, 5);
   std::vector<double> m(n, 2.0), eps(n, 1e-3);
-  Octree tree;
-  tree.build(x, m, eps);
-  GravitySettings s;
-  std::vector<double> a1(3 * n), a2(3 * n), p1(n), p2(n);
   const int threads = omp_get_max_threads();
+  Octree one, two;
   omp_set_num_threads(1);
-  tree.gravity(s, a1, p1);
+  one.build(x, m, eps);
   omp_set_num_threads(2);
-  tree.gravity(s, a2, p2);
+  two.build(x, m, eps);
+  ASSERT_EQ(one.node_count(), two.node_count());
+  GravitySettings s;
+  std::vector<double> a1(3 * n), a2(3 * n), a3(3 * n), p1(n), p2(n), p3(n);
+  omp_set_num_threads(1);
+  one.gravity(s, a1, p1);
+  omp_set_num_threads(2);
+  one.gravity(s, a2, p2);
+  two.gravity(s, a3, p3);
   omp_set_num_threads(threads);
   EXPECT_EQ(a1, a2);
   EXPECT_EQ(p1, p2);
+  EXPECT_EQ(a1, a3) << "a tree built on two threads walks to other sums";
+  EXPECT_EQ(p1, p3);
 }
 
 TEST(Octree, DegenerateSetsStayFinite) {

@@ -4,6 +4,7 @@
 // event-driven drift on hard cases (overlaps, piles of simultaneous contacts,
 // hypervelocity crossings inside one step).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cstdio>
 
@@ -262,4 +263,58 @@ TEST(Collisions, NewtonsCradleResolvesSimultaneousContactsInOrder) {
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(sys.bodies().v[3 * i], 0.0, 1e-14) << i;
   EXPECT_NEAR(sys.bodies().v[3 * 4], 1.0, 1e-14);
   EXPECT_NEAR(sys.bodies().v[3 * 5], 0.0, 1e-14);
+}
+
+TEST(Collisions, CrowdedHotCloudGivesTheSameStateOnOneAndTwoThreads) {
+  // Hard case for the event-driven drift: 4000 spheres filling 20 % of a
+  // cloud with random velocities of 0.3 escape speeds, so that every step
+  // resolves over a hundred mergers (the collision-heavy benchmark of
+  // docs/performance.md at a smaller N). The events are resolved in time
+  // order on one thread while the candidate pairs, their first predictions
+  // and the mergers' potential-energy terms are computed in parallel: the
+  // state after ten steps must be the same to the bit on one and two
+  // threads. E + dissipated must stay the initial energy: the mergers'
+  // mutual and neighbour potentials leave through dissipated(). Measured:
+  // 7.9e-4 of |E0| (tree forces and the step; the serial bookkeeping before
+  // this one gave 7.8e-4 and the same bodies to the bit); without the
+  // neighbour terms 4.7e-3, without any potential term 9.3e-3.
+  const std::size_t n = 4000;
+  const double rho = 2000, m = 1e7, M = m * n, rb = std::cbrt(3 * m / (4 * M_PI * rho));
+  const double R = rb * std::cbrt(n / 0.2), G = 6.6743e-11, v_esc = std::sqrt(2 * G * M / R);
+  struct Run {
+    Bodies b;
+    double dissipated, E0, E;
+    std::size_t merges;
+  };
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    Settings s;
+    s.collisions = Merge{};
+    System sys(uniform_cloud(n, M, R, rho, 0.3 * v_esc, 0.0, 3), s);
+    Run r{{}, 0, sys.totals().energy(), 0, 0};
+    for (int k = 0; k < 10; ++k) r.merges += sys.step(1e30).merges;
+    r.b = sys.bodies();
+    r.dissipated = sys.dissipated();
+    r.E = sys.totals().energy();
+    return r;
+  };
+  const int threads = omp_get_max_threads();
+  const Run one = run(1), two = run(2);
+  omp_set_num_threads(threads);
+  std::printf("mergers in 10 steps: %zu (1 thread), %zu (2 threads); (E + D - E0) / |E0| = %.2e\n", one.merges,
+              two.merges, (one.E + one.dissipated - one.E0) / std::abs(one.E0));
+  ASSERT_GT(one.merges, 1000u);
+  ASSERT_EQ(one.merges, two.merges);
+  ASSERT_EQ(one.b.size(), two.b.size());
+  for (std::size_t k = 0; k < 3 * one.b.size(); ++k) {
+    ASSERT_EQ(one.b.x[k], two.b.x[k]) << "position component " << k;
+    ASSERT_EQ(one.b.v[k], two.b.v[k]) << "velocity component " << k;
+    ASSERT_EQ(one.b.w[k], two.b.w[k]) << "spin component " << k;
+  }
+  for (std::size_t i = 0; i < one.b.size(); ++i) {
+    ASSERT_EQ(one.b.m[i], two.b.m[i]) << "mass of body " << i;
+    ASSERT_EQ(one.b.id[i], two.b.id[i]) << "id of body " << i;
+  }
+  EXPECT_EQ(one.dissipated, two.dissipated);
+  EXPECT_NEAR(one.E + one.dissipated, one.E0, 1.2e-3 * std::abs(one.E0));
 }

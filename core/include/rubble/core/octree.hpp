@@ -94,7 +94,8 @@ class Octree {
   /// used for neighbour queries at the same positions.
   void set_reach(std::span<const double> reach);
   /// The same with the reach of point i (original index) from a function, so
-  /// that the caller needs no array of its own.
+  /// that the caller needs no array of its own (called from several threads
+  /// at once: it must not write shared state).
   void set_reach(const std::function<double(std::uint32_t)>& reach_of);
 
   /// All pairs (i < j, original indices) with |x_i - x_j| ≤ reach_i + reach_j,
@@ -127,13 +128,12 @@ class Octree {
     std::uint32_t node;
     double mass, trace, quad[6];
   };
-  Built build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count);
   /// The number of nodes build_node makes for [first, last) (the same splits).
   std::size_t count_nodes(int level, std::uint32_t first, std::uint32_t last) const;
   /// Calls child(begin, end) for each non-empty octant of [first, last) at level.
   template <class F>
   void for_each_child(int level, std::uint32_t first, std::uint32_t last, F&& child) const;
-  void add_group(std::uint32_t first_node, std::uint32_t last_node);
+
   /// Squared distance from p to a node's box (0 inside).
   double box_distance2(std::uint32_t node, const double p[3]) const;
   /// found(k, j) for the close pairs with k in leaf `leaf` and j > k (tree order).
@@ -186,6 +186,30 @@ class Octree {
   };
   std::vector<Group> groups_;
   mutable std::vector<Scratch> scratch_;
+
+  // The build writes the nodes depth first; on several threads the subtrees
+  // of at most `top_count` points are built first, each into its own range
+  // of the node arrays, and the nodes above them after (the same layout,
+  // moments and groups as one thread makes).
+  struct Subtree {
+    int level;
+    std::uint32_t first, last, parent_count;
+    std::uint32_t top_before;  ///< nodes above the subtrees that precede it depth first
+    std::uint32_t offset, size;
+    Built built;
+    std::vector<Group> groups;
+  };
+  struct BuildCursor {
+    std::uint32_t next;              ///< the index the next node takes
+    std::vector<Group>* groups;      ///< where its groups go
+    std::vector<Subtree>* subtrees;  ///< built beforehand, taken depth first (null: none)
+    std::size_t next_subtree;
+    std::uint32_t top_count;
+  };
+  Built build_node(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count, BuildCursor& c);
+  void collect_subtrees(int level, std::uint32_t first, std::uint32_t last, std::uint32_t parent_count,
+                        std::uint32_t top_count, std::vector<Subtree>& out, std::uint32_t& top_nodes) const;
+  void add_group(std::uint32_t first_node, std::uint32_t last_node, std::vector<Group>& groups) const;
 };
 
 /// Numbers groups (label[i]: any group key below N, e.g. from

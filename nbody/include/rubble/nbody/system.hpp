@@ -18,6 +18,11 @@
 
 namespace rubble::nbody {
 
+namespace detail {
+class ChangedLines;
+class LineHistory;
+}  // namespace detail
+
 enum class GravityMethod { none, tree, direct };
 
 struct Settings {
@@ -108,8 +113,17 @@ class System {
   void contact_forces(const SoftSphere& m, double dt);
   void make_springs(const CohesiveSprings& c);
   double contact_step_limit(const SoftSphere& m) const;
-  double merger_potential(std::size_t i, std::size_t j, double tau, const std::vector<double>& x0,
-                          const std::vector<char>& dead, const std::vector<std::uint32_t>& near) const;
+  // what a merger saw, for the energy it moves out of the bodies' potential
+  // (summed after the drift, drift_state.hpp)
+  struct MergerRecord {
+    std::uint32_t seq, i, j, lines;       ///< its event, the pair, the changed lines filed before it
+    double tau, radius;                   ///< its time in the drift, the neighbours' distance
+    double xi[3], xj[3], mi, mj, li, lj;  ///< the pair before (li, lj: softening lengths)
+    double X[3], M, L;                    ///< the merged body
+  };
+  double merger_potential_change(const MergerRecord& q, const std::vector<double>& x0,
+                                 const detail::LineHistory& history, const detail::ChangedLines& lines,
+                                 std::vector<std::uint32_t>& near) const;
 
   Bodies b_;
   Settings s_;
