@@ -203,6 +203,14 @@ rubble_cli_test(nbody_unknown_key 2 "unknown key 'gravity.thetta'.*did you mean 
 rubble_cli_test(hydro_impact_solid_time_bins 0 "time steps: individual, up to 3 power-of-two bins.*material 'rock': strength collins, fracture grady_kipp.*hydro: finished at t = [0-9.e+-]+ s after 4 steps"
                 ${RUBBLE} hydro run ${SCENES}/impact_solid.toml --out ${CMAKE_CURRENT_BINARY_DIR}/impact_solid_bins
                 --set run.max_steps=4 --set numerics.time_bins=3)
+# the side-by-side with SWIFT (bench/swift): its scenes run, its converter
+# writes SWIFT's initial conditions from rubble's state (SWIFT itself is
+# built outside the repository)
+set(SWIFT_BENCH ${CMAKE_SOURCE_DIR}/bench/swift)
+set(SWIFT_OUT ${CMAKE_CURRENT_BINARY_DIR}/swift_inputs)
+rubble_cli_test(swift_side_by_side_inputs 0
+                "material 'b27': strength collins, fracture grady_kipp.*swift_fluid_ic.hdf5: 50785 particles at t = 0.0 s, material 103"
+                bash -c "'${RUBBLE}' hydro run '${SWIFT_BENCH}/impact_fluid.toml' --until '1 us' --out '${SWIFT_OUT}/fluid' && '${RUBBLE}' hydro run '${SWIFT_BENCH}/impact_solid.toml' --until '1 us' --out '${SWIFT_OUT}/solid' && '${RUBBLE_SYSTEM_PYTHON}' '${SWIFT_BENCH}/to_swift.py' '${SWIFT_OUT}/fluid/state_0000.h5' '${SWIFT_OUT}/swift_fluid_ic.hdf5' 103")
 rubble_cli_test(nbody_key_of_another_model 2 "'collisions.friction'.*is a key of collision model 'soft', not of 'merge'; set collisions.model = \"soft\""
                 ${RUBBLE} nbody run ${NBODY_CONFIGS}/cloud_collapse.toml --out ${NBODY_OUT}/other_model --set collisions.friction=0.3)
 rubble_cli_test(nbody_models 0 "model = \"bounce\".*restitution_tangential +1 +1.*model = \"soft\".*youngs_modulus +Pa +required.*cohesion_range +1 +1.05"
