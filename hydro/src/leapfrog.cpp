@@ -151,6 +151,7 @@ StepReport Leapfrog::block_step(double dt_max, Criterion why_max) {
   StepReport r;
   r.limit = limit_;  // the finest particle's limit
   double w_max = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : w_max)
   for (std::size_t i = 0; i < n; ++i) w_max = std::max(w_max, std::min(own_[i], growth * last_[i]));
   // T: the finest limit times the largest power of two within the slowest
   // particle's, so that the fastest particle steps at exactly its limit, as
@@ -199,11 +200,15 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
     while (k < finest && std::ldexp(T, -k) > w) ++k;
     return k;
   };
+  // (every loop over the particles below runs on all threads: with few
+  // active particles per substep a serial one would be much of the time)
   level_.assign(n, 0);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) level_[i] = level_for(wanted(i, last_[i]), L);
   sph_.limit_levels(p_, p_.state.data(), level_, gap);
   int K = 0;
-  for (int k : level_) K = std::max(K, k);
+#pragma omp parallel for schedule(static) reduction(max : K)
+  for (std::size_t i = 0; i < n; ++i) K = std::max(K, level_[i]);
   std::int64_t S = std::int64_t{1} << K;
   double dl = std::ldexp(T, -K);
   y0_ = backup_;
@@ -254,10 +259,12 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
     bool cut = false;
     if (s < S) {
       int need = K;
+      const double finest_half = 0.5 * std::ldexp(T, -L);
+#pragma omp parallel for schedule(static) reduction(max : need) reduction(|| : cut)
       for (std::size_t i = 0; i < n; ++i)
         if (active[i]) {
           need = std::max(need, level_for(std::min(own[i], growth * (t - t0_[i])), L));
-          cut = cut || own[i] < 0.5 * std::ldexp(T, -L);
+          cut = cut || own[i] < finest_half;
         }
       if (need > K && !cut) {
         s <<= need - K;
@@ -267,12 +274,17 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       }
     }
     if (cut) {
+#pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) woken[i] = !active[i];
       TimestepLimit lim_woken;
       if (!wake(lim_woken)) return sph_.fault();
       if (lim_woken.dt < lim.dt || (lim_woken.dt == lim.dt && lim_woken.particle < lim.particle)) lim = lim_woken;
-      for (std::size_t i = 0; i < n; ++i) woken_ += woken[i], active[i] = 1;
+      std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+      for (std::size_t i = 0; i < n; ++i) count += static_cast<std::size_t>(woken[i]), active[i] = 1;
+      woken_ += count;
     } else if (s < S) {
+#pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         lv_in[i] = level_[i];
         if (!active[i]) continue;
@@ -282,6 +294,7 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       }
       sph_.raise_around(p_, active.data(), lv_in, lv, gap);
       bool any = false;
+#pragma omp parallel for schedule(static) reduction(|| : any)
       for (std::size_t i = 0; i < n; ++i) {
         woken[i] = !active[i] && lv[i] > level_[i];
         any = any || woken[i];
@@ -289,14 +302,17 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       if (any) {
         TimestepLimit lim_woken;
         if (!wake(lim_woken)) return sph_.fault();
+        std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
         for (std::size_t i = 0; i < n; ++i) {
           if (!woken[i]) continue;
           int k = std::max(lv[i], level_for(std::min(own[i], growth * (t - t0_[i])), K));
           while (s % (std::int64_t{1} << (K - k)) != 0) ++k;
           lv[i] = k;
           active[i] = 1;
-          ++woken_;
+          ++count;
         }
+        woken_ += count;
       }
     }
     // Correct the particles whose step ends here over the step they ran.

@@ -774,15 +774,25 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     mark = now;
   };
   const double* h = y + H * n;
-  // Positions and smoothing lengths must be finite before they go into the grid.
-  for (int v : {X, Y, Z, H})
-    for (std::size_t i = 0; i < n; ++i) {
-      double q = y[static_cast<std::size_t>(v) * n + i];
-      if (!std::isfinite(q) || (v == H && !(q > 0.0))) {
-        fault_ = {true, i, var_name(p.layout, v), q};
-        return {};
+  // Positions and smoothing lengths must be finite before they go into the
+  // grid (the first fault in the order x, y, z, h, then index, whatever the
+  // threads).
+  {
+    const int checked[4] = {X, Y, Z, H};
+    std::size_t first = 4 * n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t c = 0; c < 4; ++c) {
+        const int v = checked[c];
+        const double q = y[static_cast<std::size_t>(v) * n + i];
+        if (!std::isfinite(q) || (v == H && !(q > 0.0))) first = std::min(first, c * n + i);
       }
+    if (first < 4 * n) {
+      const int v = checked[first / n];
+      fault_ = {true, first % n, var_name(p.layout, v), y[static_cast<std::size_t>(v) * n + first % n]};
+      return {};
     }
+  }
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     hinv_[i] = 1.0 / h[i];
