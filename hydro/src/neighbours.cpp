@@ -1,12 +1,67 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "rubble/hydro/neighbours.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
 namespace rubble::hydro {
+
+template <class F>
+void CellList::sort_into_cells(std::size_t n, std::size_t ncell, F&& cell_of) {
+  cell_start_.assign(ncell + 1, 0);
+  order_.resize(n);
+  const auto T = static_cast<std::size_t>(n > 32768 && !omp_in_parallel() ? omp_get_max_threads() : 1);
+  if (T == 1) {
+    // count, prefix sum, place with the starts as fill pointers, shift back
+    for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of(i) + 1];
+    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+    for (std::size_t i = 0; i < n; ++i) order_[cell_start_[cell_of(i)]++] = static_cast<std::uint32_t>(i);
+    for (std::size_t c = ncell; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
+    cell_start_[0] = 0;
+    return;
+  }
+  // thread t of the team's T counts [n t / T, n (t + 1) / T) into its row,
+  // the rows become fill pointers (cell by cell: earlier threads' particles
+  // first), each thread places its range in order: the serial order
+  std::vector<std::uint32_t> fill, cell(n);
+#pragma omp parallel num_threads(static_cast <int>(T))
+  {
+    const auto team = static_cast<std::size_t>(omp_get_num_threads());  // what the runtime gave
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp single
+    fill.assign(team * ncell, 0);
+    const std::size_t a = n * t / team, b = n * (t + 1) / team;
+    std::uint32_t* row = &fill[t * ncell];
+    for (std::size_t i = a; i < b; ++i) {
+      const auto c = static_cast<std::uint32_t>(cell_of(i));
+      cell[i] = c;
+      ++row[c];
+    }
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < ncell; ++c) {
+      std::uint32_t total = 0;
+      for (std::size_t u = 0; u < team; ++u) total += fill[u * ncell + c];
+      cell_start_[c + 1] = total;
+    }
+#pragma omp single
+    for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < ncell; ++c) {
+      std::uint32_t at = cell_start_[c];
+      for (std::size_t u = 0; u < team; ++u) {
+        const std::uint32_t k = fill[u * ncell + c];
+        fill[u * ncell + c] = at;
+        at += k;
+      }
+    }
+    for (std::size_t i = a; i < b; ++i) order_[row[cell[i]]++] = static_cast<std::uint32_t>(i);
+  }
+}
 
 void CellList::build(std::span<const double> positions, std::span<const double> support, const PeriodicBox& box,
                      double scale) {
@@ -31,6 +86,7 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
   if (n > 0) {
     for (int d = 0; d < 3; ++d) lo[d] = hi[d] = p(0, d);
     Hmin = scale * support[0];
+#pragma omp parallel for schedule(static) reduction(min : lo[:3], Hmin) reduction(max : hi[:3], Hmax) if (n > 32768)
     for (std::size_t i = 0; i < n; ++i) {
       for (int d = 0; d < 3; ++d) {
         lo[d] = std::min(lo[d], p(i, d));
@@ -89,16 +145,7 @@ void CellList::build_impl(const PositionView& p, std::span<const double> support
     inv_cell_[g] = box.periodic[d] ? dims_[g] / box.length(d) : 1.0 / cell_;
   }
   std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
-  // Counting sort without a per-particle cell array: count, prefix sum, place
-  // with the starts as fill pointers, shift them back.
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_index(p(i, 0), p(i, 1), p(i, 2)) + 1];
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i)
-    order_[cell_start_[cell_index(p(i, 0), p(i, 1), p(i, 2))]++] = static_cast<std::uint32_t>(i);
-  for (std::size_t c = ncell; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+  sort_into_cells(n, ncell, [&](std::size_t i) { return cell_index(p(i, 0), p(i, 1), p(i, 2)); });
   // Slabs of reach z-planes each (the last may be thinner); with periodic z an
   // even number of them (the last takes two planes when the count is odd),
   // see slabs().
@@ -121,6 +168,7 @@ bool CellList::build_levels(const PositionView& p, std::span<const double> suppo
   const std::size_t n = support.size();
   inv_hmin_ = 1.0 / Hmin;
   std::size_t hist[max_levels] = {};
+#pragma omp parallel for schedule(static) reduction(+ : hist[:max_levels]) if (n > 32768)
   for (std::size_t i = 0; i < n; ++i) ++hist[level_of(scale * support[i])];
   int median = 0, top = 0;
   for (std::size_t below = hist[0]; 2 * below < n; below += hist[++median]) {}
@@ -166,13 +214,7 @@ bool CellList::build_levels(const PositionView& p, std::span<const double> suppo
   auto cell_of = [&](std::size_t i) {
     return levels_[static_cast<std::size_t>(level_of(scale * support[i]))].cell_of(p(i, 0), p(i, 1), p(i, 2));
   };
-  cell_start_.assign(ncell + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of(i) + 1];
-  for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
-  order_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) order_[cell_start_[cell_of(i)]++] = static_cast<std::uint32_t>(i);
-  for (std::size_t c = ncell; c > 0; --c) cell_start_[c] = cell_start_[c - 1];
-  cell_start_[0] = 0;
+  sort_into_cells(n, ncell, cell_of);
   slab_start_ = {0, static_cast<std::uint32_t>(n)};  // no half lists: one slab
   copy_in_cell_order(p, support, scale);
   return true;

@@ -4,6 +4,7 @@
 // smoothing lengths; and the Morton order is a permutation that keeps keys
 // sorted.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -129,6 +130,38 @@ TEST(Neighbours, VariableSmoothingLengthsMatchBruteForce) {
   // Levels by floor(log2(H / H_min)), the median H in level 0 or 1.
   const auto [lo, hi] = std::minmax_element(H.begin(), H.end());
   compare(x, H, static_cast<std::size_t>(std::ilogb(*hi / *lo)) + 1);
+}
+
+TEST(Neighbours, CellOrderIsTheSameOnOneAndTwoThreads) {
+  // Above 32768 particles the counting sort into cells runs on every thread
+  // (each counts and places a contiguous range): the cell order, the cells'
+  // ranges and the lists must be those of one thread, for one grid and for
+  // smoothing-length levels.
+  auto s = RandomStreams(7).stream("positions");
+  const std::size_t n = 40000;
+  std::vector<double> x, H1, H2;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int d = 0; d < 3; ++d) x.push_back(s.uniform(-1, 1));
+    H1.push_back(0.08);
+    H2.push_back(0.04 + 0.2 * std::pow(s.uniform(), 4.0));
+  }
+  const int threads = omp_get_max_threads();
+  for (const auto* H : {&H1, &H2}) {
+    CellList one, two;
+    omp_set_num_threads(1);
+    one.build(x, *H, PeriodicBox{});
+    omp_set_num_threads(2);
+    two.build(x, *H, PeriodicBox{});
+    omp_set_num_threads(threads);
+    ASSERT_EQ(one.cells(), two.cells());
+    for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(one.particle(k), two.particle(k)) << "cell position " << k;
+    NeighbourList a, b;
+    for (std::size_t k = 0; k < n; k += 97) {
+      const std::size_t ma = one.gather(k, a, false), mb = two.gather(k, b, false);
+      ASSERT_EQ(ma, mb) << "cell position " << k;
+      for (std::size_t q = 0; q < ma; ++q) ASSERT_EQ(a.j[q], b.j[q]);
+    }
+  }
 }
 
 TEST(Neighbours, SparseCloudKeepsTheGridSmall) {

@@ -140,6 +140,12 @@ class CellList {
   int level_of(double H) const;
   bool build_levels(const PositionView& p, std::span<const double> support, double scale, double Hmin);
   void copy_in_cell_order(const PositionView& p, std::span<const double> support, double scale);
+  /// Fills cell_start_ and order_ for ncell cells, cell_of(i) the cell of
+  /// particle i: a counting sort, particles of a cell in index order (on
+  /// several threads each counts and places a contiguous range, with the
+  /// same result).
+  template <class F>
+  void sort_into_cells(std::size_t n, std::size_t ncell, F&& cell_of);
   std::vector<Level> levels_;  // empty: one grid (the members below)
   double inv_hmin_ = 0.0;
   PositionView p_{nullptr, nullptr, nullptr, 1};
