@@ -217,11 +217,28 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
   double* y = p_.state.data();
   std::vector<char> active(n), woken(n);
   std::vector<int> lv(n), lv_in(n);
+  // Self-gravity's softening term reads the inactive particles' dh/dt: the
+  // rates their prediction uses (those of their step's start), and for the
+  // woken evaluation this substep's for the particles active in it.
+  const bool hdot = sph_.needs_predicted_h_rates();
+  std::vector<double> hdot_wake(hdot ? n : 0);
+  struct Unset {
+    Sph& sph;
+    ~Unset() { sph.set_predicted_h_rates(nullptr); }
+  } unset{sph_};
+  if (hdot) sph_.set_predicted_h_rates(d0_.data() + static_cast<std::size_t>(H) * n);
   // Derivatives of the woken particles, in a buffer of their own: with half
   // lists their evaluation adds to every other particle's rate slots, which
   // hold the active particles' rates of this substep.
   auto wake = [&](TimestepLimit& lim) {
+    if (hdot) {
+      const std::size_t h0 = static_cast<std::size_t>(H) * n;
+#pragma omp parallel for schedule(static)
+      for (std::size_t i = 0; i < n; ++i) hdot_wake[i] = active[i] ? d_new_[h0 + i] : d0_[h0 + i];
+      sph_.set_predicted_h_rates(hdot_wake.data());
+    }
     evaluate(y, d_wake_, lim, woken.data());
+    if (hdot) sph_.set_predicted_h_rates(d0_.data() + static_cast<std::size_t>(H) * n);
     if (sph_.fault().found) return false;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)

@@ -125,10 +125,6 @@ void read_physics(Scene& sc, const config::Table& root) {
   if (sc.sph.artificial_stress < 0) phys.fail("artificial_stress", "must not be negative (0: off, 0.3 typical)");
   sc.sph.artificial_stress_n = phys.get_or<double>("artificial_stress_n", sc.sph.artificial_stress_n);
   sc.sph.self_gravity = phys.get_or<bool>("self_gravity", sc.sph.self_gravity);
-  if (sc.sph.self_gravity && sc.sph.time_bins > 0)
-    phys.fail("self_gravity",
-              "individual time steps (numerics.time_bins) are not built for self-gravity yet; "
-              "set numerics.time_bins = 0");
   if (sc.sph.self_gravity) {
     sc.sph.gravity.theta = phys.get_or<double>("gravity_theta", sc.sph.gravity.theta);
     if (!(sc.sph.gravity.theta > 0 && sc.sph.gravity.theta < 1.5)) phys.fail("gravity_theta", "must be in (0, 1.5)");

@@ -677,6 +677,11 @@ void Sph::gravity_softening_correction(const Particles& p, const double* y, doub
   const double* m = p.mass.data();
   const double* h = y + H * n;
   const double G = settings_.gravity.G;
+  // dh/dt: this evaluation's for the active particles, the integrator's
+  // prediction for the others (their slots of dydt are not this state's)
+  if (active_ && !predicted_hdot_)
+    throw std::logic_error("gravity softening term with an active mask needs set_predicted_h_rates");
+  auto hdot = [&](std::uint32_t i) { return active_ && !active_[i] ? predicted_hdot_[i] : dydt[H * n + i]; };
   softening_work_.resize(n);
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t k = 0; k < n; ++k) {
@@ -692,7 +697,7 @@ void Sph::gravity_softening_correction(const Particles& p, const double* y, doub
       const octree::PairKernel pk = octree::pair_kernel(octree::Softening::spline, r2, eps);
       dphi += (h[j] == h[i] ? 0.5 : 1.0) * m[j] * 2.0 * (-(pk.p - pk.g * r2) / eps);
     }
-    const bool held = dydt[H * n + i] == 0.0;
+    const bool held = hdot(i) == 0.0;
     softening_work_[i] = held ? 0.0 : (-G * m[i] * dphi) * (-h[i] / (3.0 * density_[i]));
   }
   const double* c = softening_work_.data();
@@ -700,6 +705,7 @@ void Sph::gravity_softening_correction(const Particles& p, const double* y, doub
   for (std::size_t k = 0; k < n; ++k) {
     NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     const std::uint32_t i = cells_.particle(k);
+    if (active_ && !active_[i]) continue;
     const std::size_t nj = cells_.gather(k, nb, false);
     const double hi = hinv_[i];
     double ax = 0, ay = 0, az = 0;

@@ -85,8 +85,10 @@ TEST(SelfGravity, UniformSphereFollowsTheShellTheorem) {
 
 namespace {
 // Relative energy change (E - E0)/|W0| of a collapsing gas ball followed to
-// 0.8 free-fall times with the given acceleration step factor.
-double collapse_energy_error(double acceleration_factor, double fixed_softening, bool correction = true) {
+// 0.8 free-fall times with the given acceleration step factor (and time
+// bins; the particle updates it took in *updates).
+double collapse_energy_error(double acceleration_factor, double fixed_softening, bool correction = true, int bins = 0,
+                             std::uint64_t* updates = nullptr) {
   const double R = 1000.0, rho = 2000.0;
   Particles p = sphere(R, rho, 16, 0.0);
   double M = 0;
@@ -98,6 +100,7 @@ double collapse_energy_error(double acceleration_factor, double fixed_softening,
   s.acceleration_factor = acceleration_factor;
   s.gravity_softening = fixed_softening;
   s.gravity_softening_correction = correction;
+  s.time_bins = bins;
   Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
   Leapfrog lf(sph, p);
   lf.start();
@@ -118,6 +121,7 @@ double collapse_energy_error(double acceleration_factor, double fixed_softening,
                           : "2h (uncorrected)",
       acceleration_factor, steps, t1.kinetic_energy, t0.potential_energy, t1.potential_energy, dE);
   EXPECT_GT(t1.kinetic_energy, 0.2 * std::abs(t0.potential_energy));  // it does fall
+  if (updates) *updates = lf.updates();
   return dE;
 }
 }  // namespace
@@ -140,4 +144,32 @@ TEST(SelfGravity, CollapsingGasBallConservesTotalEnergyWithThePotential) {
   EXPECT_LT(std::abs(tied_fine), 5e-4);
   EXPECT_LT(std::abs(tied_fine), std::abs(tied_coarse) / 3);
   EXPECT_GT(std::abs(collapse_energy_error(0.05, 0.0, false)), 3e-3);
+}
+
+TEST(SelfGravity, CollapsingGasBallWithTimeBinsKeepsTheEnergyBudget) {
+  // The collapse of the test above with individual time steps (three bins):
+  // the tree's gravity is evaluated for every particle at every substep and
+  // added to the active ones, and the softening term of the tied softening
+  // reads the inactive neighbours' predicted dh/dt. E + W must keep the
+  // global step's budget at the same step factor: measured 8.08e-4 with
+  // bins against 8.14e-4 (fixed softening), 9.08e-4 against 9.28e-4 (tied);
+  // bounds 1.5 times the measured and at most 1.1 times the global step's.
+  // (A homogeneous collapse gives every particle nearly the same step: the
+  // bins take 7 % more updates here, the woken and refined substeps.)
+  const double soft = 2 * 1.3 * 2000.0 / 16;
+  std::uint64_t global_updates = 0, bin_updates = 0;
+  const double global_fixed = collapse_energy_error(0.1, soft, true, 0, &global_updates);
+  const double bins_fixed = collapse_energy_error(0.1, soft, true, 3, &bin_updates);
+  const double global_tied = collapse_energy_error(0.1, 0.0, true, 0);
+  const double bins_tied = collapse_energy_error(0.1, 0.0, true, 3);
+  std::printf(
+      "(E - E0)/|W0|: fixed softening %+.2e global, %+.2e bins; tied %+.2e global, %+.2e bins; "
+      "updates %llu global, %llu bins\n",
+      global_fixed, bins_fixed, global_tied, bins_tied, static_cast<unsigned long long>(global_updates),
+      static_cast<unsigned long long>(bin_updates));
+  EXPECT_NE(bin_updates, global_updates);  // the bins did run
+  EXPECT_LT(std::abs(bins_fixed), 1.2e-3);
+  EXPECT_LT(std::abs(bins_tied), 1.36e-3);
+  EXPECT_LT(std::abs(bins_fixed), 1.1 * std::abs(global_fixed));
+  EXPECT_LT(std::abs(bins_tied), 1.1 * std::abs(global_tied));
 }

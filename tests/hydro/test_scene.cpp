@@ -885,7 +885,7 @@ spacing = 0.05
 }
 
 // numerics.time_bins: read and checked; individual steps are refused where
-// they are not built (ARKODE, self-gravity), naming the key.
+// they are not built (ARKODE), naming the key; self-gravity takes them.
 TEST(Scene, TimeBinsAreReadAndRefusedWhereNotBuilt) {
   const std::string head = R"(
 [run]
@@ -915,5 +915,6 @@ spacing = 0.5
   refused("[numerics]\ntime_bins = 21\n", "numerics.time_bins");
   refused("[numerics]\ntime_bins = 2\ntime_bin_gap = 0\n", "numerics.time_bin_gap");
   refused("[numerics]\nintegrator = \"arkode\"\ntime_bins = 2\n", "built for the leapfrog");
-  refused("[numerics]\ntime_bins = 2\n[physics]\nself_gravity = true\n", "not built for self-gravity");
+  const Scene grav = read("[numerics]\ntime_bins = 2\n[physics]\nself_gravity = true\n");
+  EXPECT_TRUE(grav.sph.self_gravity && grav.sph.time_bins == 2) << "self-gravity runs with time bins";
 }

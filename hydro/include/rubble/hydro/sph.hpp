@@ -250,6 +250,17 @@ class Sph {
   void record_particle_steps(bool on) { record_steps_ = on; }
   /// Those limits of the last evaluation (empty unless recorded).
   const std::vector<double>& particle_steps() const { return particle_dt_; }
+  /// Individual time steps with self-gravity and softening tied to h: the
+  /// smoothing-length rate dh/dt of every particle as the integrator
+  /// predicts it (N values, the active particles' are not read), for the
+  /// softening term (Price & Monaghan 2007), which needs the rates of the
+  /// active particles' inactive neighbours. Null: every rate is this
+  /// evaluation's (one global step).
+  void set_predicted_h_rates(const double* hdot) { predicted_hdot_ = hdot; }
+  /// Whether an evaluation with an active mask needs set_predicted_h_rates.
+  bool needs_predicted_h_rates() const {
+    return effects_.self_gravity && settings_.gravity_softening <= 0 && settings_.gravity_softening_correction;
+  }
 
   /// Wall time of each part of the evaluations so far [s] (for benchmarks).
   struct Profile {
@@ -309,8 +320,9 @@ class Sph {
   NumericalFault fault_;
   std::size_t pairs_ = 0;
   bool record_steps_ = false;
-  const char* active_ = nullptr;     // the evaluation's active particles (null: all)
-  std::vector<double> particle_dt_;  // record_particle_steps only
+  const char* active_ = nullptr;            // the evaluation's active particles (null: all)
+  const double* predicted_hdot_ = nullptr;  // set_predicted_h_rates
+  std::vector<double> particle_dt_;         // record_particle_steps only
   Profile profile_;
 };
 
