@@ -741,7 +741,11 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
     for (std::size_t i = 0; i < n; ++i) support_[i] = 2.0 * h[i];
     tree_.build(positions_, p.mass, support_);
   }
-  tree_.gravity(g, gravity_acc_, potential_);
+  // With an active mask only the groups holding an active particle are
+  // walked (each active particle's sum is the one the full walk gives); the
+  // others keep their last acceleration and potential, so the potential
+  // energy is the state's where every particle is active (a block's end).
+  tree_.gravity(g, gravity_acc_, potential_, {}, active_ ? std::span<const char>(active_, n) : std::span<const char>());
   double w = 0.0;
   for (std::size_t i = 0; i < n; ++i) w += 0.5 * p.mass[i] * potential_[i];  // index order: deterministic
   potential_energy_ = w;
