@@ -57,11 +57,12 @@ TEST(Sedov, ShockRadiusFollowsTheSimilaritySolution) {
     std::printf("Sedov t = %.3f: shock radius %.4f, similarity solution %.4f (%+.1f %%); L1 density error %.4f\n", t, R,
                 R_exact, 100.0 * (R / R_exact - 1.0),
                 problems::sedov_density_l1(b.particles, sph.density(), gamma, E, t));
-    EXPECT_NEAR(R, R_exact, 0.05 * R_exact) << "t = " << t;
+    // measured +2.1 % (t = 0.02) and +1.0 % (t = 0.035): 1.5 times the larger
+    EXPECT_NEAR(R, R_exact, 0.032 * R_exact) << "t = " << t;
   }
   auto tot = totals(b.particles, b.particles.state.data());
   double E0 = E + 1e-6 * E;  // blast plus the cold background's internal energy
   std::printf("Sedov energy: %.6f (initial %.6f, %+.2e relative)\n", tot.total_energy(), E0,
               tot.total_energy() / E0 - 1.0);
-  EXPECT_NEAR(tot.total_energy(), E0, 1e-2 * E0);
+  EXPECT_NEAR(tot.total_energy(), E0, 5e-4 * E0);  // +3.45e-4 measured
 }

@@ -432,9 +432,10 @@ TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
       "spinning cylinder (%zu particles, %d steps to a quarter turn): rms error of sigma_r %.2e -> %.2e, "
       "sigma_theta %.2e -> %.2e (of the centre stress %.3g Pa); rms radial speed %.2e of omega R\n",
       p.n, steps, e0[0], e1[0], e0[1], e1[1], scale, e1[2]);
-  EXPECT_LT(e1[0], 0.1);
-  EXPECT_LT(e1[1], 0.1);
-  EXPECT_LT(e1[2], 0.05);
+  // measured 4.62e-2, 4.93e-2 and 4.79e-4: bounds 1.5 times those
+  EXPECT_LT(e1[0], 6.9e-2);
+  EXPECT_LT(e1[1], 7.4e-2);
+  EXPECT_LT(e1[2], 7.2e-4);
 }
 
 // Colliding elastic rings (Gray, Monaghan & Swift 2001; problems::

@@ -126,8 +126,13 @@ TEST(Dynamics, PlummerSphereStaysInVirialEquilibrium) {
     }
   }
   const Totals t = sys.totals();
-  EXPECT_LT(worst, 0.05);
-  EXPECT_LT(std::abs(t.energy() / t0.energy() - 1), 2e-3);               // 4.5e-4 measured
+  // Measured: the virial ratio within 0.6 % of 1 on an AVX2 host and 0.87 %
+  // on an AVX-512 one (the tree's sums are compiled for each instruction
+  // set and chosen at run time, so the orbits differ), as expected from the
+  // N^-1/2 = 1 % fluctuations of 2T/|W| at N = 1e4; the energy at the end
+  // 4.5e-4 and 2.75e-4. Bounds 1.5 times the larger.
+  EXPECT_LT(worst, 1.3e-2);
+  EXPECT_LT(std::abs(t.energy() / t0.energy() - 1), 6.8e-4);
   EXPECT_LT(relative_momentum(t, t0, std::sqrt(2 * t0.kinetic)), 1e-3);  // tree forces are not pairwise symmetric
 }
 
