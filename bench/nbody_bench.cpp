@@ -13,7 +13,8 @@
 // --filling: the share of the cloud's volume the bodies fill; --sigma: the
 // bodies' random velocity per axis, in units of the escape speed from the
 // cloud's edge, sqrt(2 G M / R) (0: a cold cloud; the collision-heavy case
-// of docs/performance.md uses 0.2, about 850 merges per step at N = 1e5).
+// of docs/performance.md is --filling 0.03 --sigma 0.35, about 860 merges
+// per step at N = 1e5).
 #include <omp.h>
 
 #include <algorithm>

@@ -268,8 +268,8 @@ TEST(Collisions, NewtonsCradleResolvesSimultaneousContactsInOrder) {
 TEST(Collisions, CrowdedHotCloudGivesTheSameStateOnOneAndTwoThreads) {
   // Hard case for the event-driven drift: 4000 spheres filling 20 % of a
   // cloud with random velocities of 0.3 escape speeds, so that every step
-  // resolves over a hundred mergers (the collision-heavy benchmark of
-  // docs/performance.md at a smaller N). The events are resolved in time
+  // resolves over a hundred mergers (like the collision-heavy benchmark of
+  // docs/performance.md, smaller and denser). The events are resolved in time
   // order on one thread while the candidate pairs, their first predictions
   // and the mergers' potential-energy terms are computed in parallel: the
   // state after ten steps must be the same to the bit on one and two
