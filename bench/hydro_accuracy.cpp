@@ -56,14 +56,7 @@ std::unique_ptr<Integrator> make(const Choice& c, Sph& sph, Particles& p) {
 }
 
 // Kinetic plus internal energy (the stress work goes into u).
-double energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.n; ++i) {
-    const double vx = p.var(VX)[i], vy = p.var(VY)[i], vz = p.var(VZ)[i];
-    e += p.mass[i] * (0.5 * (vx * vx + vy * vy + vz * vz) + p.var(U)[i]);
-  }
-  return e;
-}
+double energy(const Particles& p) { return totals(p, p.state.data()).total_energy(); }
 
 // The densities of the final state: one more evaluation (kernel-summed or
 // evolved, as the run uses them).

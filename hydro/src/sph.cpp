@@ -845,9 +845,13 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     lap(profile_.gravity);
     const std::size_t total = static_cast<std::size_t>(p.layout.nvar) * n;
     std::size_t first = total;
+    const auto nvar = static_cast<std::size_t>(p.layout.nvar);
 #pragma omp parallel for schedule(static) reduction(min : first)
-    for (std::size_t k = 0; k < total; ++k)
-      if (!std::isfinite(dydt[k]) && (!active || active[k % n])) first = std::min(first, k);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (active && !active[i]) continue;
+      for (std::size_t v = 0; v < nvar; ++v)
+        if (!std::isfinite(dydt[v * n + i])) first = std::min(first, v * n + i);
+    }
     if (first < total)
       fault_ = {true, first % n, "rate of " + var_name(p.layout, static_cast<int>(first / n)), dydt[first]};
     return limit;

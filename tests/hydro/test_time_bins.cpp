@@ -14,14 +14,7 @@
 using namespace rubble::hydro;
 
 namespace {
-double energy(const Particles& p) {
-  double e = 0;
-  for (std::size_t i = 0; i < p.n; ++i) {
-    const double vx = p.var(VX)[i], vy = p.var(VY)[i], vz = p.var(VZ)[i];
-    e += p.mass[i] * (0.5 * (vx * vx + vy * vy + vz * vz) + p.var(U)[i]);
-  }
-  return e;
-}
+double energy(const Particles& p) { return totals(p, p.state.data()).total_energy(); }
 
 struct SedovRun {
   double l1, energy_change, overshoot;
