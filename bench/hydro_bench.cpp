@@ -97,14 +97,14 @@ int main(int argc, char** argv) {
     p.var(H)[i] = eta * dx;
     p.mass[i] = rho * dx * dx * dx;
     p.id[i] = static_cast<std::int64_t>(i);
-    if (layout.stress >= 0)
-      for (int c = 0; c < 5; ++c) p.var(layout.stress + c)[i] = 1e5 * r.normal();
-    if (layout.distention >= 0) p.var(layout.distention)[i] = solid.alpha0();
+    if (layout[Field::stress] >= 0)
+      for (int c = 0; c < 5; ++c) p.var(layout[Field::stress] + c)[i] = 1e5 * r.normal();
+    if (layout[Field::distention] >= 0) p.var(layout[Field::distention])[i] = solid.alpha0();
   }
   // The lattice is set-up only: freed, so that the peak RSS is the solver's
   // (until 2026-12-16 it stayed alive and added 24 B per particle).
   std::vector<Point>().swap(pts);
-  if (layout.damage >= 0) {
+  if (layout[Field::damage] >= 0) {
     FlawBody all{solid.flaws(), std::vector<std::size_t>(p.n), 1.0, 0};
     for (std::size_t i = 0; i < p.n; ++i) all.members[i] = i;
     seed_flaws({all}, 1, p);

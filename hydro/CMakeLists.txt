@@ -15,6 +15,7 @@ add_library(rubble_hydro
   src/models/epsilon_alpha.cpp
   src/models/filling_factor.cpp
   src/models/flaws.cpp
+  src/models/grady_kipp.cpp
   src/models/p_alpha.cpp
   src/models/tensor_damage.cpp
   src/models/von_mises.cpp

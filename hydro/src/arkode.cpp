@@ -47,15 +47,28 @@ class Arkode : public Integrator {
                                    s_.atol_velocity, s_.atol_velocity, s_.atol_velocity,
                                    s_.atol_density,  s_.atol_energy,   s_.atol_smoothing_length};
     per_var.resize(static_cast<std::size_t>(l.nvar), 0.0);
-    if (l.stress >= 0)
-      for (int c = 0; c < 5; ++c) per_var[static_cast<std::size_t>(l.stress + c)] = s_.atol_stress;
-    if (l.damage >= 0) per_var[static_cast<std::size_t>(l.damage)] = s_.atol_damage;
-    if (l.damage_tensor >= 0)
-      for (int c = 0; c < 6; ++c) per_var[static_cast<std::size_t>(l.damage_tensor + c)] = s_.atol_damage;
-    if (l.plastic_strain >= 0)
-      for (int c = 0; c < 5; ++c) per_var[static_cast<std::size_t>(l.plastic_strain + c)] = s_.atol_strain;
-    if (l.distention >= 0) per_var[static_cast<std::size_t>(l.distention)] = s_.atol_distention;
-    if (l.volumetric_strain >= 0) per_var[static_cast<std::size_t>(l.volumetric_strain)] = s_.atol_distention;
+    for (int f = 0; f < field_count; ++f) {
+      const int first = l.first[static_cast<std::size_t>(f)];
+      if (first < 0) continue;
+      double atol = 0.0;  // FieldTolerance::relative_only
+      switch (field_table[f].tolerance) {
+        case FieldTolerance::stress:
+          atol = s_.atol_stress;
+          break;
+        case FieldTolerance::damage:
+          atol = s_.atol_damage;
+          break;
+        case FieldTolerance::strain:
+          atol = s_.atol_strain;
+          break;
+        case FieldTolerance::distention:
+          atol = s_.atol_distention;
+          break;
+        case FieldTolerance::relative_only:
+          break;
+      }
+      for (int c = 0; c < field_table[f].blocks; ++c) per_var[static_cast<std::size_t>(first + c)] = atol;
+    }
     for (int v = 0; v < l.nvar; ++v)
       for (std::size_t i = 0; i < n; ++i) a[static_cast<std::size_t>(v) * n + i] = per_var[static_cast<std::size_t>(v)];
     mem_ = ERKStepCreate(&Arkode::rhs, t, y_, ctx_);

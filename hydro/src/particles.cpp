@@ -5,34 +5,25 @@
 
 namespace rubble::hydro {
 
-Layout Layout::with(bool stress, bool damage, bool distention, bool volumetric_strain, bool damage_tensor,
-                    bool reference_density) {
+Layout Layout::with(FieldSet fields) {
   Layout l;
-  if (stress) l.stress = l.nvar, l.nvar += 5;
-  if (damage) l.damage = l.nvar, l.nvar += 1;
-  if (distention) l.distention = l.nvar, l.nvar += 1;
-  if (volumetric_strain) l.volumetric_strain = l.nvar, l.nvar += 1;
-  if (damage_tensor) l.damage_tensor = l.nvar, l.nvar += 6;
-  if (damage_tensor) l.plastic_strain = l.nvar, l.nvar += 5;
-  if (reference_density) l.reference_density = l.nvar, l.nvar += 1;
+  for (int f = 0; f < field_count; ++f)
+    if (fields.has(static_cast<Field>(f))) {
+      l.first[static_cast<std::size_t>(f)] = l.nvar;
+      l.nvar += field_table[f].blocks;
+    }
   return l;
 }
 
 std::string var_name(const Layout& l, int v) {
   static const char* base[] = {"x", "y", "z", "vx", "vy", "vz", "density", "internal energy", "smoothing length"};
-  static const char* stress[] = {"xx", "yy", "xy", "xz", "yz"};
   if (v >= 0 && v < NVAR) return base[v];
-  if (l.stress >= 0 && v >= l.stress && v < l.stress + 5)
-    return std::string("deviatoric stress ") + stress[v - l.stress];
-  if (v == l.damage) return "damage (cube root)";
-  if (v == l.distention) return "distention";
-  if (v == l.volumetric_strain) return "volumetric strain";
-  if (v == l.reference_density) return "reference density";
-  static const char* sym[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
-  if (l.damage_tensor >= 0 && v >= l.damage_tensor && v < l.damage_tensor + 6)
-    return std::string("damage tensor (cube root) ") + sym[v - l.damage_tensor];
-  if (l.plastic_strain >= 0 && v >= l.plastic_strain && v < l.plastic_strain + 5)
-    return std::string("pseudo-plastic strain ") + stress[v - l.plastic_strain];
+  for (int f = 0; f < field_count; ++f) {
+    const int b = l.first[static_cast<std::size_t>(f)];
+    const FieldInfo& info = field_table[f];
+    if (b < 0 || v < b || v >= b + info.blocks) continue;
+    return info.components ? std::string(info.name) + " " + info.components[v - b] : std::string(info.name);
+  }
   return "?";
 }
 

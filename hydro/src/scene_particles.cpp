@@ -160,11 +160,11 @@ Particles build_particles(const Scene& sc) {
   std::vector<FlawBody> flaw_bodies;
   for (std::size_t i = 0; i < n; ++i) {
     const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
-    if (s.porous()) p.var(layout.distention)[i] = s.alpha0();
-    if (s.filling()) p.var(layout.reference_density)[i] = p.var(RHO)[i];  // unstressed at t = 0
-    if (s.scalar_damage()) p.var(layout.damage)[i] = std::cbrt(s.flaws()->initial_damage);
+    if (s.porous()) p.var(layout[Field::distention])[i] = s.alpha0();
+    if (s.filling()) p.var(layout[Field::reference_density])[i] = p.var(RHO)[i];  // unstressed at t = 0
+    if (s.scalar_damage()) p.var(layout[Field::damage])[i] = std::cbrt(s.flaws()->initial_damage);
     if (s.tensor_damage())
-      for (int k = 0; k < 3; ++k) p.var(layout.damage_tensor + k)[i] = std::cbrt(s.flaws()->initial_damage);
+      for (int k = 0; k < 3; ++k) p.var(layout[Field::damage_tensor] + k)[i] = std::cbrt(s.flaws()->initial_damage);
   }
   for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
     const std::size_t first = flaw_bodies.size();
@@ -238,7 +238,7 @@ void apply_spin_equilibrium(const Scene& sc, std::size_t bi, Particles& p) {
   const double nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
   const double w = b.angular_velocity[a], rw2 = b.density * w * w;
   const double R2 = b.shape.radius * b.shape.radius, a2 = b.shape.inner_radius * b.shape.inner_radius;
-  const int st = p.layout.stress;
+  const int st = p.layout[Field::stress];
   for (std::size_t i = 0; i < p.n; ++i) {
     if (p.body[i] != static_cast<std::int32_t>(bi)) continue;
     Vec3 e_r{0, 0, 0};

@@ -74,7 +74,7 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     }
     return t;
   };
-  const std::vector<double> stress = traceless(l.stress), plastic_strain = traceless(l.plastic_strain);
+  const std::vector<double> stress = traceless(l[Field::stress]), plastic_strain = traceless(l[Field::plastic_strain]);
   if (sph.effects().fracture || sph.effects().compaction_damage) {
     damage.resize(p.n);
     for (std::size_t i = 0; i < p.n; ++i) damage[i] = sph.damage(p, p.state.data(), i);
@@ -83,16 +83,17 @@ void write_state(const std::filesystem::path& path, const Scene& scene, const co
     total_flaws.resize(p.n);
     for (std::size_t i = 0; i < p.n; ++i) total_flaws[i] = static_cast<std::int32_t>(p.flaw_count(i));
   }
-  if (l.distention >= 0 || l.reference_density >= 0) {  // alpha, or rho_s/rho for the filling-factor model
+  if (l[Field::distention] >= 0 ||
+      l[Field::reference_density] >= 0) {  // alpha, or rho_s/rho for the filling-factor model
     alpha.assign(p.n, 1.0);
     for (std::size_t i = 0; i < p.n; ++i) {
       const SolidModel& s = scene.materials[static_cast<std::size_t>(p.material[i])].solid;
-      if (s.porous()) alpha[i] = p.var(l.distention)[i];
+      if (s.porous()) alpha[i] = p.var(l[Field::distention])[i];
       else if (const FillingFactor* f = s.filling_factor()) alpha[i] = f->matrix_density / sph.density()[i];
     }
   }
   std::vector<double> damage_tensor;
-  if (l.damage_tensor >= 0) {
+  if (l[Field::damage_tensor] >= 0) {
     damage_tensor.resize(6 * p.n);
     for (std::size_t i = 0; i < p.n; ++i) {
       auto D = sph.damage_tensor(p, p.state.data(), i);

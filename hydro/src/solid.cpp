@@ -8,6 +8,7 @@
 
 #include "rubble/core/units.hpp"
 #include "rubble/hydro/materials.hpp"
+#include "models/step.hpp"
 
 namespace rubble::hydro {
 
@@ -158,6 +159,21 @@ double porous_sound_speed(const SolidModel& s, double alpha, double rho, double 
   else if (const EpsilonAlpha* m = s.epsilon_alpha())
     c2 = epsilon_alpha_sound_speed_squared(*m, alpha, rho, eps_v, state);
   return c2 > 0.0 && std::isfinite(c2) ? std::min(std::sqrt(c2), state.sound_speed) : state.sound_speed;
+}
+
+// The strength models' common rate (the Jaumann form of Hooke's law).
+void models::jaumann_rate(const double* L, double c, double Axx, double Ayy, double Axy, double Axz, double Ayz,
+                          double* out, std::size_t stride) {
+  const double exx = L[0], eyy = L[4], ezz = L[8];
+  const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
+  const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
+  const double tr = (exx + eyy + ezz) / 3.0, Azz = -Axx - Ayy;
+  // (W A - A W) with W = [[0, wxy, wxz], [-wxy, 0, wyz], [-wxz, -wyz, 0]].
+  out[0] = c * (exx - tr) + 2.0 * (wxy * Axy + wxz * Axz);
+  out[stride] = c * (eyy - tr) + 2.0 * (-wxy * Axy + wyz * Ayz);
+  out[2 * stride] = c * exy + wxy * (Ayy - Axx) + wxz * Ayz + wyz * Axz;
+  out[3 * stride] = c * exz + wxz * (Azz - Axx) + wxy * Ayz - wyz * Axy;
+  out[4 * stride] = c * eyz + wyz * (Azz - Ayy) - wxy * Axz - wxz * Axy;
 }
 
 }  // namespace rubble::hydro

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "models/step.hpp"
 #include "sph_gradient.hpp"
 
 namespace rubble::hydro {
@@ -23,20 +24,14 @@ std::string Effects::describe() const {
   if (xsph) s += ", XSPH";
   if (conductivity) s += ", artificial conductivity";
   s += density_summation ? ", density summation" : ", continuity equation";
-  if (strength) s += ", strength (Hooke/Jaumann, yield limiter)";
+  for (const char* m : models) s += std::string(", ") + m;
   if (artificial_stress) s += ", artificial stress";
-  if (scalar_damage) s += ", fracture (Grady-Kipp Weibull flaws, scalar damage)";
-  if (tensor_damage) s += ", fracture (Weibull flaws, tensor damage)";
-  if (porosity) s += volumetric_strain ? ", porosity (P-alpha or epsilon-alpha)" : ", porosity (P-alpha)";
   if (compaction_damage) s += ", compaction damage";
-  if (filling_factor) s += ", filling-factor porosity (Sirono / Guettler)";
   if (self_gravity) s += ", self-gravity (tree)";
   return s;
 }
 
-Layout Effects::layout() const {
-  return Layout::with(strength, scalar_damage, porosity, volumetric_strain, tensor_damage, filling_factor);
-}
+Layout Effects::layout() const { return Layout::with(evolved); }
 
 std::string Effects::fields() const {
   std::string s =
@@ -44,12 +39,26 @@ std::string Effects::fields() const {
       "MaterialIDs BodyIDs";
   if (strength) s += " DeviatoricStress";
   if (fracture || compaction_damage) s += " Damage";
-  if (tensor_damage) s += " DamageTensor PseudoPlasticStrain";
+  if (evolved.has(Field::damage_tensor)) s += " DamageTensor PseudoPlasticStrain";
   if (fracture) s += " ActiveFlaws TotalFlaws";
-  if (porosity || filling_factor) s += " Distention";
+  if (porosity || evolved.has(Field::reference_density)) s += " Distention";
   if (self_gravity) s += " Potential";
   return s;
 }
+
+namespace {
+// The effect and fields of a material's model of one kind, into e.
+template <class Kind>
+void add_model(const std::optional<Kind>& kind, Effects& e) {
+  if (!kind) return;
+  std::visit(
+      [&](const auto& m) {
+        e.evolved |= m.evolves;
+        if (std::find(e.models.begin(), e.models.end(), m.effect) == e.models.end()) e.models.push_back(m.effect);
+      },
+      *kind);
+}
+}  // namespace
 
 Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) {
   Effects e;
@@ -61,14 +70,14 @@ Effects effects_of(const SphSettings& s, const std::vector<SolidModel>& solids) 
   e.xsph = s.xsph != 0.0;
   e.conductivity = s.conductivity != 0.0;
   e.density_summation = s.density_summation;
+  // Strength models first, then fracture, then porosity, for the log.
+  for (const auto& m : solids) add_model(m.strength, e);
+  for (const auto& m : solids) add_model(m.fracture, e);
+  for (const auto& m : solids) add_model(m.porosity, e);
   for (const auto& m : solids) {
     e.strength = e.strength || m.has_strength();
     e.fracture = e.fracture || m.fractures();
-    e.scalar_damage = e.scalar_damage || m.scalar_damage();
-    e.tensor_damage = e.tensor_damage || m.tensor_damage();
     e.porosity = e.porosity || m.porous();
-    e.volumetric_strain = e.volumetric_strain || m.epsilon_alpha();
-    e.filling_factor = e.filling_factor || m.filling();
     e.compaction_damage = e.compaction_damage || m.compaction_damage();
   }
   e.artificial_stress = e.strength && s.artificial_stress != 0.0;
@@ -203,43 +212,12 @@ double second_invariant(const Sym& s) {
   return 0.5 * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) + s[3] * s[3] + s[4] * s[4] + s[5] * s[5];
 }
 
-Eigen::Matrix3d to_matrix(const Sym& s) {
-  Eigen::Matrix3d m;
-  m << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
-  return m;
-}
-
-double max_principal(const Sym& s) {
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-  es.computeDirect(to_matrix(s), Eigen::EigenvaluesOnly);
-  return es.eigenvalues()(2);  // increasing order
-}
-
-// Tensor damage: T (the cube-root damage tensor) of particle i, and its store.
-SymTensor cube_root_damage(const Particles& p, const double* y, std::size_t i) {
-  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
-  SymTensor t;
-  for (std::size_t c = 0; c < 6; ++c) t[c] = y[(b + c) * n + i];
-  return t;
-}
-
-void store(const SymTensor& T, const Particles& p, double* y, std::size_t i) {
-  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.damage_tensor);
-  for (std::size_t c = 0; c < 6; ++c) y[(b + c) * n + i] = T[c];
-}
-
-// The strain that activates tensor damage: particle i's pseudo-plastic strain
-// and its undamaged pressure.
-ActivatingStrain activating_strain(const Particles& p, const double* y, std::size_t i, double pressure, double K) {
-  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout.plastic_strain);
-  return {{y[b * n + i], y[(b + 1) * n + i], y[(b + 2) * n + i], y[(b + 3) * n + i], y[(b + 4) * n + i]}, pressure, K};
-}
-
 }  // namespace
 
 std::array<double, 6> Sph::damage_tensor(const Particles& p, const double* y, std::size_t i) const {
-  if (p.layout.damage_tensor < 0 || !solids_[static_cast<std::size_t>(p.material[i])].tensor_damage()) return {};
-  return tensor_damage_state(cube_root_damage(p, y, i)).D;
+  if (p.layout[Field::damage_tensor] < 0 || !solids_[static_cast<std::size_t>(p.material[i])].tensor_damage())
+    return {};
+  return tensor_damage_state(models::cube_root_damage(p, y, i)).D;
 }
 
 double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
@@ -247,13 +225,13 @@ double Sph::damage(const Particles& p, const double* y, std::size_t i) const {
   const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
   double D = 0.0;
   if (s.scalar_damage()) {
-    double d = y[static_cast<std::size_t>(p.layout.damage) * n + i];
+    double d = y[static_cast<std::size_t>(p.layout[Field::damage]) * n + i];
     D = d * d * d;
   } else if (s.tensor_damage()) {
-    D = largest_tensor_damage(cube_root_damage(p, y, i));
+    D = largest_tensor_damage(models::cube_root_damage(p, y, i));
   }
   if (s.compaction_damage() && s.alpha0() > 1.0) {
-    double a = y[static_cast<std::size_t>(p.layout.distention) * n + i];
+    double a = y[static_cast<std::size_t>(p.layout[Field::distention]) * n + i];
     D += 1.0 - (a - 1.0) / (s.alpha0() - 1.0);
   }
   return std::clamp(D, 0.0, 1.0);
@@ -268,15 +246,15 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   if (pressure) {
     ls.eos.pressure = pressure[i];  // from this evaluation's EOS pass
   } else if (const FillingFactor* f = s.filling_factor()) {
-    ls.eos.pressure = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
+    ls.eos.pressure = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout[Field::reference_density]) * n + i]);
   } else {
-    double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout.distention) * n + i] : 1.0;
+    double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout[Field::distention]) * n + i] : 1.0;
     ls.eos = evaluate_porous(materials_[mi], rho, y[U * n + i], alpha);
   }
   const double P = ls.eos.pressure;
   TensorDamageState td{};
   if (s.tensor_damage()) {  // one decomposition of T gives D and its largest value
-    td = tensor_damage_state(cube_root_damage(p, y, i));
+    td = tensor_damage_state(models::cube_root_damage(p, y, i));
     ls.damage = td.largest;
     ls.damage_tensor = td.D;
   } else {
@@ -284,7 +262,7 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   }
   const double D = ls.damage;
   if (s.has_strength()) {
-    const double* S = y + static_cast<std::size_t>(p.layout.stress) * n + i;
+    const double* S = y + static_cast<std::size_t>(p.layout[Field::stress]) * n + i;
     double sxx = S[0], syy = S[n], sxy = S[2 * n], sxz = S[3 * n], syz = S[4 * n];
     ls.S = {sxx, syy, -(sxx + syy), sxy, sxz, syz};
     double j2 = second_invariant(ls.S);
@@ -309,7 +287,7 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
 
 void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& bad) {
   const std::size_t n = p.n;
-  const int dist = p.layout.distention;
+  const int dist = p.layout[Field::distention];
   bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::size_t i = 0; i < n; ++i) {
@@ -320,7 +298,7 @@ void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& ba
     }
     const std::size_t mi = static_cast<std::size_t>(p.material[i]);
     if (const FillingFactor* f = solids_[mi].filling_factor()) {  // the filling-factor model replaces the EOS
-      pressure_[i] = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout.reference_density) * n + i]);
+      pressure_[i] = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout[Field::reference_density]) * n + i]);
       sound_speed_[i] = std::sqrt(ff_bulk_modulus(*f, rho / f->matrix_density) / rho);
       if (effects_.porosity) viscosity_speed_[i] = sound_speed_[i];  // a scene that also has P-alpha or eps-alpha
       continue;
@@ -331,7 +309,7 @@ void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& ba
     pressure_[i] = s.pressure;
     sound_speed_[i] = s.sound_speed;
     if (effects_.porosity) {
-      const int ev = p.layout.volumetric_strain;
+      const int ev = p.layout[Field::volumetric_strain];
       viscosity_speed_[i] = porous ? porous_sound_speed(solids_[mi], alpha, rho,
                                                         ev >= 0 ? y[static_cast<std::size_t>(ev) * n + i] : 0.0, s)
                                    : s.sound_speed;
@@ -359,7 +337,7 @@ void Sph::stress_pass(const Particles& p, const double* y) {
     }
     if (effects_.artificial_stress) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es;
-      es.computeDirect(to_matrix(ls.sigma));
+      es.computeDirect(models::to_matrix(ls.sigma));
       Eigen::Vector3d r;
       for (int a = 0; a < 3; ++a) r(a) = es.eigenvalues()(a) > 0.0 ? -eps * es.eigenvalues()(a) * k : 0.0;
       Eigen::Matrix3d Rm = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
@@ -369,107 +347,28 @@ void Sph::stress_pass(const Particles& p, const double* y) {
   }
 }
 
-namespace {
-
-// The Jaumann rate of a traceless symmetric tensor A (xx yy xy xz yz, zz =
-// -xx - yy) under the velocity gradient L (row-major, L_ab = dv_a/dx_b):
-// dA/dt = c (eps - tr(eps)/3 I) + W A - A W, with eps and W the symmetric and
-// antisymmetric parts of L; written to out[0], out[stride], ... (5 values).
-void jaumann_rate(const double* L, double c, double Axx, double Ayy, double Axy, double Axz, double Ayz, double* out,
-                  std::size_t stride) {
-  const double exx = L[0], eyy = L[4], ezz = L[8];
-  const double exy = 0.5 * (L[1] + L[3]), exz = 0.5 * (L[2] + L[6]), eyz = 0.5 * (L[5] + L[7]);
-  const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
-  const double tr = (exx + eyy + ezz) / 3.0, Azz = -Axx - Ayy;
-  // (W A - A W) with W = [[0, wxy, wxz], [-wxy, 0, wyz], [-wxz, -wyz, 0]].
-  out[0] = c * (exx - tr) + 2.0 * (wxy * Axy + wxz * Axz);
-  out[stride] = c * (eyy - tr) + 2.0 * (-wxy * Axy + wyz * Ayz);
-  out[2 * stride] = c * exy + wxy * (Ayy - Axx) + wxz * Ayz + wyz * Axz;
-  out[3 * stride] = c * exz + wxz * (Azz - Axx) + wxy * Ayz - wyz * Axy;
-  out[4 * stride] = c * eyz + wyz * (Azz - Ayy) - wxy * Axz - wxz * Axy;
-}
-
-}  // namespace
-
-// Rates of the solid variables: Hooke's law in Jaumann form for S, crack
-// growth for the damage, P-alpha for the distention.
+// Rates of the solid fields: Hooke's law in Jaumann form for S (every
+// strength model), then the material's fracture and porosity models' own
+// (models/step.hpp).
 void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
   const std::size_t n = p.n;
   const Layout& l = p.layout;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (active_ && !active_[i]) continue;
-    const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
+    for (int b = NVAR; b < l.nvar; ++b) dydt[static_cast<std::size_t>(b) * n + i] = 0.0;
+    const std::size_t mi = static_cast<std::size_t>(p.material[i]);
+    const SolidModel& s = solids_[mi];
     const double rho = density_[i];
     SolidState ls;
-    bool need_state = s.has_strength() || s.fractures();
-    if (need_state) ls = solid_state(p, y, i, rho, pressure_.data());
-    if (l.stress >= 0) {
-      double* dS = dydt + static_cast<std::size_t>(l.stress) * n + i;
-      if (s.has_strength()) {
-        const auto& S = ls.S;
-        jaumann_rate(gradv_.data() + 9 * i, 2.0 * shear_modulus_at(s, rho), S[0], S[1], S[3], S[4], S[5], dS, n);
-      } else {
-        for (int c = 0; c < 5; ++c) dS[static_cast<std::size_t>(c) * n] = 0.0;
-      }
-    }
-    if (l.damage >= 0) {
-      double& dd = dydt[static_cast<std::size_t>(l.damage) * n + i];
-      dd = 0.0;
-      if (s.scalar_damage() && p.has_flaws()) {
-        const double d = y[static_cast<std::size_t>(l.damage) * n + i];
-        const std::uint32_t nf = p.flaw_count(i);
-        const std::uint32_t active =
-            std::max(opened_flaws(p, i, scalar_strain(max_principal(ls.sigma), ls.damage, s.youngs_modulus())),
-                     static_cast<std::uint32_t>(p.active_flaws[i]));
-        if (scalar_damage_grows(d, active, nf))
-          dd = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
-      }
-    }
-    if (l.damage_tensor >= 0) {
-      // Tensor damage: the Grady-Kipp growth along each tensile principal
-      // direction e of the undamaged stress, dT/dt = sum (c_g/R_s) e e, while
-      // that direction has an active flaw and e.T.e < (n_active/n_flaws)^(1/3).
-      double* dT = dydt + static_cast<std::size_t>(l.damage_tensor) * n + i;
-      for (std::size_t c = 0; c < 6; ++c) dT[c * n] = 0.0;
-      if (s.tensor_damage() && p.has_flaws()) {
-        const double rate = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, rho, y[H * n + i]);
-        const SymTensor r = tensor_damage_rate(cube_root_damage(p, y, i), ls.damage_tensor,
-                                               activating_strain(p, y, i, ls.eos.pressure, s.bulk_modulus), rate, p, i);
-        for (std::size_t c = 0; c < 6; ++c) dT[c * n] = r[c];
-      }
-    }
-    if (l.plastic_strain >= 0) {
-      // Spheral's pseudo-plastic strain (ADRC n.d. eq. 4): its Jaumann rate is
-      // (1/G) dS/dt of Hooke's law before the yield limiter, twice the
-      // deviatoric strain rate, so it grows on where the yield caps S.
-      const std::size_t b = static_cast<std::size_t>(l.plastic_strain);
-      double* dE = dydt + b * n + i;
-      if (s.tensor_damage() && s.has_strength()) {
-        const double* E = y + b * n + i;
-        jaumann_rate(gradv_.data() + 9 * i, 2.0, E[0], E[n], E[2 * n], E[3 * n], E[4 * n], dE, n);
-      } else {
-        for (std::size_t c = 0; c < 5; ++c) dE[c * n] = 0.0;
-      }
-    }
-    if (l.reference_density >= 0) dydt[static_cast<std::size_t>(l.reference_density) * n + i] = 0.0;
-    if (l.distention >= 0) {
-      double& da = dydt[static_cast<std::size_t>(l.distention) * n + i];
-      da = 0.0;
-      if (const PAlpha* m = s.p_alpha())
-        da = distention_rate(*m, s.bulk_modulus, materials_[static_cast<std::size_t>(p.material[i])],
-                             y[static_cast<std::size_t>(l.distention) * n + i], rho, y[U * n + i], dydt[RHO * n + i],
-                             dydt[U * n + i]);
-    }
-    if (l.volumetric_strain >= 0) {
-      // epsilon-alpha: d eps_v/dt = -(drho/dt)/rho; alpha follows alpha(eps_v) under compaction only.
-      double& de = dydt[static_cast<std::size_t>(l.volumetric_strain) * n + i];
-      de = -dydt[RHO * n + i] / rho;
-      if (const EpsilonAlpha* m = s.epsilon_alpha())
-        dydt[static_cast<std::size_t>(l.distention) * n + i] =
-            epsilon_alpha_rate(*m, y[static_cast<std::size_t>(l.volumetric_strain) * n + i],
-                               y[static_cast<std::size_t>(l.distention) * n + i], de);
-    }
+    if (s.has_strength() || s.fractures()) ls = solid_state(p, y, i, rho, pressure_.data());
+    const double* gradv = s.has_strength() ? gradv_.data() + 9 * i : nullptr;
+    const models::RatePoint at{p, i, s, materials_[mi], rho, ls, gradv, y, dydt};
+    if (s.has_strength())
+      models::jaumann_rate(gradv, 2.0 * shear_modulus_at(s, rho), ls.S[0], ls.S[1], ls.S[3], ls.S[4], ls.S[5],
+                           &at.rate(Field::stress), n);
+    if (s.fracture) std::visit([&](const auto& m) { models::rates(m, at); }, *s.fracture);
+    if (s.porosity) std::visit([&](const auto& m) { models::rates(m, at); }, *s.porosity);
   }
 }
 
@@ -507,7 +406,7 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
 
 bool Sph::project(Particles& p, double* y, const double* y_old, const char* active) {
   const bool moved = wrap_and_clamp(p, y);
-  if (!effects_.strength && !effects_.fracture && !effects_.porosity && !effects_.filling_factor) return moved;
+  if (effects_.evolved.empty()) return moved;
   const std::size_t n = p.n;
   const Layout& l = p.layout;
   const double* rho_of = effects_.density_summation && density_ ? density_ : y + RHO * n;
@@ -515,70 +414,26 @@ bool Sph::project(Particles& p, double* y, const double* y_old, const char* acti
 #pragma omp parallel for schedule(static) reduction(| : changed)
   for (std::size_t i = 0; i < n; ++i) {
     if (active && !active[i]) continue;
-    const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
-    // 1 <= alpha <= alpha0, and never above the crush curve (epsilon-alpha: alpha(eps_v)).
-    if (const EpsilonAlpha* m = s.epsilon_alpha()) {
-      double& a = y[static_cast<std::size_t>(l.distention) * n + i];
-      const double top =
-          std::min(m->alpha0, epsilon_alpha_curve(*m, y[static_cast<std::size_t>(l.volumetric_strain) * n + i]));
-      const double c = std::clamp(a, 1.0, top);
-      if (c != a) a = c, changed = 1;
-    } else if (const PAlpha* m = s.p_alpha()) {
-      const std::size_t d = static_cast<std::size_t>(l.distention);
-      double& a = y[d * n + i];
-      const PorousPoint start =
-          y_old ? PorousPoint{y_old[RHO * n + i], y_old[U * n + i], y_old[d * n + i]} : PorousPoint{};
-      const double c = p_alpha_project(*m, s.bulk_modulus, materials_[static_cast<std::size_t>(p.material[i])],
-                                       rho_of[i], y[U * n + i], a, y_old ? &start : nullptr);
-      if (c != a) a = c, changed = 1;
-    }
-    if (const FillingFactor* f = s.filling_factor()) {  // plastic flow moves the zero-pressure density
-      double& r = y[static_cast<std::size_t>(l.reference_density) * n + i];
+    const std::size_t mi = static_cast<std::size_t>(p.material[i]);
+    const SolidModel& s = solids_[mi];
+    const models::ProjectPoint at{p, i, s, materials_[mi], rho_of[i], y, y_old};
+    bool c = false;
+    if (s.porosity) c = std::visit([&](const auto& m) { return models::project(m, at); }, *s.porosity) || c;
+    if (s.fracture) c = std::visit([&](const auto& m) { return models::project(m, at); }, *s.fracture) || c;
+    if (s.has_strength() || s.fractures()) {
       const double rho = rho_of[i];
-      if (rho > 0.0 && std::isfinite(rho)) {
-        double nr = ff_return(*f, rho, r);
-        if (nr != r) r = nr, changed = 1;
+      if (rho > 0.0 && std::isfinite(rho)) {  // else the next evaluation reports it
+        // The stress state of the projected distention and damage.
+        const SolidState ls = solid_state(p, y, i, rho);
+        if (s.has_strength() && ls.limiter < 1.0) {
+          double* S = y + static_cast<std::size_t>(l[Field::stress]) * n + i;
+          for (int k = 0; k < 5; ++k) S[static_cast<std::size_t>(k) * n] *= ls.limiter;
+          c = true;
+        }
+        if (s.fracture) c = std::visit([&](const auto& m) { return models::activate(m, at, ls); }, *s.fracture) || c;
       }
     }
-    if (s.scalar_damage()) {
-      double& d = y[static_cast<std::size_t>(l.damage) * n + i];
-      double old = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
-      if (d < old) d = old, changed = 1;
-    }
-    if (s.tensor_damage()) {  // never decreasing, at most I
-      SymTensor T = cube_root_damage(p, y, i);
-      const SymTensor T_old = y_old ? cube_root_damage(p, y_old, i) : SymTensor{};
-      if (tensor_damage_project(T, y_old ? &T_old : nullptr)) {
-        changed = 1;
-        store(T, p, y, i);
-      }
-    }
-    if (!s.has_strength() && !s.fractures()) continue;
-    const double rho = rho_of[i];
-    if (!(rho > 0.0) || !std::isfinite(rho)) continue;  // the next evaluation reports it
-    SolidState ls = solid_state(p, y, i, rho);
-    if (s.has_strength() && ls.limiter < 1.0) {
-      double* S = y + static_cast<std::size_t>(l.stress) * n + i;
-      for (int c = 0; c < 5; ++c) S[static_cast<std::size_t>(c) * n] *= ls.limiter;
-      changed = 1;
-    }
-    if (s.tensor_damage() && p.has_flaws()) {  // activated flaws: the most along any direction
-      const std::uint32_t opened =
-          tensor_opened_flaws(ls.damage_tensor, activating_strain(p, y, i, ls.eos.pressure, s.bulk_modulus), p, i);
-      p.active_flaws[i] = std::max(p.active_flaws[i], static_cast<std::int32_t>(opened));
-    }
-    if (s.scalar_damage() && p.has_flaws()) {
-      const std::uint32_t nf = p.flaw_count(i);
-      p.active_flaws[i] = std::max(p.active_flaws[i],
-                                   static_cast<std::int32_t>(opened_flaws(
-                                       p, i, scalar_strain(max_principal(ls.sigma), ls.damage, s.youngs_modulus()))));
-      double& d = y[static_cast<std::size_t>(l.damage) * n + i];
-      const double cap = nf ? std::cbrt(static_cast<double>(p.active_flaws[i]) / nf) : 1.0;
-      // Never below the damage before the step (an initial damage may exceed the cap).
-      const double floor = y_old ? y_old[static_cast<std::size_t>(l.damage) * n + i] : 0.0;
-      double c = std::clamp(d, 0.0, std::max(cap, floor));
-      if (c != d) d = c, changed = 1;
-    }
+    if (c) changed = 1;
   }
   return moved || changed != 0;
 }
@@ -835,7 +690,7 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     lap(profile_.prepasses);
     TimestepLimit limit = dispatch<K>(p, y, dydt);
     lap(profile_.pairs);
-    if (effects_.strength || effects_.fracture || effects_.porosity || effects_.filling_factor) solid_rates(p, y, dydt);
+    if (!effects_.evolved.empty()) solid_rates(p, y, dydt);
     lap(profile_.solid);
     if (effects_.self_gravity) {
       if (settings_.gravity_softening <= 0 && settings_.gravity_softening_correction)

@@ -390,7 +390,7 @@ SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
     if (q[0] * q[0] + q[1] * q[1] < R * R) in.push_back(q);
   Particles& p = c.particles;
   p = lattice_particles(in, dx, c.rho0, eta, c.settings, c.solids);
-  const int st = p.layout.stress;
+  const int st = p.layout[Field::stress];
   for (std::size_t i = 0; i < p.n; ++i) {
     const double x = p.var(X)[i], y = p.var(Y)[i], r = std::hypot(x, y);
     const double cs = r > 0 ? x / r : 1.0, sn = r > 0 ? y / r : 0.0;

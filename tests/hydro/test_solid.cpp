@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <variant>
+#include <vector>
 
 #include "rubble/hydro/materials.hpp"
 #include "rubble/hydro/solid.hpp"
@@ -245,4 +248,58 @@ TEST(SolidModels, FillingFactorCurvesAndReturnMap) {
     ASSERT_GE(p, ff_tensile_strength(s, rho / rs) * (1 + 1e-12));
   }
   EXPECT_NEAR(ff_pressure(s, rho, ref), ff_tensile_strength(s, rho / rs), 1e-9 * 2e3);
+}
+
+// The field table is what the layout, the variable names and the ARKODE
+// tolerances read (particles.hpp): every block of a layout with every field
+// belongs to exactly one field and has a name, and each registered model's
+// layout carries the blocks of the fields it declares and no others.
+namespace {
+int blocks_of(FieldSet fields) {
+  int b = 0;
+  for (int f = 0; f < field_count; ++f)
+    if (fields.has(static_cast<Field>(f))) b += field_table[f].blocks;
+  return b;
+}
+template <class M>
+void check_model(const char* kind) {
+  const Layout l = Layout::with(M::evolves);
+  EXPECT_FALSE(M::evolves.empty()) << kind << " model " << M::name << " evolves no field";
+  EXPECT_EQ(l.nvar, NVAR + blocks_of(M::evolves)) << kind << " model " << M::name;
+  for (int f = 0; f < field_count; ++f)
+    EXPECT_EQ(l.has(static_cast<Field>(f)), M::evolves.has(static_cast<Field>(f)))
+        << kind << " model " << M::name << ", field " << field_table[f].name;
+}
+template <class Variant, std::size_t... I>
+void check_models(const char* kind, std::index_sequence<I...>) {
+  (check_model<std::variant_alternative_t<I, Variant>>(kind), ...);
+}
+template <class Variant>
+void check_models(const char* kind) {
+  check_models<Variant>(kind, std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+}  // namespace
+
+TEST(SolidModels, EveryModelsFieldsAreInTheLayoutAndNamed) {
+  FieldSet all;
+  for (int f = 0; f < field_count; ++f) all |= FieldSet{static_cast<Field>(f)};
+  const Layout l = Layout::with(all);
+  ASSERT_EQ(l.nvar, NVAR + blocks_of(all));
+  std::vector<int> owner(static_cast<std::size_t>(l.nvar), -1);
+  for (int f = 0; f < field_count; ++f)
+    for (int c = 0; c < field_table[f].blocks; ++c) {
+      const int v = l[static_cast<Field>(f)] + c;
+      ASSERT_TRUE(v >= NVAR && v < l.nvar) << field_table[f].name << " block " << c << " at " << v;
+      EXPECT_EQ(owner[static_cast<std::size_t>(v)], -1) << "block " << v << " claimed twice";
+      owner[static_cast<std::size_t>(v)] = f;
+    }
+  for (int v = 0; v < l.nvar; ++v) {
+    if (v >= NVAR) {
+      EXPECT_NE(owner[static_cast<std::size_t>(v)], -1) << "block " << v << " belongs to no field";
+    }
+    EXPECT_NE(var_name(l, v), "?") << "block " << v;
+  }
+  check_models<Strength>("strength");
+  check_models<Fracture>("fracture");
+  check_models<Porosity>("porosity");
 }

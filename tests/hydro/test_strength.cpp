@@ -82,7 +82,7 @@ TEST(Strength, ElasticWaveTravelsAtThePWaveSpeed) {
   problems::ElasticColumn col = problems::elastic_wave(120);
   Sph sph(col.settings, col.materials, col.solids);
   Particles& p = col.particles;
-  ASSERT_GE(p.layout.stress, 0);
+  ASSERT_GE(p.layout[Field::stress], 0);
   const double cp = col.wave_speed, L = col.length;
   LeapfrogIntegrator in(sph, p);
   in.start(0.0);
@@ -141,9 +141,10 @@ yield_max = "1 GPa"
         t += in->step(t_end - t, Criterion::end_time).dt;
         ++steps;
         for (std::size_t i = 0; i < p.n; ++i) {
-          const double sxx = p.var(p.layout.stress)[i], syy = p.var(p.layout.stress + 1)[i], szz = -(sxx + syy);
-          const double sxy = p.var(p.layout.stress + 2)[i], sxz = p.var(p.layout.stress + 3)[i],
-                       syz = p.var(p.layout.stress + 4)[i];
+          const double sxx = p.var(p.layout[Field::stress])[i], syy = p.var(p.layout[Field::stress] + 1)[i],
+                       szz = -(sxx + syy);
+          const double sxy = p.var(p.layout[Field::stress] + 2)[i], sxz = p.var(p.layout[Field::stress] + 3)[i],
+                       syz = p.var(p.layout[Field::stress] + 4)[i];
           const double j2 = 0.5 * (sxx * sxx + syy * syy + szz * szz) + sxy * sxy + sxz * sxz + syz * syz;
           const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
           worst = std::max(worst, std::sqrt(3 * j2) - st.yield * (1 + 1e-12));
@@ -250,7 +251,7 @@ spacing = 0.1
     double v[3] = {std::sin(7.0 * i), std::cos(3.0 * i), std::sin(1.0 + i)};
     for (int d = 0; d < 3; ++d) ps.var(VX + d)[i] = pf.var(VX + d)[i] = 50 * v[d];
     ps.var(U)[i] = pf.var(U)[i] = 1e6;  // p > 0 everywhere
-    for (int c = 0; c < 5; ++c) ps.var(ps.layout.stress + c)[i] = 1e8 * std::sin(3.0 * i + c);
+    for (int c = 0; c < 5; ++c) ps.var(ps.layout[Field::stress] + c)[i] = 1e8 * std::sin(3.0 * i + c);
   }
   std::vector<double> ds(ps.state.size()), df(pf.state.size());
   ss.derivatives(ps, ps.state.data(), ds.data());
@@ -275,9 +276,9 @@ TEST(Strength, FluidScenesAllocateNoSolidFields) {
   Sph sf = make_sph(fluid), ss = make_sph(solid);
   Particles pf = initial_particles(fluid, sf), ps = initial_particles(solid, ss);
   EXPECT_EQ(pf.layout.nvar, NVAR);
-  EXPECT_EQ(pf.layout.stress, -1);
-  EXPECT_EQ(pf.layout.damage, -1);
-  EXPECT_EQ(pf.layout.distention, -1);
+  EXPECT_EQ(pf.layout[Field::stress], -1);
+  EXPECT_EQ(pf.layout[Field::damage], -1);
+  EXPECT_EQ(pf.layout[Field::distention], -1);
   EXPECT_FALSE(pf.has_flaws());
   EXPECT_EQ(ps.layout.nvar, NVAR + 5);
   std::vector<double> d(pf.state.size());
@@ -299,7 +300,7 @@ TEST(Strength, FluidScenesAllocateNoSolidFields) {
   EXPECT_NE(sa.effects().describe().find("porosity (P-alpha)"), std::string::npos);
   // Every particle starts at alpha0 and with the bulk density rho0 / alpha0.
   for (std::size_t i = 0; i < pa.n; ++i) {
-    EXPECT_DOUBLE_EQ(pa.var(pa.layout.distention)[i], 1.5);
+    EXPECT_DOUBLE_EQ(pa.var(pa.layout[Field::distention])[i], 1.5);
     EXPECT_DOUBLE_EQ(pa.var(RHO)[i], 2860.0 / 1.5);
   }
 }
@@ -371,10 +372,10 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
       double D = sph.damage(p, p.state.data(), i);
       ASSERT_GE(D, 0.0);
       ASSERT_LE(D, 1.0);
-      if (p.layout.distention >= 0 && p.material[i] == 1) {
-        ASSERT_GE(p.var(p.layout.distention)[i], 1.0);
-        ASSERT_LE(p.var(p.layout.distention)[i], alpha0);
-        min_alpha = std::min(min_alpha, p.var(p.layout.distention)[i]);
+      if (p.layout[Field::distention] >= 0 && p.material[i] == 1) {
+        ASSERT_GE(p.var(p.layout[Field::distention])[i], 1.0);
+        ASSERT_LE(p.var(p.layout[Field::distention])[i], alpha0);
+        min_alpha = std::min(min_alpha, p.var(p.layout[Field::distention])[i]);
       }
     }
     if (alpha0 > 1.0) {
@@ -502,10 +503,10 @@ TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
   text.replace(text.find("cohesion = \"10 MPa\""), 19, "cohesion = \"1 GPa\"");
   Scene sc = scene_of(text);
   Sph sph = make_sph(sc);
-  ASSERT_TRUE(sph.effects().tensor_damage);
+  ASSERT_TRUE(sph.effects().evolved.has(Field::damage_tensor));
   Particles p = initial_particles(sc, sph);
-  ASSERT_GE(p.layout.damage_tensor, 0);
-  ASSERT_EQ(p.layout.damage, -1);
+  ASSERT_GE(p.layout[Field::damage_tensor], 0);
+  ASSERT_EQ(p.layout[Field::damage], -1);
   for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = 5.0 * p.var(X)[i];
   LeapfrogIntegrator in(sph, p);
   in.start(0.0);
@@ -514,7 +515,7 @@ TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
   auto T_of = [&](std::size_t i) {
     Eigen::Matrix3d T;
     const double* y = p.state.data();
-    auto c = [&](int k) { return y[static_cast<std::size_t>(p.layout.damage_tensor + k) * p.n + i]; };
+    auto c = [&](int k) { return y[static_cast<std::size_t>(p.layout[Field::damage_tensor] + k) * p.n + i]; };
     T << c(0), c(3), c(4), c(3), c(1), c(5), c(4), c(5), c(2);
     return T;
   };
@@ -586,7 +587,7 @@ TEST(Strength, ReconstructionPassGivesThePairLoopsVelocityGradient) {
   const auto [p, a] = rates(false);
   const auto [q, b] = rates(true);
   ASSERT_EQ(p.n, q.n);
-  const std::size_t n = p.n, s0 = static_cast<std::size_t>(p.layout.stress) * n;
+  const std::size_t n = p.n, s0 = static_cast<std::size_t>(p.layout[Field::stress]) * n;
   double scale = 0, diff = 0, dv = 0;
   for (std::size_t k = s0; k < s0 + 5 * n; ++k) {
     scale = std::max(scale, std::fabs(a[k]));
@@ -617,7 +618,7 @@ TEST(Strength, PseudoPlasticStrainIsTheUnlimitedHookeStrain) {
     Sph sph = make_sph(sc);
     Particles p = initial_particles(sc, sph);
     const Layout& l = p.layout;
-    EXPECT_GE(l.plastic_strain, 0);
+    EXPECT_GE(l[Field::plastic_strain], 0);
     for (std::size_t i = 0; i < p.n; ++i) {
       p.var(VX)[i] = 20.0 * p.var(Y)[i];
       p.var(VY)[i] = -5.0 * p.var(X)[i] + 10.0 * p.var(Z)[i];
@@ -633,12 +634,12 @@ TEST(Strength, PseudoPlasticStrainIsTheUnlimitedHookeStrain) {
       for (std::size_t i = 0; i < p.n; ++i) {
         double scale = 0.0, diff = 0.0, e2 = 0.0;
         for (int c = 0; c < 5; ++c) {
-          const double S = p.var(l.stress + c)[i] / G, E = p.var(l.plastic_strain + c)[i];
+          const double S = p.var(l[Field::stress] + c)[i] / G, E = p.var(l[Field::plastic_strain] + c)[i];
           scale = std::max(scale, std::fabs(S));
           diff = std::max(diff, std::fabs(S - E));
           e2 += (c < 2 ? 1.0 : 2.0) * E * E;
         }
-        const double exx = p.var(l.plastic_strain)[i], eyy = p.var(l.plastic_strain + 1)[i];
+        const double exx = p.var(l[Field::plastic_strain])[i], eyy = p.var(l[Field::plastic_strain] + 1)[i];
         e2 += (exx + eyy) * (exx + eyy);                   // zz
         e_max = std::max(e_max, std::sqrt(1.5 * e2) * G);  // "von Mises" of G E_pp
         if (scale > 0) worst = std::max(worst, diff / scale);
@@ -712,8 +713,8 @@ TEST(Strength, CompactionTurnsIntoDamage) {
     Particles p = initial_particles(sc, sph);
     ASSERT_EQ(sph.effects().compaction_damage, on);
     const std::size_t n = p.n;
-    double* alpha = p.var(p.layout.distention);
-    double* delta = p.var(p.layout.damage);
+    double* alpha = p.var(p.layout[Field::distention]);
+    double* delta = p.var(p.layout[Field::damage]);
     alpha[0] = 2.0, delta[0] = 0.0;              // intact, uncrushed
     alpha[1] = 1.5, delta[1] = 0.0;              // half crushed: D_p = 0.5
     alpha[2] = 1.5, delta[2] = std::cbrt(0.25);  // 0.25 + 0.5
@@ -819,7 +820,7 @@ TEST(Strength, PAlphaCompactionWaveMatchesTheHugoniotAndTheCrushCurve) {
     double M = 0;
     for (std::size_t i = 0; i < p.n; ++i)
       if (p.var(X)[i] < 0)
-        M += p.mass[i] * std::clamp((s.alpha0 - p.var(p.layout.distention)[i]) / (s.alpha0 - a_rh), 0.0, 1.0);
+        M += p.mass[i] * std::clamp((s.alpha0 - p.var(p.layout[Field::distention])[i]) / (s.alpha0 - a_rh), 0.0, 1.0);
     return M;
   };
 
@@ -834,7 +835,7 @@ TEST(Strength, PAlphaCompactionWaveMatchesTheHugoniotAndTheCrushCurve) {
     t += in.step(stop - t, Criterion::end_time).dt;
     if (M_half < 0 && t >= t_half) M_half = compacted();
     for (std::size_t i = 0; i < p.n; ++i) {
-      const double a = p.var(p.layout.distention)[i];
+      const double a = p.var(p.layout[Field::distention])[i];
       const double P = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]).eos.pressure;
       ASSERT_GE(a, 1.0);
       ASSERT_LE(a, s.alpha0);
@@ -859,7 +860,7 @@ TEST(Strength, PAlphaCompactionWaveMatchesTheHugoniotAndTheCrushCurve) {
     if (x < 0 && P > 0.1 * P_rh && P < 0.9 * P_rh) M_front += p.mass[i];
     if (x < -4 * dx && x > front + 10 * dx) {
       P_sum += P;
-      a_sum += p.var(p.layout.distention)[i];
+      a_sum += p.var(p.layout[Field::distention])[i];
       u_sum += p.var(U)[i];
       ++count;
     }
@@ -921,7 +922,7 @@ TEST(Strength, EpsilonAlphaElasticBranchCarriesWavesAtThePorousSoundSpeed) {
     M_slow += p.mass[i] * std::clamp((v - p.var(VX)[i]) / v, 0.0, 1.0);
     if (x < -3 * dx && x > -c_e * t + 5 * dx) {
       P_sum += sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]).eos.pressure;
-      a_sum += p.var(p.layout.distention)[i];
+      a_sum += p.var(p.layout[Field::distention])[i];
       ++count;
     }
   }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "rubble/hydro/models/epsilon_alpha.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "rubble/hydro/solid.hpp"
+#include "step.hpp"
 
 namespace rubble::hydro {
 
@@ -79,5 +81,27 @@ double epsilon_alpha_sound_speed_squared(const EpsilonAlpha& m, double alpha, do
   else if (alpha >= epsilon_alpha_curve(m, eps_v) * (1.0 - 1e-12)) slope = epsilon_alpha_slope(m, eps_v);
   return ds + du * P / (alpha * rho * rho) - (rho * ds - P) / (alpha * rho) * slope;
 }
+
+namespace models {
+
+// d eps_v/dt = -(drho/dt)/rho; alpha follows alpha(eps_v) under compaction only.
+void rates(const EpsilonAlpha& m, const RatePoint& at) {
+  const double de = -at.dydt[at.at(RHO)] / at.rho;
+  at.rate(Field::volumetric_strain) = de;
+  at.rate(Field::distention) =
+      epsilon_alpha_rate(m, at.value(Field::volumetric_strain), at.y[at.at(Field::distention)], de);
+}
+
+// 1 <= alpha <= alpha0, and never above the crush curve alpha(eps_v).
+bool project(const EpsilonAlpha& m, const ProjectPoint& at) {
+  double& a = at.value(Field::distention);
+  const double top = std::min(m.alpha0, epsilon_alpha_curve(m, at.value(Field::volumetric_strain)));
+  const double c = std::clamp(a, 1.0, top);
+  if (c == a) return false;
+  a = c;
+  return true;
+}
+
+}  // namespace models
 
 }  // namespace rubble::hydro

@@ -7,6 +7,7 @@
 
 #include "rubble/hydro/materials.hpp"
 #include "rubble/hydro/solid.hpp"
+#include "step.hpp"
 
 namespace rubble::hydro {
 
@@ -92,5 +93,24 @@ double ff_return(const FillingFactor& m, double rho, double rho_ref) {
   if (p < bottom) return rho / (1.0 + bottom / K);
   return rho_ref;
 }
+
+namespace models {
+
+// The zero-pressure density changes only by the plastic return below: its
+// rate is zero.
+void rates(const FillingFactor&, const RatePoint&) {}
+
+// Plastic flow moves the zero-pressure density (Geretshauser et al. 2010).
+bool project(const FillingFactor& m, const ProjectPoint& at) {
+  const double rho = at.rho;
+  if (!(rho > 0.0) || !std::isfinite(rho)) return false;
+  double& r = at.value(Field::reference_density);
+  const double nr = ff_return(m, rho, r);
+  if (nr == r) return false;
+  r = nr;
+  return true;
+}
+
+}  // namespace models
 
 }  // namespace rubble::hydro

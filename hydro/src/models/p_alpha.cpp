@@ -8,6 +8,7 @@
 
 #include "rubble/core/units.hpp"
 #include "rubble/hydro/solid.hpp"
+#include "step.hpp"
 
 namespace rubble::hydro {
 
@@ -194,5 +195,26 @@ double p_alpha_project(const PAlpha& m, double K, const EquationOfState& eos, do
   }
   return std::clamp(a, 1.0, top);
 }
+
+namespace models {
+
+void rates(const PAlpha& m, const RatePoint& at) {
+  at.rate(Field::distention) = distention_rate(m, at.solid.bulk_modulus, at.eos, at.value(Field::distention), at.rho,
+                                               at.y[at.at(U)], at.dydt[at.at(RHO)], at.dydt[at.at(U)]);
+}
+
+bool project(const PAlpha& m, const ProjectPoint& at) {
+  double& a = at.value(Field::distention);
+  const PorousPoint start =
+      at.y_old ? PorousPoint{at.y_old[at.at(RHO)], at.y_old[at.at(U)], at.y_old[at.at(Field::distention)]}
+               : PorousPoint{};
+  const double c =
+      p_alpha_project(m, at.solid.bulk_modulus, at.eos, at.rho, at.y[at.at(U)], a, at.y_old ? &start : nullptr);
+  if (c == a) return false;
+  a = c;
+  return true;
+}
+
+}  // namespace models
 
 }  // namespace rubble::hydro

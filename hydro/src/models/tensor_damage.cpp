@@ -3,16 +3,21 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <cstdint>
+
+#include "step.hpp"
 
 namespace rubble::hydro {
 
-namespace {
-
-Eigen::Matrix3d to_matrix(const SymTensor& s) {
+Eigen::Matrix3d models::to_matrix(const SymTensor& s) {
   Eigen::Matrix3d m;
   m << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
   return m;
 }
+
+namespace {
+
+using models::to_matrix;
 
 SymTensor to_sym(const Eigen::Matrix3d& m) { return {m(0, 0), m(1, 1), m(2, 2), m(0, 1), m(0, 2), m(1, 2)}; }
 
@@ -133,5 +138,67 @@ bool tensor_damage_project(SymTensor& Ts, const SymTensor* T_old_s) {
   if (fix) Ts = to_sym(T);
   return fix;
 }
+
+namespace models {
+
+SymTensor cube_root_damage(const Particles& p, const double* y, std::size_t i) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout[Field::damage_tensor]);
+  SymTensor t;
+  for (std::size_t c = 0; c < 6; ++c) t[c] = y[(b + c) * n + i];
+  return t;
+}
+
+void store(const SymTensor& T, const Particles& p, double* y, std::size_t i) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout[Field::damage_tensor]);
+  for (std::size_t c = 0; c < 6; ++c) y[(b + c) * n + i] = T[c];
+}
+
+ActivatingStrain activating_strain(const Particles& p, const double* y, std::size_t i, double pressure, double K) {
+  const std::size_t n = p.n, b = static_cast<std::size_t>(p.layout[Field::plastic_strain]);
+  return {{y[b * n + i], y[(b + 1) * n + i], y[(b + 2) * n + i], y[(b + 3) * n + i], y[(b + 4) * n + i]}, pressure, K};
+}
+
+// The Grady-Kipp growth along each tensile principal direction e of the
+// undamaged stress, dT/dt = sum (c_g/R_s) e e, while that direction has an
+// active flaw and e.T.e < (n_active/n_flaws)^(1/3); and Spheral's
+// pseudo-plastic strain (ADRC n.d. eq. 4), whose Jaumann rate is (1/G) dS/dt
+// of Hooke's law before the yield limiter, twice the deviatoric strain rate,
+// so it grows on where the yield caps S.
+void rates(const TensorDamage&, const RatePoint& at) {
+  const Particles& p = at.p;
+  const SolidModel& s = at.solid;
+  const SolidState& ls = at.state;
+  const std::size_t i = at.i;
+  if (p.has_flaws()) {
+    const double rate = crack_rate(s.bulk_modulus, s.shear_modulus, ls.damage, at.rho, at.y[at.at(H)]);
+    const SymTensor r = tensor_damage_rate(cube_root_damage(p, at.y, i), ls.damage_tensor,
+                                           activating_strain(p, at.y, i, ls.eos.pressure, s.bulk_modulus), rate, p, i);
+    for (int c = 0; c < 6; ++c) at.rate(Field::damage_tensor, c) = r[static_cast<std::size_t>(c)];
+  }
+  if (s.has_strength()) {
+    const double* E = at.y + at.at(Field::plastic_strain);
+    const std::size_t n = p.n;
+    jaumann_rate(at.gradv, 2.0, E[0], E[n], E[2 * n], E[3 * n], E[4 * n], &at.rate(Field::plastic_strain), n);
+  }
+}
+
+bool project(const TensorDamage&, const ProjectPoint& at) {  // never decreasing, at most I
+  SymTensor T = cube_root_damage(at.p, at.y, at.i);
+  const SymTensor T_old = at.y_old ? cube_root_damage(at.p, at.y_old, at.i) : SymTensor{};
+  if (!tensor_damage_project(T, at.y_old ? &T_old : nullptr)) return false;
+  store(T, at.p, at.y, at.i);
+  return true;
+}
+
+bool activate(const TensorDamage&, const ProjectPoint& at, const SolidState& ls) {  // the most along any direction
+  Particles& p = at.p;
+  if (!p.has_flaws()) return false;
+  const std::uint32_t opened = tensor_opened_flaws(
+      ls.damage_tensor, activating_strain(p, at.y, at.i, ls.eos.pressure, at.solid.bulk_modulus), p, at.i);
+  p.active_flaws[at.i] = std::max(p.active_flaws[at.i], static_cast<std::int32_t>(opened));
+  return false;  // the state is unchanged
+}
+
+}  // namespace models
 
 }  // namespace rubble::hydro

@@ -9,7 +9,9 @@
 // (Layout): a fluid scene carries the nine base blocks and nothing else.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -18,21 +20,85 @@ namespace rubble::hydro {
 /// The base evolved variables, in buffer order.
 enum Var : int { X = 0, Y, Z, VX, VY, VZ, RHO, U, H, NVAR };
 
+/// The optional evolved fields, in buffer order after the base variables.
+/// Fields are the vocabulary the solid models share (P-alpha and
+/// epsilon-alpha both evolve the distention): a model declares the fields it
+/// evolves (its `evolves` set), and a run carries the union of its
+/// materials' sets. A model with a field of its own adds it here and a row
+/// to field_table.
+enum class Field : int {
+  stress,             ///< 5 blocks: deviatoric stress Sxx, Syy, Sxy, Sxz, Syz (Szz = -Sxx - Syy)
+  damage,             ///< 1 block: delta = D^(1/3), the cube root of the tensile damage
+  distention,         ///< 1 block: porosity distention alpha
+  volumetric_strain,  ///< 1 block: eps_v = -ln(rho/rho_init) (epsilon-alpha)
+  damage_tensor,      ///< 6 blocks: T (xx yy zz xy xz yz), the tensor damage D = T^3
+  plastic_strain,     ///< 5 blocks (with the damage tensor): pseudo-plastic strain, as the stress
+  reference_density,  ///< 1 block: the zero-pressure density of the filling-factor model
+  count
+};
+inline constexpr int field_count = static_cast<int>(Field::count);
+
+/// Which of the ARKODE absolute tolerances (ArkodeSettings) a field's blocks take.
+enum class FieldTolerance { stress, damage, strain, distention, relative_only };
+
+/// What the layout, the logs and the ARKODE tolerances need of a field.
+struct FieldInfo {
+  const char* name;               ///< as error messages name its blocks ("deviatoric stress")
+  int blocks;                     ///< values per particle
+  const char* const* components;  ///< a name per block (null for one block)
+  FieldTolerance tolerance;
+};
+namespace field_detail {
+inline constexpr const char* traceless[] = {"xx", "yy", "xy", "xz", "yz"};
+inline constexpr const char* symmetric[] = {"xx", "yy", "zz", "xy", "xz", "yz"};
+}  // namespace field_detail
+inline constexpr FieldInfo field_table[field_count] = {
+    {"deviatoric stress", 5, field_detail::traceless, FieldTolerance::stress},
+    {"damage (cube root)", 1, nullptr, FieldTolerance::damage},
+    {"distention", 1, nullptr, FieldTolerance::distention},
+    {"volumetric strain", 1, nullptr, FieldTolerance::distention},
+    {"damage tensor (cube root)", 6, field_detail::symmetric, FieldTolerance::damage},
+    {"pseudo-plastic strain", 5, field_detail::traceless, FieldTolerance::strain},
+    {"reference density", 1, nullptr, FieldTolerance::relative_only},
+};
+
+/// A set of fields.
+class FieldSet {
+ public:
+  constexpr FieldSet() = default;
+  constexpr FieldSet(std::initializer_list<Field> fields) {
+    for (Field f : fields) bits_ |= bit(f);
+  }
+  constexpr bool has(Field f) const { return (bits_ & bit(f)) != 0; }
+  constexpr bool empty() const { return bits_ == 0; }
+  constexpr FieldSet& operator|=(FieldSet o) {
+    bits_ |= o.bits_;
+    return *this;
+  }
+  constexpr bool operator==(const FieldSet&) const = default;
+
+ private:
+  static constexpr unsigned bit(Field f) { return 1u << static_cast<int>(f); }
+  unsigned bits_ = 0;
+};
+
 /// Which optional evolved variables a run carries: the index of the first
-/// block of each, or -1 when absent.
+/// block of each field, or -1 when absent.
 struct Layout {
-  int nvar = NVAR;             ///< blocks in the state buffer
-  int stress = -1;             ///< 5 blocks: deviatoric stress Sxx, Syy, Sxy, Sxz, Syz (Szz = -Sxx - Syy)
-  int damage = -1;             ///< 1 block: delta = D^(1/3), the cube root of the tensile damage
-  int distention = -1;         ///< 1 block: porosity distention alpha
-  int volumetric_strain = -1;  ///< 1 block: eps_v = -ln(rho/rho_init) (epsilon-alpha)
-  int damage_tensor = -1;      ///< 6 blocks: T (xx yy zz xy xz yz), the tensor damage D = T^3
-  int plastic_strain = -1;     ///< 5 blocks (with the damage tensor): pseudo-plastic strain, as the stress
-  int reference_density = -1;  ///< 1 block: the zero-pressure density of the filling-factor model
-  /// The layout with the blocks the flags ask for, in this order.
-  static Layout with(bool stress, bool damage, bool distention, bool volumetric_strain = false,
-                     bool damage_tensor = false, bool reference_density = false);
+  int nvar = NVAR;  ///< blocks in the state buffer
+  std::array<int, field_count> first = filled(-1);
+  int operator[](Field f) const { return first[static_cast<std::size_t>(f)]; }
+  bool has(Field f) const { return (*this)[f] >= 0; }
+  /// The layout of the fields in `fields`, in field_table order.
+  static Layout with(FieldSet fields);
   bool operator==(const Layout&) const = default;
+
+ private:
+  static constexpr std::array<int, field_count> filled(int v) {
+    std::array<int, field_count> a{};
+    for (int& x : a) x = v;
+    return a;
+  }
 };
 
 /// Name of a variable block ("x", "density", "deviatoric stress xy", ...).

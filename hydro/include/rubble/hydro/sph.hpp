@@ -91,17 +91,15 @@ struct Effects {
   bool xsph = false;
   bool conductivity = false;
   bool density_summation = false;
-  bool strength = false;           ///< some material has a yield model (deviatoric stress evolved)
-  bool fracture = false;           ///< some material has Weibull flaws
-  bool scalar_damage = false;      ///< some material has Grady-Kipp scalar damage (D^(1/3) evolved)
-  bool tensor_damage = false;      ///< some material has tensor damage (T evolved)
-  bool porosity = false;           ///< some material is porous (distention evolved)
-  bool volumetric_strain = false;  ///< some porous material is epsilon-alpha (eps_v evolved)
-  bool filling_factor = false;     ///< some material follows the filling-factor model (rho_ref kept)
-  bool compaction_damage = false;  ///< some porous material turns compaction into damage
-  bool artificial_stress = false;  ///< strength with the Monaghan (2000) correction
-  bool self_gravity = false;       ///< tree gravity (core/octree) with softening tied to h
-  std::string describe() const;    ///< "artificial viscosity, XSPH, ..." for the run log
+  bool strength = false;            ///< some material has a yield model (deviatoric stress evolved)
+  bool fracture = false;            ///< some material has Weibull flaws
+  bool porosity = false;            ///< some material's EOS sees a distention (P-alpha or epsilon-alpha)
+  bool compaction_damage = false;   ///< some porous material turns compaction into damage
+  FieldSet evolved;                 ///< the solid fields the materials' models evolve
+  std::vector<const char*> models;  ///< each solid model in use once (its `effect`), strength, fracture, porosity
+  bool artificial_stress = false;   ///< strength with the Monaghan (2000) correction
+  bool self_gravity = false;        ///< tree gravity (core/octree) with softening tied to h
+  std::string describe() const;     ///< "artificial viscosity, XSPH, ..." for the run log
   /// The evolved variables these effects need.
   Layout layout() const;
   /// The per-particle arrays these effects hold, for the run log.

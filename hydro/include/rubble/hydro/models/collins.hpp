@@ -18,13 +18,16 @@ namespace rubble::hydro {
 struct Collins {
   static constexpr const char* name = "collins";
   static constexpr const char* fields = "DeviatoricStress";
-  double cohesion = 0.0;                ///< Y0, the shear strength at p = 0 [Pa]
-  double friction_angle_intact = 0.0;   ///< [rad]
-  double friction_angle_damaged = 0.0;  ///< [rad]
-  double yield_max = 0.0;               ///< Y_M, the shear strength at infinite pressure [Pa]
-  double friction_intact = 0.0;         ///< mu_i = tan(friction_angle_intact), set by finish_collins
-  double friction_damaged = 0.0;        ///< mu_d = tan(friction_angle_damaged)
-  static std::vector<KeyDoc> keys();    ///< its scene keys, with the material's moduli it reads
+  static constexpr FieldSet evolves{Field::stress};  ///< the state fields it evolves
+  static constexpr const char* effect =
+      "strength (Hooke/Jaumann, Collins pressure-dependent yield)";  ///< for the run log
+  double cohesion = 0.0;                                             ///< Y0, the shear strength at p = 0 [Pa]
+  double friction_angle_intact = 0.0;                                ///< [rad]
+  double friction_angle_damaged = 0.0;                               ///< [rad]
+  double yield_max = 0.0;             ///< Y_M, the shear strength at infinite pressure [Pa]
+  double friction_intact = 0.0;       ///< mu_i = tan(friction_angle_intact), set by finish_collins
+  double friction_damaged = 0.0;      ///< mu_d = tan(friction_angle_damaged)
+  static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
   static Collins read(const ModelInput& in);
   void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
   double yield(double p, double D, double rho, const SolidModel& s) const;

@@ -24,7 +24,9 @@ namespace rubble::hydro {
 struct EpsilonAlpha {
   static constexpr const char* name = "epsilon_alpha";
   static constexpr const char* fields = "Distention";
-  double alpha0 = 1.0;                ///< initial distention
+  static constexpr FieldSet evolves{Field::distention, Field::volumetric_strain};  ///< the state fields it evolves
+  static constexpr const char* effect = "porosity (epsilon-alpha)";                ///< for the run log
+  double alpha0 = 1.0;                                                             ///< initial distention
   double eps_e = 0.0;                 ///< elastic volumetric strain limit (<= 0)
   double kappa = 0.0;                 ///< exponential compaction rate (0 < kappa <= 1)
   double alpha_x = 0.0;               ///< distention where the power law takes over (1 < alpha_x <= alpha0)

@@ -22,7 +22,9 @@ namespace rubble::hydro {
 struct FillingFactor {
   static constexpr const char* name = "filling_factor";
   static constexpr const char* fields = "Distention";
-  double phi0 = 0.0;               ///< initial filling factor
+  static constexpr FieldSet evolves{Field::reference_density};                          ///< the state fields it evolves
+  static constexpr const char* effect = "filling-factor porosity (Sirono / Guettler)";  ///< for the run log
+  double phi0 = 0.0;                                                                    ///< initial filling factor
   double matrix_density = 2000.0;  ///< rho_s [kg/m^3]: the EOS's reference density where it has one
   double K0 = 4.5e3;               ///< K(phi_RBD) [Pa]
   double phi_rbd = 0.15;           ///< the random-ballistic-deposition filling factor
@@ -44,6 +46,8 @@ struct FillingFactor {
 struct FillingFactorStrength {
   static constexpr const char* name = "filling_factor";
   static constexpr const char* fields = "DeviatoricStress";
+  static constexpr FieldSet evolves{Field::stress};  ///< the state fields it evolves
+  static constexpr const char* effect = "strength (Hooke/Jaumann, filling-factor yield)";  ///< for the run log
   static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
   static FillingFactorStrength read(const ModelInput& in);
   void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials

@@ -19,6 +19,8 @@ namespace rubble::hydro {
 struct GradyKipp {
   static constexpr const char* name = "grady_kipp";
   static constexpr const char* fields = "Damage ActiveFlaws TotalFlaws";
+  static constexpr FieldSet evolves{Field::damage};  ///< the state fields it evolves
+  static constexpr const char* effect = "fracture (Grady-Kipp Weibull flaws, scalar damage)";  ///< for the run log
   Weibull flaws;
   static std::vector<KeyDoc> keys() { return fracture_keys(); }
   static GradyKipp read(const ModelInput& in) { return {read_fracture(in)}; }

@@ -8,6 +8,7 @@
 
 #include "rubble/core/config.hpp"
 #include "rubble/hydro/eos.hpp"
+#include "rubble/hydro/particles.hpp"
 #include "rubble/core/params.hpp"
 
 namespace rubble::hydro {

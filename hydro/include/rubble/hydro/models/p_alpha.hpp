@@ -23,6 +23,8 @@ namespace rubble::hydro {
 struct PAlpha {
   static constexpr const char* name = "p_alpha";
   static constexpr const char* fields = "Distention";
+  static constexpr FieldSet evolves{Field::distention};        ///< the state fields it evolves
+  static constexpr const char* effect = "porosity (P-alpha)";  ///< for the run log
   double alpha0 = 1.0;             ///< initial distention (the scene gives it, or `porosity`)
   double alpha_e = 0.0;            ///< distention at p_e (0: alpha0)
   double p_e = 0.0;                ///< elastic limit pressure [Pa]

@@ -24,6 +24,8 @@ namespace rubble::hydro {
 struct TensorDamage {
   static constexpr const char* name = "tensor";
   static constexpr const char* fields = "DamageTensor PseudoPlasticStrain ActiveFlaws TotalFlaws";
+  static constexpr FieldSet evolves{Field::damage_tensor, Field::plastic_strain};   ///< the state fields it evolves
+  static constexpr const char* effect = "fracture (Weibull flaws, tensor damage)";  ///< for the run log
   Weibull flaws;
   static std::vector<KeyDoc> keys() { return fracture_keys(); }
   static TensorDamage read(const ModelInput& in) { return {read_fracture(in)}; }

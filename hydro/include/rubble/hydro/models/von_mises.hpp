@@ -16,7 +16,9 @@ namespace rubble::hydro {
 struct VonMises {
   static constexpr const char* name = "von_mises";
   static constexpr const char* fields = "DeviatoricStress";
-  double cohesion = 0.0;              ///< Y [Pa]
+  static constexpr FieldSet evolves{Field::stress};                                   ///< the state fields it evolves
+  static constexpr const char* effect = "strength (Hooke/Jaumann, von Mises yield)";  ///< for the run log
+  double cohesion = 0.0;                                                              ///< Y [Pa]
   static std::vector<KeyDoc> keys();  ///< its scene keys, with the material's moduli it reads
   static VonMises read(const ModelInput& in);
   void record(const SolidModel& s, std::vector<SolidParameter>& out) const;  ///< for /Materials
