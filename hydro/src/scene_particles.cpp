@@ -7,6 +7,7 @@
 #include "rubble/core/constants.hpp"
 #include "rubble/core/random.hpp"
 #include "rubble/hydro/lattice.hpp"
+#include "models/step.hpp"
 #include "scene_detail.hpp"
 
 namespace rubble::hydro {
@@ -159,12 +160,11 @@ Particles build_particles(const Scene& sc) {
   const std::size_t n = p.n;
   std::vector<FlawBody> flaw_bodies;
   for (std::size_t i = 0; i < n; ++i) {
-    const SolidModel& s = sc.materials[static_cast<std::size_t>(p.material[i])].solid;
-    if (s.porous()) p.var(layout[Field::distention])[i] = s.alpha0();
-    if (s.filling()) p.var(layout[Field::reference_density])[i] = p.var(RHO)[i];  // unstressed at t = 0
-    if (s.scalar_damage()) p.var(layout[Field::damage])[i] = std::cbrt(s.flaws()->initial_damage);
-    if (s.tensor_damage())
-      for (int k = 0; k < 3; ++k) p.var(layout[Field::damage_tensor] + k)[i] = std::cbrt(s.flaws()->initial_damage);
+    const SceneMaterial& m = sc.materials[static_cast<std::size_t>(p.material[i])];
+    const SolidModel& s = m.solid;
+    const models::ProjectPoint at{p, i, s, m.eos, p.var(RHO)[i], p.state.data(), nullptr};
+    if (s.fracture) std::visit([&](const auto& model) { models::initialise(model, at); }, *s.fracture);
+    if (s.porosity) std::visit([&](const auto& model) { models::initialise(model, at); }, *s.porosity);
   }
   for (std::size_t bi = 0; bi < sc.bodies.size(); ++bi) {
     const std::size_t first = flaw_bodies.size();

@@ -84,6 +84,12 @@ double epsilon_alpha_sound_speed_squared(const EpsilonAlpha& m, double alpha, do
 
 namespace models {
 
+// alpha0 at eps_v = 0: the initial density is the reference of eps_v.
+void initialise(const EpsilonAlpha& m, const ProjectPoint& at) {
+  at.value(Field::distention) = m.alpha0;
+  at.value(Field::volumetric_strain) = 0.0;
+}
+
 // d eps_v/dt = -(drho/dt)/rho; alpha follows alpha(eps_v) under compaction only.
 void rates(const EpsilonAlpha& m, const RatePoint& at) {
   const double de = -at.dydt[at.at(RHO)] / at.rho;

@@ -96,6 +96,9 @@ double ff_return(const FillingFactor& m, double rho, double rho_ref) {
 
 namespace models {
 
+// Unstressed at t = 0: the zero-pressure density is the density.
+void initialise(const FillingFactor&, const ProjectPoint& at) { at.value(Field::reference_density) = at.rho; }
+
 // The zero-pressure density changes only by the plastic return below: its
 // rate is zero.
 void rates(const FillingFactor&, const RatePoint&) {}

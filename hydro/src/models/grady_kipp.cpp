@@ -27,6 +27,10 @@ std::uint32_t opened_by_stress(const Particles& p, std::size_t i, const SolidMod
 }
 }  // namespace
 
+void initialise(const GradyKipp& m, const ProjectPoint& at) {
+  at.value(Field::damage) = std::cbrt(m.flaws.initial_damage);
+}
+
 void rates(const GradyKipp&, const RatePoint& at) {
   const Particles& p = at.p;
   if (!p.has_flaws()) return;

@@ -198,6 +198,8 @@ double p_alpha_project(const PAlpha& m, double K, const EquationOfState& eos, do
 
 namespace models {
 
+void initialise(const PAlpha& m, const ProjectPoint& at) { at.value(Field::distention) = m.alpha0; }
+
 void rates(const PAlpha& m, const RatePoint& at) {
   at.rate(Field::distention) = distention_rate(m, at.solid.bulk_modulus, at.eos, at.value(Field::distention), at.rho,
                                                at.y[at.at(U)], at.dydt[at.at(RHO)], at.dydt[at.at(U)]);

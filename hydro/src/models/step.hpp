@@ -3,6 +3,7 @@
 // its fields and when it projects a state after a step, and the hooks every
 // model unit defines for them in its own source file:
 //
+//   void initialise(const M&, const ProjectPoint&);  its fields at t = 0 (y_old null)
 //   void rates(const M&, const RatePoint&);      the rates of the fields M evolves
 //   bool project(const M&, const ProjectPoint&);  bounds and monotonicity after a step
 //   bool activate(const M&, const ProjectPoint&, const SolidState&);
@@ -78,20 +79,25 @@ void store(const SymTensor& T, const Particles& p, double* y, std::size_t i);
 ActivatingStrain activating_strain(const Particles& p, const double* y, std::size_t i, double pressure, double K);
 
 // The hooks of the fracture and porosity models (each in its unit's source).
+void initialise(const GradyKipp& m, const ProjectPoint& at);
 void rates(const GradyKipp& m, const RatePoint& at);
 bool project(const GradyKipp& m, const ProjectPoint& at);
 bool activate(const GradyKipp& m, const ProjectPoint& at, const SolidState& state);
 
+void initialise(const TensorDamage& m, const ProjectPoint& at);
 void rates(const TensorDamage& m, const RatePoint& at);
 bool project(const TensorDamage& m, const ProjectPoint& at);
 bool activate(const TensorDamage& m, const ProjectPoint& at, const SolidState& state);
 
+void initialise(const PAlpha& m, const ProjectPoint& at);
 void rates(const PAlpha& m, const RatePoint& at);
 bool project(const PAlpha& m, const ProjectPoint& at);
 
+void initialise(const EpsilonAlpha& m, const ProjectPoint& at);
 void rates(const EpsilonAlpha& m, const RatePoint& at);
 bool project(const EpsilonAlpha& m, const ProjectPoint& at);
 
+void initialise(const FillingFactor& m, const ProjectPoint& at);
 void rates(const FillingFactor& m, const RatePoint& at);
 bool project(const FillingFactor& m, const ProjectPoint& at);
 

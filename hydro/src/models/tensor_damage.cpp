@@ -158,6 +158,11 @@ ActivatingStrain activating_strain(const Particles& p, const double* y, std::siz
   return {{y[b * n + i], y[(b + 1) * n + i], y[(b + 2) * n + i], y[(b + 3) * n + i], y[(b + 4) * n + i]}, pressure, K};
 }
 
+// An isotropic initial damage: T = D0^(1/3) I.
+void initialise(const TensorDamage& m, const ProjectPoint& at) {
+  for (int k = 0; k < 3; ++k) at.value(Field::damage_tensor, k) = std::cbrt(m.flaws.initial_damage);
+}
+
 // The Grady-Kipp growth along each tensile principal direction e of the
 // undamaged stress, dT/dt = sum (c_g/R_s) e e, while that direction has an
 // active flaw and e.T.e < (n_active/n_flaws)^(1/3); and Spheral's
