@@ -6,6 +6,7 @@ add_library(rubble_nbody
   src/collisions/bounce.cpp
   src/collisions/merge.cpp
   src/collisions/soft_sphere.cpp
+  src/initial.cpp
   src/run.cpp
   src/system.cpp)
 target_include_directories(rubble_nbody PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

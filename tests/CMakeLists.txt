@@ -346,6 +346,16 @@ rubble_cli_test(orbits_sweep_unknown_key 2 "search.azimut_step_deg.*did you mean
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/example_orbit.toml --out ${ORBITS_OUT}/never
                 --set search.azimut_step_deg=45)
 
+rubble_cli_test(orbits_sweep_key_of_other_model 2
+                "propagation.moon.: is read by the numerical model\\(s\\), not by 'patched-conics'"
+                ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/example_orbit.toml --out ${ORBITS_OUT}/never
+                --set propagation.moon=true)
+rubble_cli_test(orbits_disperse_option_of_other_model 2 "--stepper: the two-body model does not read it"
+                ${RUBBLE} orbits disperse --a 0.968 --e 0.0242 --i 7.309 --epoch 2030-01-03 --cloud count=10
+                --model two-body --stepper fehlberg78)
+rubble_cli_test(orbits_models 0 "propagation\tnumerical\tmoon\tbool\tfalse.*propagation\tlvlh\twindow\ts\t172800"
+                ${RUBBLE} orbits models --tsv)
+
 # workflows: a tiny campaign and study on Snakemake, with the report
 add_test(NAME workflows.campaign_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_report.sh ${CMAKE_SOURCE_DIR} ${RUBBLE}

@@ -59,29 +59,6 @@ Settings read_settings(config::Table root) {
   return s;
 }
 
-Bodies initial_bodies(config::Table root, const Settings& s) {
-  auto t = root.table("initial");
-  const std::uint64_t seed = static_cast<std::uint64_t>(root.get_or<std::int64_t>("seed", 1));
-  const std::string kind = t.choice("kind", {"plummer", "uniform_cloud", "rubble_pile", "kepler"});
-  if (kind == "kepler") {
-    const double m1 = t.quantity("mass", units::mass), m2 = t.quantity_or("mass2", units::mass, m1);
-    const double r1 = t.quantity("body_radius", units::length), r2 = t.quantity_or("body_radius2", units::length, r1);
-    const double a = t.quantity("semi_major_axis", units::length), e = t.get_or<double>("eccentricity", 0.0);
-    if (!(e >= 0 && e < 1)) t.fail("eccentricity", "must be in [0, 1) for a bound orbit");
-    return kepler_pair(m1, m2, r1, r2, a, e, s.tree.G);
-  }
-  const double rho = t.quantity("body_density", units::density);
-  const double R = t.quantity("radius", units::length);
-  if (kind == "rubble_pile")
-    return rubble_pile(R, t.quantity("body_radius", units::length), rho, t.get_or<double>("jitter", 0.5), seed);
-  const auto n = static_cast<std::size_t>(t.get<std::int64_t>("n"));
-  if (n < 1) t.fail("n", "must be at least 1");
-  const double M = t.quantity("mass", units::mass);
-  if (kind == "plummer") return plummer_sphere(n, M, R, rho, s.tree.G, seed);
-  return uniform_cloud(n, M, R, rho, t.quantity_or("velocity_dispersion", units::velocity, 0.0),
-                       t.quantity_or("rotation", units::frequency, 0.0), seed);
-}
-
 std::string snapshot_name(int k) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "bodies_%04d.h5", k);
@@ -179,7 +156,7 @@ RunSummary run(config::Document& doc, const fs::path& input, const RunOptions& o
     root.accept("initial");
     root.accept("seed");
   } else {
-    bodies = initial_bodies(root, settings);
+    bodies = initial_bodies(root, settings.tree.G);
   }
   doc.check_unknown_keys();
   if (bodies.size() == 0) throw InputError((input.empty() ? std::string("[initial]") : input.string()) + ": no bodies");

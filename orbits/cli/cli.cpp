@@ -3,10 +3,12 @@
 #include <CLI/CLI.hpp>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 #include "rubble/core/atomic_write.hpp"
 #include "rubble/core/constants.hpp"
@@ -175,9 +177,13 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
 
   struct DisperseOpts {
     OrbitOptions orbit;
-    std::string lead = "15d", model = "patched-conics", stepper = "dopri5", fragments, cloud, out = "dispersion.h5",
-                summary, window = "2d", approach = "1 km", cloud_from = "statistics";
-    double tolerance = 1e-10, azimuth = 90, elevation = 0;
+    // The propagation defaults are PropagationSettings' own.
+    std::string lead = "15d", model = model_name(PropagationSettings{}.model),
+                stepper = stepper_name(PropagationSettings{}.stepper), fragments, cloud, out = "dispersion.h5", summary,
+                window = params_detail::number_text(PropagationSettings{}.window) + " s",
+                approach = params_detail::number_text(PropagationSettings{}.approach_tolerance) + " m",
+                cloud_from = "statistics";
+    double tolerance = PropagationSettings{}.tolerance, azimuth = 90, elevation = 0;
     std::size_t count = 10000;
     std::uint64_t seed = 1;
     bool moon = false, keep_drift = false;
@@ -222,7 +228,7 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
   dis->add_option("--out", dp->out, "rubble-dispersion file to write")->capture_default_str();
   dis->add_option("--summary", dp->summary, "Also write a one-row CSV summary here");
   dis->add_option("--threads", dp->threads, "OpenMP threads");
-  dis->callback([dp, &exit_code] {
+  dis->callback([dp, dis, &exit_code] {
     if (dp->threads > 0) omp_set_num_threads(dp->threads);
     if (dp->fragments.empty() && dp->cloud.empty())
       throw InputError("disperse: give --fragments F.h5 or --cloud PARAMS");
@@ -234,6 +240,15 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     const ImpactingOrbit orbit = dp->orbit.pick(sol);
     PropagationSettings ps;
     ps.model = parse_model(dp->model);
+    // An option the model does not read is an error, as in a sweep's [propagation].
+    const auto keys = propagation_keys(ps.model);
+    for (const auto& [option, key] :
+         {std::pair{"--stepper", "stepper"}, std::pair{"--tolerance", "tolerance"}, std::pair{"--moon", "moon"},
+          std::pair{"--approach-tolerance", "approach_tolerance"}, std::pair{"--window", "window"}})
+      if (dis->count(option) > 0 &&
+          std::none_of(keys.begin(), keys.end(), [&](const KeyDoc& k) { return k.key == key; }))
+        throw InputError(std::string(option) + ": the " + model_name(ps.model) +
+                         " model does not read it (`rubble orbits models` lists what each model reads)");
     ps.stepper = parse_stepper(dp->stepper);
     ps.tolerance = dp->tolerance;
     ps.moon = dp->moon;
@@ -294,6 +309,22 @@ void add_orbits_command(CLI::App& parent, int& exit_code) {
     bool fresh = false;
   };
   auto sw = std::make_shared<SweepOpts>();
+  auto tsv = std::make_shared<bool>(false);
+  auto* mods = orb->add_subcommand("models", "List the propagation models with the [propagation] keys each reads");
+  mods->add_flag("--tsv", *tsv, "One key per line: table, model, key, unit, default (tab-separated)");
+  mods->callback([tsv, &exit_code] {
+    for (Model m : {Model::two_body, Model::patched_conics, Model::numerical, Model::lvlh}) {
+      if (!*tsv) std::printf("[propagation] model = \"%s\"\n", model_name(m));
+      for (const auto& k : propagation_keys(m)) {
+        if (*tsv)
+          std::printf("propagation\t%s\t%s\t%s\t%s\n", model_name(m), k.key.c_str(), k.unit.c_str(),
+                      k.fallback.c_str());
+        else std::printf("    %-24s %-8s %s\n", k.key.c_str(), k.unit.c_str(), k.fallback.c_str());
+      }
+    }
+    exit_code = 0;
+  });
+
   auto* swc = orb->add_subcommand("sweep",
                                   "Orbits × lead times × approach-asymptote searches (MPI across ranks, "
                                   "OpenMP inside; resumable)");

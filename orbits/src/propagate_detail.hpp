@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "rubble/core/constants.hpp"
 #include "rubble/core/error.hpp"
@@ -142,6 +143,17 @@ inline constexpr auto never = [](double, const auto&) { return inf; };
 
 /// The models' units: two-body and patched conics (one class, the model
 /// chosen in the settings), Sun + Earth (+ Moon), LVLH relative motion.
+/// The [propagation] keys each model reads (its unit defines the list) and
+/// the shared key documents they are made of (propagate.cpp).
+std::vector<KeyDoc> two_body_keys();
+std::vector<KeyDoc> numerical_keys();
+std::vector<KeyDoc> lvlh_keys();
+KeyDoc window_key();
+KeyDoc approach_tolerance_key();
+KeyDoc stepper_key();
+KeyDoc tolerance_key();
+KeyDoc moon_key();
+
 std::unique_ptr<Propagator> make_two_body(const Scenario& sc, const PropagationSettings& s);
 std::unique_ptr<Propagator> make_numerical(const Scenario& sc, const PropagationSettings& s);
 std::unique_ptr<Propagator> make_lvlh(const Scenario& sc, const PropagationSettings& s);

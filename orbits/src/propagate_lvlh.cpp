@@ -133,6 +133,8 @@ class LvlhPropagator final : public Propagator {
 
 }  // namespace
 
+std::vector<KeyDoc> lvlh_keys() { return {stepper_key(), tolerance_key(), window_key()}; }
+
 std::unique_ptr<Propagator> make_lvlh(const Scenario& sc, const PropagationSettings& s) {
   return std::make_unique<LvlhPropagator>(sc, s);
 }

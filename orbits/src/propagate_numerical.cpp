@@ -91,6 +91,8 @@ class NumericalPropagator final : public Propagator {
 
 }  // namespace
 
+std::vector<KeyDoc> numerical_keys() { return {stepper_key(), tolerance_key(), moon_key(), window_key()}; }
+
 std::unique_ptr<Propagator> make_numerical(const Scenario& sc, const PropagationSettings& s) {
   if (s.moon) return std::make_unique<NumericalPropagator<18>>(sc, s);
   return std::make_unique<NumericalPropagator<12>>(sc, s);

@@ -81,6 +81,8 @@ class AnalyticPropagator final : public Propagator {
 
 }  // namespace
 
+std::vector<KeyDoc> two_body_keys() { return {window_key(), approach_tolerance_key()}; }
+
 std::unique_ptr<Propagator> make_two_body(const Scenario& sc, const PropagationSettings& s) {
   return std::make_unique<AnalyticPropagator>(sc, s);
 }

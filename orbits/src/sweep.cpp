@@ -87,15 +87,7 @@ SweepConfig read_config(config::Document& doc) {
       static_cast<std::size_t>(cl.get_or<std::int64_t>("count", static_cast<std::int64_t>(c.fragment_count)));
   c.cloud_from = cl.choice_or("from", {"statistics", "catalogue"}, c.cloud_from);
   c.recentre = cl.get_or<bool>("recentre", c.recentre);
-  auto pr = root.section("propagation");
-  c.propagation.model = pr.choice_or("model", models, c.propagation.model);
-  c.propagation.stepper = pr.choice_or("stepper", steppers, c.propagation.stepper);
-  c.propagation.tolerance = pr.get_or<double>("tolerance", c.propagation.tolerance);
-  c.propagation.moon = pr.get_or<bool>("moon", c.propagation.moon);
-  c.propagation.window = pr.quantity_or("window", units::time, c.propagation.window);
-  c.propagation.approach_tolerance =
-      pr.quantity_or("approach_tolerance", units::length, c.propagation.approach_tolerance);
-  if (!(c.propagation.approach_tolerance > 0)) pr.fail("approach_tolerance", "must be positive");
+  c.propagation = read_propagation(root.section("propagation"));
   auto se = root.section("search");
   c.search.azimuth_step_deg = se.get_or<double>("azimuth_step_deg", c.search.azimuth_step_deg);
   c.search.elevation_step_deg = se.get_or<double>("elevation_step_deg", c.search.elevation_step_deg);

@@ -12,7 +12,11 @@ every key the reader asked for, with the value it used), and checks:
 - the block's value is the code's default, unless its comment gives the
   default ("default: VALUE", which is compared instead) or says the value
   is an example or required ("example", "required" in the comment), or the
-  minimal configuration set the key itself.
+  minimal configuration set the key itself;
+and the table of each propagation model's keys (the rows `| model | key |
+unit | default |` after the block) against `rubble orbits models --tsv`,
+both ways, with their units and defaults (a default cell may add
+alternatives in parentheses).
 Usage: check_orbits_sweep_keys.py RUBBLE DOCS_ORBITS_MD WORK_DIR
 """
 import os
@@ -81,6 +85,39 @@ def same(a, b):
     return a == b
 
 
+def model_table(path):
+    """{(model, key): (unit, default)} from the table of each propagation model's keys."""
+    text = open(path, encoding="utf-8").read()
+    out = {}
+    for m in re.finditer(r"^\| ([a-z-]+) \| ([a-z_]+) \| ([^|]+) \| ([^|]+) \|$", text, re.M):
+        if m.group(1) in ("model",):
+            continue
+        out[(m.group(1), m.group(2))] = (m.group(3).strip(), re.sub(r"\s*\(.*\)$", "", m.group(4).strip()))
+    return out
+
+
+def check_models(rubble, docs):
+    r = subprocess.run([rubble, "orbits", "models", "--tsv"], capture_output=True, text=True)
+    if r.returncode != 0:
+        return [f"rubble orbits models --tsv failed: {r.stderr[-500:]}"]
+    code = {}
+    for line in r.stdout.splitlines():
+        table, model, key, unit, default = line.split("\t")
+        code[(model, key)] = (unit, default)
+    doc = model_table(docs)
+    failures = []
+    for k in sorted(set(code) | set(doc)):
+        if k not in doc:
+            failures.append(f"propagation model {k[0]} reads {k[1]}, which the table of {docs} does not list")
+        elif k not in code:
+            failures.append(f"{docs} lists {k[1]} for propagation model {k[0]}, which does not read it")
+        elif doc[k] != code[k]:
+            failures.append(f"{k[0]} {k[1]}: {docs} says unit/default {doc[k]}, the code {code[k]}")
+    if not code:
+        failures.append("rubble orbits models --tsv printed no key")
+    return failures
+
+
 def main():
     rubble, docs, work = sys.argv[1:4]
     os.makedirs(work, exist_ok=True)
@@ -124,6 +161,7 @@ def main():
                 failures.append(f"{name} ({label} configuration): {docs} says {written}, the code uses {value!r}")
     for name in sorted(set(doc) - resolved_keys):
         failures.append(f"{name}: in the block of {docs}, but the reader does not read it")
+    failures += check_models(rubble, docs)
     for f in failures:
         print("FAIL:", f)
     print(f"{len(doc)} documented keys, {compared} defaults compared; {len(failures)} mismatches")

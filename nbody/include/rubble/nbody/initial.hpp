@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "rubble/core/config.hpp"
 #include "rubble/nbody/bodies.hpp"
 
 namespace rubble::nbody {
@@ -24,5 +25,11 @@ Bodies rubble_pile(double R, double r_body, double rho, double jitter, std::uint
 /// Two bodies on a Kepler orbit of semi-major axis a and eccentricity e, at
 /// pericentre, centre of mass at rest at the origin.
 Bodies kepler_pair(double m1, double m2, double r1, double r2, double a, double e, double G);
+
+/// The bodies of a scene's [initial] table (`kind` = plummer, uniform_cloud,
+/// rubble_pile or kepler, with that kind's keys; docs/nbody.md), the
+/// scene's `seed` from `root`; G the scene's gravitational constant.
+/// Errors name the key.
+Bodies initial_bodies(config::Table root, double G);
 
 }  // namespace rubble::nbody

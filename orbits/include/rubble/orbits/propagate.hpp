@@ -6,8 +6,12 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "rubble/core/config.hpp"
+#include "rubble/core/constants.hpp"
 #include "rubble/core/names.hpp"
+#include "rubble/core/params.hpp"
 #include "rubble/orbits/ephemeris.hpp"
 #include "rubble/orbits/solver.hpp"
 
@@ -46,19 +50,31 @@ inline constexpr auto steppers =
 inline const char* stepper_name(Stepper s) { return steppers.name(s); }
 Stepper parse_stepper(const std::string& name);
 
+/// The settings of the propagation models; the member initialisers are the
+/// only defaults. Each model reads some of them (propagation_keys): the
+/// configuration reader refuses a key the chosen model does not read.
 struct PropagationSettings {
   Model model = Model::patched_conics;
-  Stepper stepper = Stepper::dopri5;
-  double tolerance = 1e-10;  ///< relative error per step (numerical, lvlh)
-  bool moon = false;         ///< numerical: add the Moon (ERFA) as a third body
-  double earth_gm;           ///< Earth's GM [m^3/s^2]; 0 makes Earth massless (tests)
-  double window;             ///< how long after the epoch encounters are followed [s]
+  Stepper stepper = Stepper::dopri5;      ///< numerical, lvlh
+  double tolerance = 1e-10;               ///< relative error per step (numerical, lvlh)
+  bool moon = false;                      ///< numerical: add the Moon (ERFA) as a third body
+  double earth_gm = constants::GM_earth;  ///< Earth's GM [m^3/s^2]; 0 makes Earth massless (tests)
+  double window = 2 * constants::day;     ///< how long after the epoch encounters are followed [s]
   /// two-body, patched conics: the straight-line closest approach is
   /// re-evaluated on the Kepler orbits while the solar tide could bend the
   /// relative path by more than this [m]
-  double approach_tolerance;
-  PropagationSettings();
+  double approach_tolerance = 1e3;
 };
+
+/// The [propagation] keys a model reads besides `model`, with their units
+/// and defaults (each model's unit defines its list): two-body and patched
+/// conics read window and approach_tolerance; numerical stepper, tolerance,
+/// moon and window; lvlh stepper, tolerance and window.
+std::vector<KeyDoc> propagation_keys(Model m);
+/// A [propagation] table: the model, then the keys that model reads. A key
+/// of another model is an error naming the model it belongs to; errors name
+/// the key.
+PropagationSettings read_propagation(const config::Table& t);
 
 /// One fragment's passage by Earth.
 struct Encounter {
