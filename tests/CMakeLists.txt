@@ -377,6 +377,11 @@ endforeach()
 rubble_cli_test(hydro_contact_binary_bad_cant 2 "bodies.target.cant.*expected 0 <= cant <= 90 deg"
                 ${RUBBLE} hydro init ${SCENES}/contact_binary/subsurface.toml --out ${CMAKE_CURRENT_BINARY_DIR}/bad_cant.h5
                 "--set=bodies.target.cant=100 deg")
+# Sedov at 96^3 with the neighbour limit (./workflows/test.sh --validation; docs/performance.md).
+add_test(NAME validation.sedov_96
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sedov_bounded.sh $<TARGET_FILE:rubble> ${RUBBLE_SYSTEM_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/examples/sedov ${CMAKE_CURRENT_BINARY_DIR}/validation/sedov_96 96)
+set_tests_properties(validation.sedov_96 PROPERTIES LABELS "validation" TIMEOUT 1800)
 # The three contact-binary scenes, a short run each (./workflows/test.sh --validation; figures in docs/scenes.md).
 add_test(NAME validation.contact_binary
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/contact_binary.sh ${RUBBLE} ${CMAKE_SOURCE_DIR}/workflows/scenes/contact_binary

@@ -103,6 +103,9 @@ void read_numerics(Scene& sc, const config::Table& root) {
   if (sc.sph.time_bin_gap < 1) num.fail("time_bin_gap", "expected at least 1 (bins between neighbours)");
   sc.sph.h_min = num.quantity_or("h_min", units::length, sc.sph.h_min);
   sc.sph.h_max = num.quantity_or("h_max", units::length, sc.sph.h_max);
+  sc.sph.neighbour_limit = num.get_or<double>("neighbour_limit", sc.sph.neighbour_limit);
+  if (sc.sph.neighbour_limit != 0.0 && !(sc.sph.neighbour_limit >= 1.2))
+    num.fail("neighbour_limit", "expected 0 (no limit) or at least 1.2 (a multiple of the lattice's neighbours)");
   sc.dt_min = num.quantity_or("dt_min", units::time, 1e-12 * sc.end_time);
   sc.sort_every = num.get_or<std::int64_t>("sort_every", sc.sort_every);
   sc.sph.gradient_correction = num.get_or<bool>("gradient_correction", sc.sph.gradient_correction);

@@ -24,6 +24,27 @@
 namespace rubble::hydro {
 namespace {
 
+// The distribution of the neighbour counts of the last evaluation, for the
+// step log: smallest, mean, 99th percentile, largest.
+struct NeighbourStats {
+  std::uint32_t min = 0, p99 = 0, max = 0;
+  double mean = 0.0;
+};
+NeighbourStats neighbour_stats(const std::vector<std::uint32_t>& count, std::vector<std::uint32_t>& scratch) {
+  NeighbourStats s;
+  if (count.empty()) return s;
+  scratch = count;
+  const auto k = static_cast<std::ptrdiff_t>((scratch.size() - 1) * 99 / 100);
+  std::nth_element(scratch.begin(), scratch.begin() + k, scratch.end());
+  s.p99 = scratch[static_cast<std::size_t>(k)];
+  const auto [lo, hi] = std::minmax_element(count.begin(), count.end());
+  s.min = *lo, s.max = *hi;
+  double sum = 0.0;
+  for (std::uint32_t c : count) sum += c;
+  s.mean = sum / static_cast<double>(count.size());
+  return s;
+}
+
 std::vector<double> interleave(const Particles& p, int first) {
   std::vector<double> v(3 * p.n);
   for (std::size_t i = 0; i < p.n; ++i)
@@ -283,6 +304,10 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   log::info("scene '", scene.name, "': ", p.n, " particles, ", scene.bodies.size(), " bodies, ", scene.materials.size(),
             " materials; integrator ", scene.integrator, ", kernel ", kernel_name(scene.sph.kernel));
   log::info("effects: ", sph.effects().describe());
+  if (scene.sph.neighbour_limit > 0)
+    log::info("smoothing length: held while a particle has more than ",
+              scene.sph.neighbour_limit * lattice_neighbours(2.0, scene.sph.eta), " neighbours (",
+              scene.sph.neighbour_limit, " times the lattice's; steps.csv logs the neighbour counts)");
   if (scene.sph.time_bins > 0)
     log::info("time steps: individual, up to ", scene.sph.time_bins,
               " power-of-two bins below each block, limiter gap ", scene.sph.time_bin_gap,
@@ -412,9 +437,11 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
   if (opt.restart.empty())
     steps << "step,time,dt,criterion,limiting_particle_id,kinetic_energy,internal_energy,total_energy,potential_energy,"
              "deposited_energy,momentum_x,"
-             "momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,wall_time\n";
+             "momentum_y,momentum_z,angular_momentum_x,angular_momentum_y,angular_momentum_z,wall_time,"
+             "neighbours_min,neighbours_mean,neighbours_p99,neighbours_max\n";
   steps.precision(17);
 
+  std::vector<std::uint32_t> counts;  // scratch of neighbour_stats
   RunSummary sum;
   if (opt.restart.empty()) sum.last_state = write_output("initial state");
   SignalGuard signals;
@@ -506,7 +533,9 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
           << (r.limit.particle < p.n ? p.id[r.limit.particle] : -1) << ',' << tot.kinetic_energy << ','
           << tot.internal_energy << ',' << tot.total_energy() << ',' << tot.potential_energy << ',' << deposited << ','
           << tot.momentum[0] << ',' << tot.momentum[1] << ',' << tot.momentum[2] << ',' << tot.angular_momentum[0]
-          << ',' << tot.angular_momentum[1] << ',' << tot.angular_momentum[2] << ',' << wall_now << '\n';
+          << ',' << tot.angular_momentum[1] << ',' << tot.angular_momentum[2] << ',' << wall_now;
+    const NeighbourStats nb = neighbour_stats(sph.neighbour_count(), counts);
+    steps << ',' << nb.min << ',' << nb.mean << ',' << nb.p99 << ',' << nb.max << '\n';
     if (step % 100 == 0) steps.flush();
     progress.update(t, step, r.dt);
     if (reached) {

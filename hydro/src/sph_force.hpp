@@ -317,6 +317,10 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double eta_crit = 1.0 / settings_.eta;  // r/h of neighbours one mean spacing apart
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
+  // h stops growing above this many neighbours (SphSettings::neighbour_limit).
+  const double n_max = settings_.neighbour_limit > 0.0
+                           ? settings_.neighbour_limit * lattice_neighbours(K::support, settings_.eta)
+                           : std::numeric_limits<double>::infinity();
   const double* hinv = hinv_.data();
   const double w0 = K::sigma * K::w(0.0);
   const bool summation = effects_.density_summation;
@@ -469,7 +473,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
       const bool floored = !summation && d_rho < 0.0 && rhoi <= (1.0 + 1e-12) * m[i] * w0 * hinv[i] * hinv[i] * hinv[i];
       if (summation || floored) drho[i] = 0.0;
       double dh = -hi / (3.0 * rhoi) * d_rho;  // (h/3) div v
-      if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0)) dh = 0.0;
+      if ((hi <= h_min && dh < 0.0) || (hi >= h_max && dh > 0.0) || (dh > 0.0 && count[i] > n_max)) dh = 0.0;
       dydt[H * n + i] = dh;
 
       // The particle's own limit: its criteria's smallest (kept per particle

@@ -6,7 +6,9 @@
 // spacings (R = 0.24 and 0.30 with 24^3 particles in the unit cube).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "rubble/hydro/leapfrog.hpp"
@@ -65,4 +67,52 @@ TEST(Sedov, ShockRadiusFollowsTheSimilaritySolution) {
   std::printf("Sedov energy: %.6f (initial %.6f, %+.2e relative)\n", tot.total_energy(), E0,
               tot.total_energy() / E0 - 1.0);
   EXPECT_NEAR(tot.total_energy(), E0, 5e-4 * E0);  // +3.45e-4 measured
+}
+
+// The blast's hot core has a continuity density far below its neighbours'
+// (the similarity solution's rho -> 0 at the centre): with h following it,
+// a core particle's support spreads over the whole box. neighbour_limit
+// stops h growing above twice the lattice's neighbours. It is not a hard
+// cap (neighbours that move in and the scatter neighbours of particles
+// with a larger h still count), so the bound is on the measured largest
+// count; the same blast without the limit has core particles that see
+// every other particle. With the limit the shock radius still follows the
+// similarity solution and, at Courant number 0.15, the energy is conserved
+// as in the test above (at 0.3 it is not: docs/decisions.md).
+TEST(Sedov, NeighbourLimitKeepsTheHotCoresNeighboursBounded) {
+  const double gamma = 5.0 / 3.0, E = 1.0, t_end = 0.035;
+  auto run = [&](double limit, double courant, double& R, double& energy) {
+    auto b = problems::sedov(20, gamma, E);
+    b.settings.neighbour_limit = limit;
+    b.settings.courant = courant;
+    Sph sph(b.settings, b.materials);
+    Leapfrog lf(sph, b.particles);
+    lf.start();
+    std::uint32_t most = 0;
+    double t = 0.0;
+    while (t < t_end) {
+      t += lf.step(t_end - t).dt;
+      for (std::uint32_t c : sph.neighbour_count()) most = std::max(most, c);
+    }
+    lf.start();
+    R = problems::shock_radius(b.particles, sph.density(), 0.5, 60) /
+            (problems::sedov_xi0(gamma) * std::pow(E * t * t, 0.2)) -
+        1.0;
+    energy = totals(b.particles, b.particles.state.data()).total_energy() / (E + 1e-6 * E) - 1.0;
+    std::printf(
+        "Sedov 20^3, neighbour limit %g, C = %g: most neighbours %u (lattice %.1f), shock radius %+.2f %%, energy "
+        "%+.2e\n",
+        limit, courant, most, lattice_neighbours(2.0, b.settings.eta), 100.0 * R, energy);
+    return most;
+  };
+  double R = 0, energy = 0;
+  const double lattice = lattice_neighbours(2.0, SphSettings{}.eta);
+  const std::uint32_t unlimited = run(0.0, 0.3, R, energy);
+  EXPECT_GT(unlimited, 800u) << "the blast without the limit no longer shows the runaway this test guards";
+  const std::uint32_t limited = run(2.0, 0.15, R, energy);
+  EXPECT_LE(limited, 354u) << "the lattice has " << lattice;
+  // measured: 7999 neighbours without the limit (every other particle), 236
+  // with it; shock radius -1.80 % at t = 0.035, energy +1.17e-4: 1.5 times those
+  EXPECT_NEAR(R, 0.0, 0.027);
+  EXPECT_NEAR(energy, 0.0, 1.8e-4);
 }

@@ -62,6 +62,13 @@ struct SphSettings {
   bool density_summation = false;
   double h_min = 0.0;
   double h_max = std::numeric_limits<double>::infinity();
+  /// h stops growing while a particle has more than this multiple of
+  /// lattice_neighbours(support, eta) neighbours (0: no limit; off by
+  /// default, docs/decisions.md says why). The continuity equation's h
+  /// follows the particle's own density, which in a rarefied hot core (a
+  /// blast, an impact's vapour) falls far below what its neighbours'
+  /// spacing says: without a bound its support can grow over the whole body.
+  double neighbour_limit = 0.0;
   double courant = 0.3;               ///< dt <= C h / (c + 0.6 (alpha c + beta mu_max))
   double acceleration_factor = 0.25;  ///< dt <= f sqrt(h / |a|)
   double smoothing_factor = 0.2;      ///< dt <= f h / |dh/dt|
@@ -82,6 +89,12 @@ struct SphSettings {
   octree::GravitySettings gravity;  ///< θ, multipole order, opening criterion of the self-gravity tree
   PeriodicBox box;
 };
+
+/// The neighbours within the support of a particle on a uniform lattice of
+/// spacing (m/rho)^(1/3) with h = eta (m/rho)^(1/3): (4 pi/3) (support eta)^3.
+constexpr double lattice_neighbours(double support, double eta) {
+  return 4.0 / 3.0 * 3.14159265358979323846 * support * support * support * eta * eta * eta;
+}
 
 /// The effects a run computes, derived from its settings.
 struct Effects {
