@@ -346,6 +346,12 @@ rubble_cli_test(orbits_sweep_unknown_key 2 "search.azimut_step_deg.*did you mean
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/example_orbit.toml --out ${ORBITS_OUT}/never
                 --set search.azimut_step_deg=45)
 
+# The stability scan on one scene, both resolutions, a few steps: it runs,
+# reads steps.csv and flags nothing on a scene that is stable.
+rubble_cli_test(stability_scan 0 "impact_fluid.toml +shipped +20 .*impact_fluid.toml +coarse +20 .*0 run\\(s\\) flagged"
+                ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/workflows/stability_scan.py --rubble ${RUBBLE}
+                --steps 20 --wall 120 --out ${CMAKE_CURRENT_BINARY_DIR}/stability_scan --check
+                ${CMAKE_SOURCE_DIR}/workflows/scenes/impact_fluid.toml)
 rubble_cli_test(orbits_sweep_key_of_other_model 2
                 "propagation.moon.: is read by the numerical model\\(s\\), not by 'patched-conics'"
                 ${RUBBLE} orbits sweep ${CMAKE_SOURCE_DIR}/workflows/orbits/example_orbit.toml --out ${ORBITS_OUT}/never
