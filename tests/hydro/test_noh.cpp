@@ -74,16 +74,21 @@ NohResult run_noh(int cells, bool reconstruction) {
 }
 }  // namespace
 
+// Bounds 1.5 times the measured values (the standard viscosity at 20 cells
+// per radius: largest density 35.9, smallest step 0.30 of the first, shell
+// density 20.7 of the exact 64, the known under-resolution of the shell
+// with this viscosity; the reconstructed one: 58.3, 0.145, 49.3).
 TEST(Noh, NohStability) {
   NohResult r = run_noh(20, false);  // spacing 0.06
-  EXPECT_LT(r.max_density, 2.0 * 64.0);
-  EXPECT_GT(r.dt_min, 1e-2 * r.dt_first);
+  EXPECT_LT(r.max_density, 54.0);
+  EXPECT_GT(r.dt_min, 0.2 * r.dt_first);
+  EXPECT_NEAR(r.mean_shell_density, 20.7, 0.1 * 20.7);  // a regression guard on the measured plateau
 }
 
 TEST(Noh, NohReconstructedStability) {
   NohResult r = run_noh(20, true);
-  EXPECT_LT(r.max_density, 2.0 * 64.0);
-  EXPECT_GT(r.dt_min, 1e-2 * r.dt_first);
+  EXPECT_LT(r.max_density, 87.0);
+  EXPECT_GT(r.dt_min, 0.097 * r.dt_first);
   EXPECT_GT(r.mean_shell_density, 45.0);
 }
 

@@ -84,22 +84,25 @@ TEST(Sod, ProfilesMatchTheExactSolutionAndConverge) {
   EXPECT_LT(fine.rho, coarse.rho);
   EXPECT_LT(fine.v, coarse.v);
   EXPECT_LT(fine.p, coarse.p);
+  // measured at 1/40: L1 0.0284, 0.0487, 0.0388; plateau p -2.9 %, u -4.0 %
   EXPECT_LT(fine.rho, 0.035);
   EXPECT_LT(fine.v, 0.06);
   EXPECT_LT(fine.p, 0.047);
-  EXPECT_NEAR(fine.p_plateau, 0.30313, 0.05 * 0.30313);
+  EXPECT_NEAR(fine.p_plateau, 0.30313, 0.044 * 0.30313);
   EXPECT_NEAR(fine.u_plateau, 0.92745, 0.05 * 0.92745);
 }
 
 // The viscosity on the reconstructed velocity jump (Rosswog 2020) keeps the
-// shock: the same bounds as the standard viscosity at dx = 1/40.
+// shock: the standard viscosity's L1 bounds at dx = 1/40, and its plateau
+// closer (measured: L1 0.0279, 0.0465, 0.0379; plateau p -1.1 %, u -2.2 %;
+// the plateau bounds are 1.5 times those).
 TEST(Sod, ReconstructedViscosityKeepsTheProfiles) {
   SodErrors e = run_sod(1.0 / 40.0, true);
   EXPECT_LT(e.rho, 0.035);
   EXPECT_LT(e.v, 0.06);
   EXPECT_LT(e.p, 0.047);
-  EXPECT_NEAR(e.p_plateau, 0.30313, 0.05 * 0.30313);
-  EXPECT_NEAR(e.u_plateau, 0.92745, 0.05 * 0.92745);
+  EXPECT_NEAR(e.p_plateau, 0.30313, 0.017 * 0.30313);
+  EXPECT_NEAR(e.u_plateau, 0.92745, 0.033 * 0.92745);
 }
 
 // Each particle's own step limit (Sph::record_particle_steps): their minimum
