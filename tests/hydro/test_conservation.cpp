@@ -51,7 +51,9 @@ Particles gas_ball(int n_side) {
   return p;
 }
 
-void check_conservation(const SphSettings& s, const char* label) {
+// measured_dE: the relative energy change this case gave (the bound is 1.5
+// times it); measured_dL: with XSPH, the angular momentum change (not exact).
+void check_conservation(const SphSettings& s, const char* label, double measured_dE, double measured_dL = 0.0) {
   const bool angular_exact = s.xsph == 0.0;
   Particles p = gas_ball(16);
   Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
@@ -76,33 +78,35 @@ void check_conservation(const SphSettings& s, const char* label) {
   double dE = (t1.total_energy() - t0.total_energy()) / t0.total_energy();
   std::printf("%s: N = %zu, 40 steps to t = %.3f: |dP|/sum|mv| = %.1e, |dL|/sum|m r v| = %.1e, dE/E = %+.2e\n", label,
               p.n, t, dp, dl, dE);
+  // Momentum (and without XSPH angular momentum) are conserved pair by pair:
+  // round-off of 2,176 sums of terms near 1e-16 of the scale.
   EXPECT_LT(dp, 1e-13) << label;
   if (angular_exact) EXPECT_LT(dl, 1e-13) << label;
-  else EXPECT_LT(dl, 1e-3) << label;  // XSPH: bounded, not exact
-  EXPECT_LT(std::fabs(dE), 2e-3) << label;
+  else EXPECT_LT(dl, 1.5 * measured_dL) << label;  // XSPH: bounded, not exact
+  EXPECT_LT(std::fabs(dE), 1.5 * measured_dE) << label;
 }
 }  // namespace
 
 TEST(Conservation, MomentumAndAngularMomentumToRoundOff) {
   SphSettings s;
-  check_conservation(s, "viscosity");
+  check_conservation(s, "viscosity", 4.64e-4);
   s.balsara = true;
   s.xsph = 0.5;
-  check_conservation(s, "viscosity+Balsara+XSPH");
+  check_conservation(s, "viscosity+Balsara+XSPH", 3.85e-4, 8.7e-5);
   s.conductivity = 1.0;
   s.density_summation = true;
   s.kernel = KernelKind::cubic_spline;
-  check_conservation(s, "all effects, summation, cubic spline");
+  check_conservation(s, "all effects, summation, cubic spline", 6.00e-4, 1.5e-4);
   s.xsph = 0.0;
   s.kernel = KernelKind::wendland_c4;
-  check_conservation(s, "viscosity+Balsara+conductivity, summation, Wendland C4");
+  check_conservation(s, "viscosity+Balsara+conductivity, summation, Wendland C4", 5.82e-4);
   SphSettings recon;
   recon.reconstruction = true;
   recon.conductivity = 1.0;
-  check_conservation(recon, "viscosity on the reconstructed jump+conductivity");
+  check_conservation(recon, "viscosity on the reconstructed jump+conductivity", 5.00e-4);
   SphSettings inviscid;
   inviscid.alpha = inviscid.beta = 0.0;
-  check_conservation(inviscid, "inviscid");
+  check_conservation(inviscid, "inviscid", 9.02e-4);
 }
 
 // The reconstructed viscosity acts on the jump between the linear
