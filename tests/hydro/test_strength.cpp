@@ -102,9 +102,11 @@ TEST(Strength, ElasticWaveTravelsAtThePWaveSpeed) {
   const double c = L / (2.0 * (zeros[1] - zeros[0]));
   std::printf("P wave: measured %.1f m/s, sqrt((K + 4 mu/3)/rho) = %.1f m/s (%+.2f %%); energy drift %.2e of %.2e J\n",
               c, cp, 100 * (c / cp - 1), max_drift, E0);
-  EXPECT_NEAR(c / cp, 1.0, 0.03) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
-  EXPECT_NEAR(zeros[0], L / (4.0 * cp), 0.03 * L / (4.0 * cp));
-  EXPECT_LT(max_drift, 0.01 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
+  // measured: speed -1.73 % (the kernel's dispersion at this resolution),
+  // energy drift 1.10e-4 of the energy; the bounds are 1.5 times those
+  EXPECT_NEAR(c / cp, 1.0, 0.026) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
+  EXPECT_NEAR(zeros[0], L / (4.0 * cp), 0.026 * L / (4.0 * cp));
+  EXPECT_LT(max_drift, 1.65e-4 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
 }
 
 // The yield limiter: after every step sqrt(3 J2) <= Y(p, D) for every
