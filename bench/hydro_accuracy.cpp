@@ -135,16 +135,23 @@ int main(int argc, char** argv) {
               std::size_t n = 0, evals = 0;
               std::uint32_t most = 0;  // the largest neighbour count at the end
               auto t0 = std::chrono::steady_clock::now();
+              // The knobs under study, and what every run reports of its integrator.
+              auto tune = [&](SphSettings& s) {
+                s.courant = courant;
+                s.neighbour_limit = limit;
+              };
+              auto tally = [&](const Sph& sph, const Integrator& in) {
+                evals = in.evaluations();
+                for (std::uint32_t k : sph.neighbour_count()) most = std::max(most, k);
+              };
               try {
                 if (prob == "sod") {
                   auto st = problems::sod(1.0 / r, kernel);
-                  st.settings.courant = courant;
-                  st.settings.neighbour_limit = limit;
+                  tune(st.settings);
                   Sph sph(st.settings, st.materials);
                   auto in = make(c, sph, st.particles);
                   double t = run(*in, st.particles, 0.2, change);
-                  evals = in->evaluations();
-                  for (std::uint32_t c : sph.neighbour_count()) most = std::max(most, c);
+                  tally(sph, *in);
                   const double* rho = final_density(sph, st.particles);
                   problems::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
                   std::size_t m = 0;
@@ -158,13 +165,11 @@ int main(int argc, char** argv) {
                   n = st.particles.n;
                 } else if (prob == "wave") {
                   auto col = problems::elastic_wave(r, 1e-4, kernel);
-                  col.settings.courant = courant;
-                  col.settings.neighbour_limit = limit;
+                  tune(col.settings);
                   Sph sph(col.settings, col.materials, col.solids);
                   auto in = make(c, sph, col.particles);
                   const double t = run(*in, col.particles, 0.8 * col.length / col.wave_speed, change);
-                  evals = in->evaluations();
-                  for (std::uint32_t c : sph.neighbour_count()) most = std::max(most, c);
+                  tally(sph, *in);
                   const Particles& p = col.particles;
                   const double k = 2.0 * 3.14159265358979323846 / col.length, w = k * col.wave_speed;
                   double num = 0, mass = 0;
@@ -177,26 +182,22 @@ int main(int argc, char** argv) {
                   n = p.n;
                 } else if (prob == "sedov") {
                   auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel);
-                  b.settings.courant = courant;
-                  b.settings.neighbour_limit = limit;
+                  tune(b.settings);
                   Sph sph(b.settings, b.materials);
                   auto in = make(c, sph, b.particles);
                   double t = run(*in, b.particles, 0.035, change);
-                  evals = in->evaluations();
-                  for (std::uint32_t c : sph.neighbour_count()) most = std::max(most, c);
+                  tally(sph, *in);
                   const double* rho = final_density(sph, b.particles);
                   // L1 density error of the radial profile against the similarity solution.
                   error = problems::sedov_density_l1(b.particles, rho, 5.0 / 3.0, 1.0, t);
                   n = b.particles.n;
                 } else if (prob == "noh") {
                   auto b = problems::noh(r, 1.2, 5.0 / 3.0, kernel);
-                  b.settings.courant = courant;
-                  b.settings.neighbour_limit = limit;
+                  tune(b.settings);
                   Sph sph(b.settings, b.materials);
                   auto in = make(c, sph, b.particles);
                   const double t = run(*in, b.particles, 0.6, change);
-                  evals = in->evaluations();
-                  for (std::uint32_t c : sph.neighbour_count()) most = std::max(most, c);
+                  tally(sph, *in);
                   const double* rho = final_density(sph, b.particles);
                   const Particles& p = b.particles;
                   const double rs = t / 3.0;

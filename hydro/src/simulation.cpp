@@ -305,8 +305,7 @@ RunSummary run_scene(const Scene& scene, const config::Document& resolved, const
             " materials; integrator ", scene.integrator, ", kernel ", kernel_name(scene.sph.kernel));
   log::info("effects: ", sph.effects().describe());
   if (scene.sph.neighbour_limit > 0)
-    log::info("smoothing length: held while a particle has more than ",
-              scene.sph.neighbour_limit * lattice_neighbours(2.0, scene.sph.eta), " neighbours (",
+    log::info("smoothing length: held while a particle has more than ", scene.sph.max_neighbours(), " neighbours (",
               scene.sph.neighbour_limit, " times the lattice's; steps.csv logs the neighbour counts)");
   if (scene.sph.time_bins > 0)
     log::info("time steps: individual, up to ", scene.sph.time_bins,

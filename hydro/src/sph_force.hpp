@@ -317,10 +317,8 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   const double eta_crit = 1.0 / settings_.eta;  // r/h of neighbours one mean spacing apart
   const double C = settings_.courant, fa = settings_.acceleration_factor, fh = settings_.smoothing_factor;
   const double h_min = settings_.h_min, h_max = settings_.h_max;
-  // h stops growing above this many neighbours (SphSettings::neighbour_limit).
-  const double n_max = settings_.neighbour_limit > 0.0
-                           ? settings_.neighbour_limit * lattice_neighbours(K::support, settings_.eta)
-                           : std::numeric_limits<double>::infinity();
+  static_assert(K::support == 2.0, "SphSettings::max_neighbours counts the lattice within 2h");
+  const double n_max = settings_.max_neighbours();  // h stops growing above this many neighbours
   const double* hinv = hinv_.data();
   const double w0 = K::sigma * K::w(0.0);
   const bool summation = effects_.density_summation;

@@ -69,6 +69,8 @@ struct SphSettings {
   /// blast, an impact's vapour) falls far below what its neighbours'
   /// spacing says: without a bound its support can grow over the whole body.
   double neighbour_limit = 0.0;
+  /// The neighbour count above which h stops growing (infinite without a limit).
+  double max_neighbours() const;
   double courant = 0.3;               ///< dt <= C h / (c + 0.6 (alpha c + beta mu_max))
   double acceleration_factor = 0.25;  ///< dt <= f sqrt(h / |a|)
   double smoothing_factor = 0.2;      ///< dt <= f h / |dh/dt|
@@ -94,6 +96,11 @@ struct SphSettings {
 /// spacing (m/rho)^(1/3) with h = eta (m/rho)^(1/3): (4 pi/3) (support eta)^3.
 constexpr double lattice_neighbours(double support, double eta) {
   return 4.0 / 3.0 * 3.14159265358979323846 * support * support * support * eta * eta * eta;
+}
+
+inline double SphSettings::max_neighbours() const {
+  return neighbour_limit > 0.0 ? neighbour_limit * lattice_neighbours(2.0, eta)  // every kernel's support is 2h
+                               : std::numeric_limits<double>::infinity();
 }
 
 /// The effects a run computes, derived from its settings.
