@@ -18,6 +18,19 @@ std::string describe_fault(const NumericalFault& f, const Particles& p) {
 
 Leapfrog::Leapfrog(Sph& sph, Particles& particles) : sph_(sph), p_(particles) {}
 
+namespace {
+// to = from, on every thread (a state is several MB; a serial copy each step
+// or block is a serial share of the step).
+void copy_state(const std::vector<double>& from, std::vector<double>& to) {
+  to.resize(from.size());
+  const std::size_t n = from.size();
+  const double* f = from.data();
+  double* t = to.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) t[k] = f[k];
+}
+}  // namespace
+
 void Leapfrog::evaluate(const double* y, std::vector<double>& d, TimestepLimit& limit, const char* active) {
   d.resize(p_.state.size());
   limit = sph_.derivatives(p_, y, d.data(), active);
@@ -88,7 +101,7 @@ StepReport Leapfrog::step(double dt_max, Criterion why_max) {
     r.dt = dt_max;
     r.limit.criterion = why_max;
   }
-  backup_ = p_.state;
+  copy_state(p_.state, backup_);
   // A step whose result is impossible (h <= 0, a non-finite value: rates
   // that jumped within the step) is retried at half its length, up to
   // max_halvings times, before the fault stops the run.
@@ -126,10 +139,17 @@ NumericalFault Leapfrog::attempt(double dt) {
   for (std::size_t i = 0; i < n; ++i)
     for (int v = VX; v < nvar; ++v) y[v * n + i] += 0.5 * dt * (dn[v * n + i] - d[v * n + i]);
   sph_.project(p_, y, backup_.data());
-  for (std::size_t k = 0; k < p_.state.size(); ++k)
-    if (!std::isfinite(y[k])) return NumericalFault{true, k % n, var_name(p_.layout, static_cast<int>(k / n)), y[k]};
+  // The first impossible value in state order, whatever the threads.
+  const std::size_t size = p_.state.size();
+  std::size_t bad = size, bad_h = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t k = 0; k < size; ++k)
+    if (!std::isfinite(y[k])) bad = std::min(bad, k);
+#pragma omp parallel for schedule(static) reduction(min : bad_h)
   for (std::size_t i = 0; i < n; ++i)
-    if (!(y[H * n + i] > 0.0)) return NumericalFault{true, i, var_name(p_.layout, H), y[H * n + i]};
+    if (!(y[H * n + i] > 0.0)) bad_h = std::min(bad_h, i);
+  if (bad < size) return NumericalFault{true, bad % n, var_name(p_.layout, static_cast<int>(bad / n)), y[bad]};
+  if (bad_h < n) return NumericalFault{true, bad_h, var_name(p_.layout, H), y[H * n + bad_h]};
   // As in every KDK scheme with prediction, the next step starts from the
   // derivatives evaluated at (x_{n+1}, q_pred); a restart must restore them
   // (they are written with each restartable state) to continue bit for bit.
@@ -164,7 +184,7 @@ StepReport Leapfrog::block_step(double dt_max, Criterion why_max) {
     T = dt_max;
     r.limit.criterion = why_max;
   }
-  backup_ = p_.state;
+  copy_state(p_.state, backup_);
   // (d_old_ changes only when a block succeeds; own_ and last_ as it runs.)
   const std::vector<double> own_start = own_, last_start = last_;
   constexpr int max_halvings = 10;
@@ -211,8 +231,8 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
   for (std::size_t i = 0; i < n; ++i) K = std::max(K, level_[i]);
   std::int64_t S = std::int64_t{1} << K;
   double dl = std::ldexp(T, -K);
-  y0_ = backup_;
-  d0_ = d_old_;
+  copy_state(backup_, y0_);
+  copy_state(d_old_, d0_);
   t0_.assign(n, 0.0);
   double* y = p_.state.data();
   std::vector<char> active(n), woken(n);
@@ -378,7 +398,7 @@ NumericalFault Leapfrog::block_attempt(double T, TimestepLimit& next, double& en
       break;
     }
   }
-  d_old_ = d0_;
+  d_old_.swap(d0_);  // (d0_ is set again at the next block's start)
   return {};
 }
 

@@ -131,8 +131,10 @@ void Sph::density_loop(const Particles& p, const double* y, double* rho) {
   const std::size_t n = p.n;
   const double* h = y + H * n;
   const double* m = p.mass.data();
+  const char* need = needed_;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
+    if (need && !need[i]) continue;
     const double hi = h[i];
     double sum = m[i] * kernel_value<K>(0.0, hi);
     cells_.for_each_neighbour(i, [&](std::uint32_t j, double, double, double, double r2) {
@@ -147,8 +149,10 @@ void Sph::balsara_loop(const Particles& p, const double* y) {
   const std::size_t n = p.n;
   const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n, *h = y + H * n;
   const double* m = p.mass.data();
+  const char* need = needed_;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
+    if (need && !need[i]) continue;
     const double hi = h[i];
     double div = 0.0, cx = 0.0, cy = 0.0, cz = 0.0;
     cells_.for_each_neighbour(i, [&](std::uint32_t j, double dx, double dy, double dz, double r2) {
@@ -177,10 +181,12 @@ void Sph::gradient_loop(const Particles& p, const double* y) {
   const double *vx = y + VX * n, *vy = y + VY * n, *vz = y + VZ * n;
   const double* m = p.mass.data();
   const bool correct = settings_.gradient_correction;
+  const char* need = needed_;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t k = 0; k < n; ++k) {
     NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     const std::uint32_t i = cells_.particle(k);
+    if (need && !need[i]) continue;
     const std::size_t nj = cells_.gather(k, nb, false);
     const double hii = hinv_[i];
     std::array<double, 9> L{};
@@ -285,12 +291,40 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   return ls;
 }
 
+// With few active particles (individual steps: at most half, where the pair
+// loop gathers the active particles' full lists) the passes before the pair
+// loop need only what it reads, the active particles and their neighbours;
+// the others' values there are not used in this evaluation. Finding them
+// costs about one EOS pass, so it is done only where a pass costs more: a
+// neighbour pre-pass (summed density, Balsara, the reconstruction's
+// gradient, the softening work) or the stress pass.
+void Sph::mark_needed(std::size_t n) {
+  needed_ = nullptr;
+  const bool worth = effects_.density_summation || effects_.balsara || effects_.reconstruction || effects_.strength ||
+                     needs_predicted_h_rates();
+  if (!active_ || !worth || 2 * active_count_ > n) return;
+  needed_mask_.assign(n, 0);
+  char* need = needed_mask_.data();
+  const char* active = active_;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active[i]) continue;
+    std::atomic_ref<char>(need[i]).store(1, std::memory_order_relaxed);
+    cells_.for_each_neighbour(i, [&](std::uint32_t j, double, double, double, double) {
+      std::atomic_ref<char>(need[j]).store(1, std::memory_order_relaxed);  // the same value from any thread
+    });
+  }
+  needed_ = need;
+}
+
 void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& bad) {
   const std::size_t n = p.n;
   const int dist = p.layout[Field::distention];
+  const char* need = needed_;
   bad = n;
 #pragma omp parallel for schedule(static) reduction(min : bad)
   for (std::size_t i = 0; i < n; ++i) {
+    if (need && !need[i]) continue;
     double rho = density_[i], u = y[U * n + i];
     if (!(rho > 0.0) || !std::isfinite(rho) || !std::isfinite(u)) {
       bad = std::min(bad, i);
@@ -323,8 +357,10 @@ void Sph::equation_of_state(const Particles& p, const double* y, std::size_t& ba
 void Sph::stress_pass(const Particles& p, const double* y) {
   const std::size_t n = p.n;
   const double eps = settings_.artificial_stress;
+  const char* need = needed_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    if (need && !need[i]) continue;
     const double rho = density_[i];
     const SolidModel& s = solids_[static_cast<std::size_t>(p.material[i])];
     SolidState ls = solid_state(p, y, i, rho, pressure_.data());
@@ -375,11 +411,14 @@ void Sph::solid_rates(const Particles& p, const double* y, double* dydt) {
 bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   const std::size_t n = p.n;
   const auto& box = settings_.box;
+  // (on every thread: with individual steps this runs each substep over all
+  // particles, a serial pass would be much of a substep with few active)
   bool changed = false;
   for (int d = 0; d < 3; ++d) {
     if (!box.periodic[d]) continue;
     double lo = box.lo[d], L = box.length(d);
     double* x = y + (X + d) * n;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
     for (std::size_t i = 0; i < n; ++i) {
       if (x[i] < lo) x[i] += L, changed = true;
       else if (x[i] >= lo + L) x[i] -= L, changed = true;
@@ -387,6 +426,7 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   }
   double hmin = settings_.h_min, hmax = settings_.h_max;
   double* h = y + H * n;
+#pragma omp parallel for schedule(static) reduction(|| : changed)
   for (std::size_t i = 0; i < n; ++i) {
     double c = std::clamp(h[i], hmin, hmax);
     if (c != h[i]) h[i] = c, changed = true;
@@ -398,6 +438,7 @@ bool Sph::wrap_and_clamp(const Particles& p, double* y) const {
   if (!effects_.density_summation) {
     const double w0 = kernel_self_weight(settings_.kernel);
     double* rho = y + RHO * n;
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       if (h[i] > 0.0) rho[i] = std::max(rho[i], p.mass[i] * w0 / (h[i] * h[i] * h[i]));  // h <= 0 is a fault
   }
@@ -501,6 +542,7 @@ std::vector<double> Sph::summed_density(const Particles& p, const double* y) {
   const std::size_t n = p.n;
   resize(n);
   cells_.build(y + X * n, y + Y * n, y + Z * n, {y + H * n, n}, settings_.box, 2.0);
+  needed_ = nullptr;  // every particle's
   std::vector<double> rho(n);
   with_kernel(settings_.kernel, [&](auto kernel) { density_loop<decltype(kernel)>(p, y, rho.data()); });
   return rho;
@@ -538,10 +580,12 @@ void Sph::gravity_softening_correction(const Particles& p, const double* y, doub
     throw std::logic_error("gravity softening term with an active mask needs set_predicted_h_rates");
   auto hdot = [&](std::uint32_t i) { return active_ && !active_[i] ? predicted_hdot_[i] : dydt[H * n + i]; };
   softening_work_.resize(n);
+  const char* need = needed_;
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t k = 0; k < n; ++k) {
     NeighbourList& nb = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
     const std::uint32_t i = cells_.particle(k);
+    if (need && !need[i]) continue;
     const std::size_t nj = cells_.gather(k, nb, false);
     const double eps = 2.0 * h[i];
     double dphi = 0.0;  // sum_j m_j d phi/d h_i
@@ -625,6 +669,7 @@ void Sph::gravity_pass(const Particles& p, const double* y, double* dydt, Timest
 TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt, const char* active) {
   const std::size_t n = p.n;
   active_ = active;
+  needed_ = nullptr;
   if (p.layout != effects_.layout())
     throw std::logic_error("particles carry a variable layout that differs from the one the effects need");
   resize(n);
@@ -663,6 +708,8 @@ TimestepLimit Sph::derivatives(const Particles& p, const double* y, double* dydt
     hinv_[i] = 1.0 / h[i];
   }
   cells_.build(y + X * n, y + Y * n, y + Z * n, {h, n}, settings_.box, 2.0);  // support radius 2h
+  active_count_ = active ? static_cast<std::size_t>(std::count(active, active + n, 1)) : n;
+  mark_needed(n);
   lap(profile_.grid);
 
   return with_kernel(settings_.kernel, [&](auto kernel) -> TimestepLimit {

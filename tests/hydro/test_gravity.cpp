@@ -173,3 +173,84 @@ TEST(SelfGravity, CollapsingGasBallWithTimeBinsKeepsTheEnergyBudget) {
   EXPECT_LT(std::abs(bins_fixed), 1.1 * std::abs(global_fixed));
   EXPECT_LT(std::abs(bins_tied), 1.1 * std::abs(global_tied));
 }
+
+namespace {
+// A dense core in a diffuse envelope: a ball of radius 400 m at 16000 kg/m^3
+// on a 62.5 m lattice inside a shell out to 1000 m at 2000 kg/m^3 on a 125 m
+// lattice (equal particle masses), cold ideal gas at rest. The core's
+// free-fall time is a third of the envelope's: its particles need short
+// steps (acceleration over a smaller h), the envelope's long ones. Followed
+// to 0.34 of the envelope's free-fall time (0.96 of the core's); returns
+// (E - E0)/|W0| and the updates it took.
+double core_collapse_energy_error(int bins, std::uint64_t& updates, double& kinetic_fraction) {
+  const double R = 1000.0, Rc = 400.0, rho = 2000.0, rho_c = 8 * rho, dx = 125.0, dxc = dx / 2;
+  std::vector<Point> inside;
+  std::vector<double> spacing;
+  for (auto& q : cubic_lattice({-Rc, -Rc, -Rc}, {Rc, Rc, Rc}, dxc))
+    if (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] < Rc * Rc) inside.push_back(q), spacing.push_back(dxc);
+  for (auto& q : cubic_lattice({-R, -R, -R}, {R, R, R}, dx)) {
+    const double r2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+    if (r2 >= Rc * Rc && r2 < R * R) inside.push_back(q), spacing.push_back(dx);
+  }
+  Particles p;
+  p.resize(inside.size());
+  double M = 0;
+  for (std::size_t k = 0; k < inside.size(); ++k) {
+    for (int d = 0; d < 3; ++d) p.var(X + d)[k] = inside[k][static_cast<std::size_t>(d)];
+    p.var(RHO)[k] = spacing[k] == dx ? rho : rho_c;
+    p.var(H)[k] = 1.3 * spacing[k];
+    p.mass[k] = rho * dx * dx * dx;
+    p.id[k] = static_cast<std::int64_t>(k);
+    M += p.mass[k];
+  }
+  const double u = 0.03 * constants::G * M / R;
+  for (std::size_t i = 0; i < p.n; ++i) p.var(U)[i] = u;
+  SphSettings s;
+  s.self_gravity = true;
+  s.acceleration_factor = 0.1;
+  s.time_bins = bins;
+  Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
+  Leapfrog lf(sph, p);
+  lf.start();
+  Totals t0 = totals(p, p.state.data());
+  t0.potential_energy = sph.potential_energy();
+  const double t_end = 0.34 * std::sqrt(3 * M_PI / (32 * constants::G * rho));
+  double t = 0;
+  int steps = 0;
+  while (t < t_end) t += lf.step(t_end - t).dt, ++steps;
+  Totals t1 = totals(p, p.state.data());
+  t1.potential_energy = sph.potential_energy();
+  updates = lf.updates();
+  kinetic_fraction = t1.kinetic_energy / std::abs(t0.potential_energy);
+  const double dE = (t1.total_energy() - t0.total_energy()) / std::abs(t0.potential_energy);
+  std::printf(
+      "core and envelope, %zu particles, %d bins: %d steps, %llu updates, kinetic %.5e of |W0|, "
+      "(E - E0)/|W0| = %+.2e\n",
+      p.n, bins, steps, static_cast<unsigned long long>(updates), kinetic_fraction, dE);
+  return dE;
+}
+}  // namespace
+
+TEST(SelfGravity, DenseCoreInADiffuseEnvelopeTakesFewerUpdatesWithTimeBins) {
+  // Where the step limits differ, time bins save updates: the collapsing
+  // dense core steps short, the envelope around it long. Measured: 0.733 of
+  // the global step's updates with three bins (the envelope's own limits are
+  // 2-4 times the core's, and the limiter keeps the envelope's inner layer
+  // near the core's bin); (E - E0)/|W0| +5.66e-4 against +5.54e-4 with one
+  // global step; kinetic energy at the end 2.77565e-1 against 2.77589e-1 of
+  // |W0| (a relative 8.6e-5). Bounds: the saving to 0.8 (one global step in
+  // disguise gives 1 or more), the energy error 1.5 times its measure and
+  // within 1.1 times the global step's, the kinetic energy 1.5 times its
+  // measured difference.
+  std::uint64_t global_updates = 0, bin_updates = 0;
+  double global_kinetic = 0, bin_kinetic = 0;
+  const double global = core_collapse_energy_error(0, global_updates, global_kinetic);
+  const double bins = core_collapse_energy_error(3, bin_updates, bin_kinetic);
+  const double saved = static_cast<double>(bin_updates) / static_cast<double>(global_updates);
+  std::printf("updates with bins / global: %.3f; energy error %+.2e bins, %+.2e global\n", saved, bins, global);
+  EXPECT_GT(global_kinetic, 0.2);  // it does fall
+  EXPECT_NEAR(bin_kinetic / global_kinetic, 1.0, 1.3e-4);
+  EXPECT_LT(saved, 0.8);
+  EXPECT_LT(std::abs(bins), 8.5e-4);
+  EXPECT_LT(std::abs(bins), 1.1 * std::abs(global));
+}

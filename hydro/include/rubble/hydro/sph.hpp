@@ -305,6 +305,7 @@ class Sph {
   // One variant of the pair loop; Terms is a PairTerms (hydro/src/sph_force.hpp).
   template <class K, auto Terms>
   TimestepLimit force_loop(const Particles& p, const double* y, double* dydt);
+  void mark_needed(std::size_t n);
   void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
   void stress_pass(const Particles& p, const double* y);
   void solid_rates(const Particles& p, const double* y, double* dydt);
@@ -338,7 +339,12 @@ class Sph {
   NumericalFault fault_;
   std::size_t pairs_ = 0;
   bool record_steps_ = false;
-  const char* active_ = nullptr;            // the evaluation's active particles (null: all)
+  const char* active_ = nullptr;  // the evaluation's active particles (null: all)
+  std::size_t active_count_ = 0;  // how many (n without a mask)
+  // With few active particles: those the pair loop reads (the active ones and
+  // their neighbours), for the passes before it; null: every particle.
+  const char* needed_ = nullptr;
+  std::vector<char> needed_mask_;
   const double* predicted_hdot_ = nullptr;  // set_predicted_h_rates
   std::vector<double> particle_dt_;         // record_particle_steps only
   Profile profile_;
