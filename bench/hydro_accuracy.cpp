@@ -9,11 +9,13 @@
 // three quarters of the shock radius at t = 0.6 against 64; problems::noh,
 // radius 1.2, the standard viscosity), over the Courant constant C of the
 // time step too. Writes CSV to stdout:
-//   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change
+//   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,
+//   neighbour_limit,neighbours_max,eta
 //
 //   rubble_hydro_accuracy [--problems sod,sedov,wave,noh] [--sod-res 20,30,40] [--sedov-res 16,20,24]
 //                         [--wave-res 30,60,120] [--noh-res 12,16] [--kernels cubic_spline,wendland_c2]
 //                         [--integrators leapfrog,dormand_prince_5_4:1e-3] [--courant 0.3,0.5]
+//                         [--neighbour-limit default,0,2] [--eta default,1.3,1.5]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -82,7 +84,7 @@ double run(Integrator& in, const Particles& p, double t_end, double& change) {
 int main(int argc, char** argv) {
   std::vector<std::string> problems_list{"sod", "sedov"}, kernels{"cubic_spline", "wendland_c2", "wendland_c4"};
   std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"}, wave_res{"30", "60", "120"},
-      noh_res{"12", "16"}, courants{"0.3"}, limits{"default"};
+      noh_res{"12", "16"}, courants{"0.3"}, limits{"default"}, etas{"default"};
   std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
                                        "dormand_prince_5_4:1e-5"};
   for (int k = 1; k < argc; k += 2) {
@@ -91,8 +93,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: rubble_hydro_accuracy [--problems sod,sedov,wave,noh] [--sod-res 20,30] [--sedov-res "
                    "16,20]\n  [--wave-res 30,60] [--noh-res 12,16] [--kernels wendland_c2,...] [--integrators "
-                   "leapfrog,dormand_prince_5_4:1e-3,...]\n  [--courant 0.3,...] [--neighbour-limit default,0,2,...]   "
-                   "(CSV on stdout)\n");
+                   "leapfrog,dormand_prince_5_4:1e-3,...]\n  [--courant 0.3,...] [--neighbour-limit default,0,2,...] "
+                   "[--eta default,1.3,1.5,...]   (CSV on stdout)\n");
       return a == "--help" || a == "-h" ? 0 : 2;
     }
     const std::string v = argv[k + 1];
@@ -103,6 +105,7 @@ int main(int argc, char** argv) {
     else if (a == "--noh-res") noh_res = split(v);
     else if (a == "--courant") courants = split(v);
     else if (a == "--neighbour-limit") limits = split(v);
+    else if (a == "--eta") etas = split(v);
     else if (a == "--kernels") kernels = split(v);
     else if (a == "--integrators") integrators = split(v);
     else {
@@ -112,116 +115,113 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,"
-      "neighbour_limit,neighbours_max\n");
+      "neighbour_limit,neighbours_max,eta\n");
   for (const auto& prob : problems_list)
     for (const auto& res : prob == "sod" ? sod_res : prob == "sedov" ? sedov_res : prob == "noh" ? noh_res : wave_res)
       for (const auto& kname : kernels)
         for (const auto& ispec : integrators)
           for (const auto& cspec : courants)
-            for (const auto& lspec : limits) {
-              const double courant = std::stod(cspec);
-              const double limit = lspec == "default" ? SphSettings{}.neighbour_limit : std::stod(lspec);
-              KernelKind kernel;
-              if (!parse_kernel(kname, kernel)) {
-                std::fprintf(stderr, "unknown kernel %s\n", kname.c_str());
-                return 2;
-              }
-              Choice c;
-              auto colon = ispec.find(':');
-              c.name = ispec.substr(0, colon);
-              if (colon != std::string::npos) c.rtol = std::stod(ispec.substr(colon + 1));
-              int r = std::stoi(res);
-              double error = 0, change = 0;
-              std::size_t n = 0, evals = 0;
-              std::uint32_t most = 0;  // the largest neighbour count at the end
-              auto t0 = std::chrono::steady_clock::now();
-              // The knobs under study, and what every run reports of its integrator.
-              auto tune = [&](SphSettings& s) {
-                s.courant = courant;
-                s.neighbour_limit = limit;
-              };
-              auto tally = [&](const Sph& sph, const Integrator& in) {
-                evals = in.evaluations();
-                for (std::uint32_t k : sph.neighbour_count()) most = std::max(most, k);
-              };
-              try {
-                if (prob == "sod") {
-                  auto st = problems::sod(1.0 / r, kernel);
-                  tune(st.settings);
-                  Sph sph(st.settings, st.materials);
-                  auto in = make(c, sph, st.particles);
-                  double t = run(*in, st.particles, 0.2, change);
-                  tally(sph, *in);
-                  const double* rho = final_density(sph, st.particles);
-                  problems::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
-                  std::size_t m = 0;
-                  for (std::size_t i = 0; i < st.particles.n; ++i) {
-                    double x = st.particles.var(X)[i];
-                    if (std::fabs(x) >= 0.5) continue;
-                    error += std::fabs(rho[i] - ex.sample(x / t).rho);
-                    ++m;
-                  }
-                  error /= m;
-                  n = st.particles.n;
-                } else if (prob == "wave") {
-                  auto col = problems::elastic_wave(r, 1e-4, kernel);
-                  tune(col.settings);
-                  Sph sph(col.settings, col.materials, col.solids);
-                  auto in = make(c, sph, col.particles);
-                  const double t = run(*in, col.particles, 0.8 * col.length / col.wave_speed, change);
-                  tally(sph, *in);
-                  const Particles& p = col.particles;
-                  const double k = 2.0 * 3.14159265358979323846 / col.length, w = k * col.wave_speed;
-                  double num = 0, mass = 0;
-                  for (std::size_t i = 0; i < p.n; ++i) {
-                    double e = p.var(VX)[i] - col.amplitude * std::sin(k * p.var(X)[i]) * std::cos(w * t);
-                    num += p.mass[i] * e * e;
-                    mass += p.mass[i];
-                  }
-                  error = std::sqrt(num / mass) / col.amplitude;
-                  n = p.n;
-                } else if (prob == "sedov") {
-                  auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel);
-                  tune(b.settings);
-                  Sph sph(b.settings, b.materials);
-                  auto in = make(c, sph, b.particles);
-                  double t = run(*in, b.particles, 0.035, change);
-                  tally(sph, *in);
-                  const double* rho = final_density(sph, b.particles);
-                  // L1 density error of the radial profile against the similarity solution.
-                  error = problems::sedov_density_l1(b.particles, rho, 5.0 / 3.0, 1.0, t);
-                  n = b.particles.n;
-                } else if (prob == "noh") {
-                  auto b = problems::noh(r, 1.2, 5.0 / 3.0, kernel);
-                  tune(b.settings);
-                  Sph sph(b.settings, b.materials);
-                  auto in = make(c, sph, b.particles);
-                  const double t = run(*in, b.particles, 0.6, change);
-                  tally(sph, *in);
-                  const double* rho = final_density(sph, b.particles);
-                  const Particles& p = b.particles;
-                  const double rs = t / 3.0;
-                  double sum = 0;
-                  std::size_t m = 0;
-                  for (std::size_t i = 0; i < p.n; ++i) {
-                    const double q =
-                        std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
-                    if (q > 0.25 * rs && q < 0.75 * rs) sum += rho[i], ++m;
-                  }
-                  error = m ? std::fabs(sum / static_cast<double>(m) / 64.0 - 1.0) : 1.0;
-                  n = p.n;
-                } else {
-                  std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh)\n", prob.c_str());
+            for (const auto& lspec : limits)
+              for (const auto& espec : etas) {
+                const double courant = std::stod(cspec);
+                // each problem's own eta (the fluid one; the solid one for the wave) unless given
+                const double eta_of =
+                    espec == "default" ? (prob == "wave" ? solid_eta : SphSettings{}.eta) : std::stod(espec);
+                const double limit = lspec == "default" ? SphSettings{}.neighbour_limit : std::stod(lspec);
+                KernelKind kernel;
+                if (!parse_kernel(kname, kernel)) {
+                  std::fprintf(stderr, "unknown kernel %s\n", kname.c_str());
                   return 2;
                 }
-              } catch (const std::exception& e) {  // unstable at this constant: reported, not fatal
-                std::fprintf(stderr, "%s %d %s C = %s: %s\n", prob.c_str(), r, kname.c_str(), cspec.c_str(), e.what());
-                error = std::numeric_limits<double>::infinity();
+                Choice c;
+                auto colon = ispec.find(':');
+                c.name = ispec.substr(0, colon);
+                if (colon != std::string::npos) c.rtol = std::stod(ispec.substr(colon + 1));
+                int r = std::stoi(res);
+                double error = 0, change = 0;
+                std::size_t n = 0, evals = 0;
+                std::uint32_t most = 0;  // the largest neighbour count at the end
+                auto t0 = std::chrono::steady_clock::now();
+                // The knobs under study, and what every run reports of its integrator.
+                auto tune = [&](SphSettings& s) {
+                  s.courant = courant;
+                  s.neighbour_limit = limit;
+                };
+                auto tally = [&](const Sph& sph, const Integrator& in) {
+                  evals = in.evaluations();
+                  for (std::uint32_t k : sph.neighbour_count()) most = std::max(most, k);
+                };
+                try {
+                  if (prob == "sod") {
+                    auto st = problems::sod(1.0 / r, kernel, eta_of);
+                    tune(st.settings);
+                    Sph sph(st.settings, st.materials);
+                    auto in = make(c, sph, st.particles);
+                    double t = run(*in, st.particles, 0.2, change);
+                    tally(sph, *in);
+                    const double* rho = final_density(sph, st.particles);
+                    problems::ExactRiemann ex({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+                    std::size_t m = 0;
+                    for (std::size_t i = 0; i < st.particles.n; ++i) {
+                      double x = st.particles.var(X)[i];
+                      if (std::fabs(x) >= 0.5) continue;
+                      error += std::fabs(rho[i] - ex.sample(x / t).rho);
+                      ++m;
+                    }
+                    error /= m;
+                    n = st.particles.n;
+                  } else if (prob == "wave") {
+                    auto col = problems::elastic_wave(r, 1e-4, kernel, eta_of);
+                    tune(col.settings);
+                    Sph sph(col.settings, col.materials, col.solids);
+                    auto in = make(c, sph, col.particles);
+                    const double t = run(*in, col.particles, 0.8 * col.length / col.wave_speed, change);
+                    tally(sph, *in);
+                    error = problems::elastic_wave_error(col, t);
+                    n = col.particles.n;
+                  } else if (prob == "sedov") {
+                    auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel, eta_of);
+                    tune(b.settings);
+                    Sph sph(b.settings, b.materials);
+                    auto in = make(c, sph, b.particles);
+                    double t = run(*in, b.particles, 0.035, change);
+                    tally(sph, *in);
+                    const double* rho = final_density(sph, b.particles);
+                    // L1 density error of the radial profile against the similarity solution.
+                    error = problems::sedov_density_l1(b.particles, rho, 5.0 / 3.0, 1.0, t);
+                    n = b.particles.n;
+                  } else if (prob == "noh") {
+                    auto b = problems::noh(r, 1.2, 5.0 / 3.0, kernel, eta_of);
+                    tune(b.settings);
+                    Sph sph(b.settings, b.materials);
+                    auto in = make(c, sph, b.particles);
+                    const double t = run(*in, b.particles, 0.6, change);
+                    tally(sph, *in);
+                    const double* rho = final_density(sph, b.particles);
+                    const Particles& p = b.particles;
+                    const double rs = t / 3.0;
+                    double sum = 0;
+                    std::size_t m = 0;
+                    for (std::size_t i = 0; i < p.n; ++i) {
+                      const double q =
+                          std::sqrt(p.var(X)[i] * p.var(X)[i] + p.var(Y)[i] * p.var(Y)[i] + p.var(Z)[i] * p.var(Z)[i]);
+                      if (q > 0.25 * rs && q < 0.75 * rs) sum += rho[i], ++m;
+                    }
+                    error = m ? std::fabs(sum / static_cast<double>(m) / 64.0 - 1.0) : 1.0;
+                    n = p.n;
+                  } else {
+                    std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh)\n", prob.c_str());
+                    return 2;
+                  }
+                } catch (const std::exception& e) {  // unstable at this constant: reported, not fatal
+                  std::fprintf(stderr, "%s %d %s C = %s: %s\n", prob.c_str(), r, kname.c_str(), cspec.c_str(),
+                               e.what());
+                  error = std::numeric_limits<double>::infinity();
+                }
+                double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g,%g,%.3e,%g,%u,%g\n", prob.c_str(), r, kname.c_str(),
+                            c.name.c_str(), c.rtol, n, evals, wall, error, courant, change, limit, most, eta_of);
+                std::fflush(stdout);
               }
-              double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-              std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g,%g,%.3e,%g,%u\n", prob.c_str(), r, kname.c_str(),
-                          c.name.c_str(), c.rtol, n, evals, wall, error, courant, change, limit, most);
-              std::fflush(stdout);
-            }
   return 0;
 }

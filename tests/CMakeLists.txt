@@ -66,6 +66,10 @@ add_test(NAME python.gadget_header_and_yt
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_readers.py ${RUBBLE_TEST_FILES})
 set_tests_properties(python.gadget_header_and_yt PROPERTIES FIXTURES_REQUIRED test_files LABELS "python")
 
+# What halving an error costs (workflows/accuracy.sh), on studies with a closed-form answer.
+add_test(NAME python.halving COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_halving.py)
+set_tests_properties(python.halving PROPERTIES LABELS "python")
+
 # docs/formats.md embeds the schemas; it must match the code.
 add_test(NAME docs.formats_schema
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/check_formats_doc.py

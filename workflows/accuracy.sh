@@ -41,18 +41,31 @@ $py "$root/workflows/plots/orbits_accuracy.py" "$out/orbits.csv" "$out/orbits.pn
 echo "accuracy: the end result (impacting mass fraction) over the stages' knobs"
 RUBBLE="$bin/rubble" "$root/workflows/campaign.sh" "$root/workflows/studies/accuracy_end_result.toml" \
   --out "$out/end_result" -- --quiet all
-$py - "$out" <<'PY'
+$py - "$out" "$root/workflows/plots" <<'PY'
 import csv, os, sys
 out = sys.argv[1]
+sys.path.insert(0, sys.argv[2])
+from halving import halving_table
+
+
+def halve(name, series, vary, wall, error, order=False):
+    rows = list(csv.DictReader(open(os.path.join(out, name))))
+    return [f"To halve the error ({error}; the fit error ~ wall^s along each series of {vary}):", ""] + \
+        halving_table(rows, series, vary, wall, error, order) + [""]
 rows = list(csv.DictReader(open(os.path.join(out, "end_result", "study.csv"))))
 md = ["# rubble: the price of accuracy", "",
       "Each stage's accuracy-versus-time study (error against wall time over its own knobs), then what those",
       "knobs do to the end result. Regenerate with `./workflows/accuracy.sh`; the knobs and the advice are in",
       "docs/hydro.md, docs/nbody.md and docs/orbits.md.", "",
       "## hydro: resolution, kernel, integrator, tolerance", "", "![hydro](hydro.png)", "",
-      "Data: hydro.csv (Sod: L1 density error; Sedov: shock radius; elastic wave: L2 error of v_x).", "",
-      "## nbody: opening angle, multipole order, time step", "", "![nbody](nbody.png)", "", "Data: nbody.csv.", "",
-      "## orbits: model, stepper, tolerance", "", "![orbits](orbits.png)", "", "Data: orbits.csv.", "",
+      "Data: hydro.csv (Sod and Sedov: L1 density error; elastic wave: L2 error of v_x; Noh: post-shock density).", ""]
+md += halve("hydro.csv", ["problem", "kernel", "integrator", "rtol", "courant", "eta"], "resolution", "wall_s", "error",
+            order=True)
+md += ["## nbody: opening angle, multipole order, time step", "", "![nbody](nbody.png)", "", "Data: nbody.csv.", ""]
+md += halve("nbody.csv", ["method", "order", "steps_per_crossing"], "theta", "wall_s", "median_force_error")
+md += ["## orbits: model, stepper, tolerance", "", "![orbits](orbits.png)", "", "Data: orbits.csv.", ""]
+md += halve("orbits.csv", ["model", "stepper", "approach_tolerance_m"], "tolerance", "wall_s", "median_distance_error")
+md += [
       "## The end result: impacting mass fraction", "",
       "The default campaign over hydro resolution (target particle spacing), N-body opening angle and orbit",
       "model (workflows/studies/accuracy_end_result.toml; each run's report is in end_result/runs/).", ""]

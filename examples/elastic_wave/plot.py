@@ -26,7 +26,7 @@ import numpy as np
 
 L = 1.0  # m
 CP = np.sqrt((50e9 + 4.0 / 3.0 * 25e9) / 2700.0)  # elastic_wave.toml's K, mu, rho0
-BOUNDS = {"speed": 0.026, "first zero": 0.027, "energy": 1.5e-4}
+BOUNDS = {"speed": 2.0e-4, "first zero": 2.0e-4, "energy": 2.2e-4}
 
 
 def main():
@@ -59,7 +59,8 @@ def main():
         c = L / (2 * (zeros[1] - zeros[0]))
         errors["speed"] = abs(c / CP - 1)
         errors["first zero"] = abs(zeros[0] / (L / (4 * CP)) - 1)
-        print(f"wave speed {c:.1f} m/s, c_p = {CP:.1f} m/s ({100 * (c / CP - 1):+.2f} %)")
+        print(f"wave speed {c:.1f} m/s, c_p = {CP:.1f} m/s ({100 * (c / CP - 1):+.4f} %), "
+              f"first crossing {100 * (zeros[0] / (L / (4 * CP)) - 1):+.4f} %")
     try:
         import matplotlib
         matplotlib.use("Agg")

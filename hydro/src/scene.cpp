@@ -185,6 +185,12 @@ Scene read_scene(config::Document& doc, const std::filesystem::path& file) {
   read_physics(sc, root);
   read_boundaries(sc, root);
   read_materials(sc, root);
+  // Scenes with strength default to their own eta (the elastic wave's
+  // convergence, docs/decisions.md), before the bodies set h from it.
+  const bool strength =
+      std::any_of(sc.materials.begin(), sc.materials.end(), [](const auto& m) { return m.solid.has_strength(); });
+  const config::Table num = root.section("numerics");
+  if (strength && !num.has("eta")) sc.sph.eta = num.get_or<double>("eta", solid_eta);  // (recorded as resolved)
   scene_detail::read_bodies(sc, root);
   scene_detail::read_sources(sc, root);
   doc.check_unknown_keys();

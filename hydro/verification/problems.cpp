@@ -336,7 +336,8 @@ Particles lattice_particles(const std::vector<Point>& pts, double dx, double rho
 
 ElasticColumn elastic_wave(int cells, double strain, KernelKind kernel, double eta) {
   ElasticColumn c;
-  const double L = 1.0, dx = L / cells, W = 8 * dx, rho0 = 2700.0, K = 50e9, mu = 25e9;
+  // (the lateral period, 10 spacings, holds three support radii up to eta = 1.66)
+  const double L = 1.0, dx = L / cells, W = 10 * dx, rho0 = 2700.0, K = 50e9, mu = 25e9;
   c.materials = {Murnaghan{rho0, K, 4.0, 0.0}};
   c.solids = {elastic_solid(mu)};
   c.wave_speed = std::sqrt((K + 4.0 / 3.0 * mu) / rho0);
@@ -365,6 +366,18 @@ double standing_wave_mode(const Particles& p, double length) {
     den += p.mass[i] * s * s;
   }
   return num / den;
+}
+
+double elastic_wave_error(const ElasticColumn& c, double t) {
+  const Particles& p = c.particles;
+  const double k = 2.0 * constants::pi / c.length, w = k * c.wave_speed;
+  double num = 0.0, mass = 0.0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double e = p.var(VX)[i] - c.amplitude * std::sin(k * p.var(X)[i]) * std::cos(w * t);
+    num += p.mass[i] * e * e;
+    mass += p.mass[i];
+  }
+  return std::sqrt(num / mass) / c.amplitude;
 }
 
 std::array<double, 2> SpinningCylinder::stress(double r) const {

@@ -786,11 +786,14 @@ radial_velocity = -2
 // pressure -tr(sigma)/3 through the EOS. Without the prestress (1) fails by
 // 100 %; the tube's bore terms (B/r^2) are what (2) checks.
 TEST(Scene, SpinEquilibriumHoldsTheRotatingTubeInBalance) {
+  // (eta = 1.3, at which the measures below were taken; the period of 8
+  // spacings holds three support radii only up to eta = 1.33)
   const std::string head = R"(
 [run]
 end_time = 1
 [numerics]
 h_max = 0.1
+eta = 1.3
 [boundaries]
 periodic_x = true
 box_min = [0, -2, -2]

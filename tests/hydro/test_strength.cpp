@@ -31,7 +31,7 @@ Scene scene_of(const std::string& text) {
 
 // A laterally periodic column of rock (uniaxial strain), L long.
 std::string column(int cells, const std::string& strength, const std::string& extra = "") {
-  const double L = 1.0, dx = L / cells, W = 8 * dx;
+  const double L = 1.0, dx = L / cells, W = 10 * dx;  // three supports across at the solid eta 1.5
   char buf[2048];
   std::snprintf(buf, sizeof buf, R"(
 [run]
@@ -100,13 +100,46 @@ TEST(Strength, ElasticWaveTravelsAtThePWaveSpeed) {
   }
   ASSERT_EQ(zeros.size(), 2u);
   const double c = L / (2.0 * (zeros[1] - zeros[0]));
-  std::printf("P wave: measured %.1f m/s, sqrt((K + 4 mu/3)/rho) = %.1f m/s (%+.2f %%); energy drift %.2e of %.2e J\n",
-              c, cp, 100 * (c / cp - 1), max_drift, E0);
-  // measured: speed -1.73 % (the kernel's dispersion at this resolution),
-  // energy drift 1.10e-4 of the energy; the bounds are 1.5 times those
-  EXPECT_NEAR(c / cp, 1.0, 0.026) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
-  EXPECT_NEAR(zeros[0], L / (4.0 * cp), 0.026 * L / (4.0 * cp));
-  EXPECT_LT(max_drift, 1.65e-4 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
+  std::printf(
+      "P wave: measured %.2f m/s, sqrt((K + 4 mu/3)/rho) = %.2f m/s (%+.4f %%), first zero %+.4f %%; energy drift "
+      "%.3e of %.3e J\n",
+      c, cp, 100 * (c / cp - 1), 100 * (zeros[0] / (L / (4.0 * cp)) - 1), max_drift, E0);
+  // measured with the solid default eta = 1.5 (problems::elastic_wave):
+  // speed -0.0118 %, first zero +0.0120 %, energy drift 1.54e-4 of the
+  // energy; the bounds are 1.5 times those. (At eta = 1.3 the speed was
+  // -1.73 %: Wendland C2's lattice sums, docs/decisions.md.)
+  EXPECT_NEAR(c / cp, 1.0, 1.8e-4) << "measured " << c << " m/s, P-wave speed " << cp << " m/s";
+  EXPECT_NEAR(zeros[0], L / (4.0 * cp), 1.8e-4 * L / (4.0 * cp));
+  EXPECT_LT(max_drift, 2.3e-4 * E0) << "energy drift " << max_drift << " of " << E0 << " J";
+}
+
+// Convergence of the same wave with resolution (reference: linear
+// elasticity, v_x = A sin(kx) cos(c_p k t)): the relative L2 error of v_x at
+// t = 0.8 L/c_p, default kernel (Wendland C2) at the solid default eta.
+// Measured: 3.185e-2 at 30 cells per wavelength, 6.633e-3 at 60 (order 2.3),
+// 4.2e-4 at 120 (docs/performance.md); at eta = 1.3 the same runs gave 8.2e-2,
+// 6.4e-2 and 5.9e-2 (no convergence). Asserted: the error falls from 30 to 60
+// by at least a factor 3 (a first-order or stalled scheme would not), and the
+// 60-cell error is within 1.5 times its measure and below 2 %.
+TEST(Strength, ElasticWaveConvergesWithTheDefaultKernel) {
+  double err[2];
+  const int cells[2] = {30, 60};
+  for (int k = 0; k < 2; ++k) {
+    problems::ElasticColumn col = problems::elastic_wave(cells[k]);
+    ASSERT_EQ(col.settings.kernel, SphSettings{}.kernel);
+    Sph sph(col.settings, col.materials, col.solids);
+    LeapfrogIntegrator in(sph, col.particles);
+    in.start(0.0);
+    const double t_end = 0.8 * col.length / col.wave_speed;
+    double t = 0;
+    while (t < t_end) t += in.step(t_end - t, Criterion::end_time).dt;
+    err[k] = problems::elastic_wave_error(col, t);
+    std::printf("elastic wave, %d cells per wavelength, eta %.2f: L2 error of v_x %.4e\n", cells[k], col.settings.eta,
+                err[k]);
+  }
+  EXPECT_LT(err[1], err[0] / 3) << "30 cells: " << err[0] << ", 60 cells: " << err[1];
+  EXPECT_LT(err[1], 1.5 * 6.633e-3);
+  EXPECT_LT(err[1], 0.02);
 }
 
 // The yield limiter: after every step sqrt(3 J2) <= Y(p, D) for every
@@ -234,10 +267,13 @@ TEST(Strength, DamageIsBoundedMonotoneAndRemovesTension) {
 // rates equal those of the same rock without strength wherever p >= 0.
 TEST(Strength, PredamagedRockIsAFluid) {
   Scene solid = scene_of(expanding_block(1.0));
+  // (the fluid at the solid scene's default eta, so that h is the same)
   Scene fluid = scene_of(R"(
 [run]
 end_time = 1
 seed = 7
+[numerics]
+eta = 1.5
 [materials.rock]
 base = "basalt"
 [bodies.block]
@@ -497,7 +533,9 @@ TEST(Strength, CollidingRingsReboundIntactWithArtificialStress) {
 // eigenvalues of D stay in [0, 1]; at the end a particle broken across x
 // carries no tension along x.
 TEST(Strength, TensorDamageOpensCracksAcrossTheTension) {
-  std::string text = expanding_block(0.0);
+  // (at eta = 1.3, where the guard below was measured: on this 10-particle
+  // block eta = 1.5 gives mean D_xx 0.324, the wider kernel's surface layer)
+  std::string text = "[numerics]\neta = 1.3\n" + expanding_block(0.0);
   text.replace(text.find("model = \"grady_kipp\""), 20, "model = \"tensor\"");
   // Elastic deviatoric stress (von Mises, 1 GPa): Collins's strength vanishes
   // in tension, which would make the stress isotropic and the test moot.

@@ -27,6 +27,8 @@ for ax, prob in zip(axes[0], problems):
         if r["problem"] != prob:
             continue
         integ = r["integrator"] + ("" if float(r["rtol"]) == 0 else f" rtol {float(r['rtol']):g}")
+        if len({q.get("eta", "") for q in rows if q["problem"] == prob}) > 1:
+            integ += f", eta {r['eta']}"  # a study over eta: one line each
         series[(r["kernel"], integ)].append((float(r["wall_s"]), float(r["error"]), int(r["resolution"])))
     integrators = sorted({k[1] for k in series})
     for (kernel, integ), pts in sorted(series.items()):

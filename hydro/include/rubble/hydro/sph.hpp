@@ -92,6 +92,13 @@ struct SphSettings {
   PeriodicBox box;
 };
 
+/// The default eta of scenes with strength (SphSettings::eta is the fluid
+/// one): with Wendland C2 at eta = 1.3 the elastic P wave's error levels off
+/// at 6 % on a cubic lattice (the kernel sums of the stress divergence and of
+/// dρ/dt are not normalised there); at 1.5 it converges, 0.04 % at 120 cells
+/// per wavelength (docs/decisions.md).
+inline constexpr double solid_eta = 1.5;
+
 /// The neighbours within the support of a particle on a uniform lattice of
 /// spacing (m/rho)^(1/3) with h = eta (m/rho)^(1/3): (4 pi/3) (support eta)^3.
 constexpr double lattice_neighbours(double support, double eta) {

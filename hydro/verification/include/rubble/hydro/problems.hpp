@@ -95,7 +95,7 @@ Blast noh(int cells_across_radius, double radius, double gamma, KernelKind kerne
 // ------------------------------------------------------------------ elastic wave
 
 /// A standing longitudinal wave in an elastic solid under uniaxial strain: a
-/// column periodic in all three directions (one wavelength L = 1 m long, 8
+/// column periodic in all three directions (one wavelength L = 1 m long, 10
 /// cells wide), Murnaghan rock (rho0 = 2700 kg/m^3, K = 50 GPa, n = 4) with
 /// shear modulus 25 GPa and a von Mises yield far above the stresses, no
 /// artificial viscosity, v_x = A sin(2 pi x / L) with A = strain * c_p. The
@@ -110,9 +110,12 @@ struct ElasticColumn {
   double length = 1.0;      ///< L [m]
 };
 ElasticColumn elastic_wave(int cells_per_wavelength, double strain = 1e-4, KernelKind kernel = KernelKind::wendland_c2,
-                           double eta = 1.3);
+                           double eta = solid_eta);
 /// The amplitude of the sin(2 pi x / L) mode of v_x (mass-weighted projection).
 double standing_wave_mode(const Particles& p, double length);
+/// The relative L2 error of v_x against the linear solution at time t: the
+/// mass-weighted rms of v_x - A sin(kx) cos(c_p k t), over A.
+double elastic_wave_error(const ElasticColumn& c, double t);
 
 // ------------------------------------------------------------------ spinning cylinder
 
