@@ -7,13 +7,16 @@
 // t = 0.8 L/c_p against the linear solution; problems::elastic_wave) and
 // Noh's implosion (relative error of the mean density between a quarter and
 // three quarters of the shock radius at t = 0.6 against 64; problems::noh,
-// radius 1.2, the standard viscosity), over the Courant constant C of the
-// time step too. Writes CSV to stdout:
+// radius 1.2, the standard viscosity) and the spinning elastic cylinder (rms
+// error of sigma_r over the centre stress within 0.75 R after a quarter turn;
+// problems::spinning_cylinder), over the Courant constant C of the time step
+// and eta too. Writes CSV to stdout:
 //   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,
 //   neighbour_limit,neighbours_max,eta
 //
-//   rubble_hydro_accuracy [--problems sod,sedov,wave,noh] [--sod-res 20,30,40] [--sedov-res 16,20,24]
-//                         [--wave-res 30,60,120] [--noh-res 12,16] [--kernels cubic_spline,wendland_c2]
+//   rubble_hydro_accuracy [--problems sod,sedov,wave,noh,cylinder] [--sod-res 20,30,40] [--sedov-res 16,20,24]
+//                         [--wave-res 30,60,120] [--noh-res 12,16] [--cylinder-res 5,10,20] [--kernels
+//                         cubic_spline,wendland_c2]
 //                         [--integrators leapfrog,dormand_prince_5_4:1e-3] [--courant 0.3,0.5]
 //                         [--neighbour-limit default,0,2] [--eta default,1.3,1.5]
 #include <algorithm>
@@ -84,17 +87,19 @@ double run(Integrator& in, const Particles& p, double t_end, double& change) {
 int main(int argc, char** argv) {
   std::vector<std::string> problems_list{"sod", "sedov"}, kernels{"cubic_spline", "wendland_c2", "wendland_c4"};
   std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"}, wave_res{"30", "60", "120"},
-      noh_res{"12", "16"}, courants{"0.3"}, limits{"default"}, etas{"default"};
+      noh_res{"12", "16"}, cylinder_res{"5", "10", "20"}, courants{"0.3"}, limits{"default"}, etas{"default"};
   std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
                                        "dormand_prince_5_4:1e-5"};
   for (int k = 1; k < argc; k += 2) {
     const std::string a = argv[k];
     if (a == "--help" || a == "-h" || k + 1 == argc) {
-      std::fprintf(stderr,
-                   "usage: rubble_hydro_accuracy [--problems sod,sedov,wave,noh] [--sod-res 20,30] [--sedov-res "
-                   "16,20]\n  [--wave-res 30,60] [--noh-res 12,16] [--kernels wendland_c2,...] [--integrators "
-                   "leapfrog,dormand_prince_5_4:1e-3,...]\n  [--courant 0.3,...] [--neighbour-limit default,0,2,...] "
-                   "[--eta default,1.3,1.5,...]   (CSV on stdout)\n");
+      std::fprintf(
+          stderr,
+          "usage: rubble_hydro_accuracy [--problems sod,sedov,wave,noh,cylinder] [--sod-res 20,30] [--sedov-res "
+          "16,20]\n  [--wave-res 30,60] [--noh-res 12,16] [--cylinder-res 5,10,20] [--kernels wendland_c2,...] "
+          "[--integrators "
+          "leapfrog,dormand_prince_5_4:1e-3,...]\n  [--courant 0.3,...] [--neighbour-limit default,0,2,...] "
+          "[--eta default,1.3,1.5,...]   (CSV on stdout)\n");
       return a == "--help" || a == "-h" ? 0 : 2;
     }
     const std::string v = argv[k + 1];
@@ -103,6 +108,7 @@ int main(int argc, char** argv) {
     else if (a == "--sedov-res") sedov_res = split(v);
     else if (a == "--wave-res") wave_res = split(v);
     else if (a == "--noh-res") noh_res = split(v);
+    else if (a == "--cylinder-res") cylinder_res = split(v);
     else if (a == "--courant") courants = split(v);
     else if (a == "--neighbour-limit") limits = split(v);
     else if (a == "--eta") etas = split(v);
@@ -117,7 +123,11 @@ int main(int argc, char** argv) {
       "problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,"
       "neighbour_limit,neighbours_max,eta\n");
   for (const auto& prob : problems_list)
-    for (const auto& res : prob == "sod" ? sod_res : prob == "sedov" ? sedov_res : prob == "noh" ? noh_res : wave_res)
+    for (const auto& res : prob == "sod"        ? sod_res
+                           : prob == "sedov"    ? sedov_res
+                           : prob == "noh"      ? noh_res
+                           : prob == "cylinder" ? cylinder_res
+                                                : wave_res)
       for (const auto& kname : kernels)
         for (const auto& ispec : integrators)
           for (const auto& cspec : courants)
@@ -179,6 +189,15 @@ int main(int argc, char** argv) {
                     tally(sph, *in);
                     error = problems::elastic_wave_error(col, t);
                     n = col.particles.n;
+                  } else if (prob == "cylinder") {
+                    auto cyl = problems::spinning_cylinder(r, kernel, eta_of);
+                    tune(cyl.settings);
+                    Sph sph(cyl.settings, cyl.materials, cyl.solids);
+                    auto in = make(c, sph, cyl.particles);
+                    run(*in, cyl.particles, 0.25 * 2 * 3.14159265358979323846 / cyl.omega, change);
+                    tally(sph, *in);
+                    error = problems::spinning_cylinder_errors(cyl, sph)[0];
+                    n = cyl.particles.n;
                   } else if (prob == "sedov") {
                     auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel, eta_of);
                     tune(b.settings);
@@ -210,7 +229,7 @@ int main(int argc, char** argv) {
                     error = m ? std::fabs(sum / static_cast<double>(m) / 64.0 - 1.0) : 1.0;
                     n = p.n;
                   } else {
-                    std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh)\n", prob.c_str());
+                    std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh, cylinder)\n", prob.c_str());
                     return 2;
                   }
                 } catch (const std::exception& e) {  // unstable at this constant: reported, not fatal

@@ -15,8 +15,8 @@ from DeviatoricStress and Pressure) in units of the centre stress, and the
 rms radial speed in units of omega R (0 for a rigid rotation). --check
 asserts at t = 0 that the scene set the equilibrium (errors below 1e-5: the
 state file's precision) and at the last state (a quarter turn) the bounds
-below, 1.5 times what the run measures on the development machine (4.6e-2,
-4.9e-2 and 4.8e-4; the verification test
+below, 1.5 times what the run measures on the development machine (3.73e-2,
+3.88e-2 and 1.90e-4 at the solid default eta 1.5; the verification test
 Strength.SpinningCylinderKeepsTheAnalyticStresses measures the same on the
 set-up built in code). Draws sigma_r and sigma_theta against r with the
 exact curves.
@@ -34,7 +34,7 @@ import numpy as np
 R, OMEGA, RHO0 = 1.0, 20.0, 1000.0  # spinning_cylinder.toml
 K, MU = 50e6, 25e6
 NU = (3 * K - 2 * MU) / (2 * (3 * K + MU))
-BOUNDS = {"sigma_r": 0.07, "sigma_theta": 0.074, "radial speed": 7.2e-4}
+BOUNDS = {"sigma_r": 0.056, "sigma_theta": 0.058, "radial speed": 2.9e-4}
 
 
 def exact(r):

@@ -388,7 +388,7 @@ std::array<double, 2> SpinningCylinder::stress(double r) const {
 
 SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
   SpinningCylinder c;
-  const double R = c.radius, dx = R / cells, T = 8 * dx, K = 50e6, mu = 25e6, n = 4.0;
+  const double R = c.radius, dx = R / cells, T = 10 * dx, K = 50e6, mu = 25e6, n = 4.0;
   c.nu = (3 * K - 2 * mu) / (2 * (3 * K + mu));
   c.materials = {Murnaghan{c.rho0, K, n, 0.0}};
   c.solids = {elastic_solid(mu)};
@@ -422,6 +422,31 @@ SpinningCylinder spinning_cylinder(int cells, KernelKind kernel, double eta) {
   }
   p.sort_along_curve();
   return c;
+}
+
+std::array<double, 3> spinning_cylinder_errors(const SpinningCylinder& c, Sph& sph) {
+  const Particles& p = c.particles;
+  const double scale = c.stress(0.0)[0];  // sigma_r = sigma_theta at the centre
+  std::vector<double> d(p.state.size());
+  sph.derivatives(p, p.state.data(), d.data());
+  double er = 0, et = 0, vr = 0;
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double x = p.var(X)[i], y = p.var(Y)[i], r = std::hypot(x, y);
+    if (r > 0.75 * c.radius) continue;
+    const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
+    const auto& s = st.sigma;  // xx yy zz xy xz yz
+    const double cs = x / r, sn = y / r;
+    const double sr = s[0] * cs * cs + s[1] * sn * sn + 2 * s[3] * sn * cs;
+    const double sth = s[0] * sn * sn + s[1] * cs * cs - 2 * s[3] * sn * cs;
+    const auto ex = c.stress(r);
+    er += (sr - ex[0]) * (sr - ex[0]);
+    et += (sth - ex[1]) * (sth - ex[1]);
+    const double v_r = p.var(VX)[i] * cs + p.var(VY)[i] * sn;
+    vr += v_r * v_r;
+    ++m;
+  }
+  return {std::sqrt(er / m) / scale, std::sqrt(et / m) / scale, std::sqrt(vr / m) / (c.omega * c.radius)};
 }
 
 CollidingRings colliding_rings(double dx, double artificial_stress, KernelKind kernel, double eta) {

@@ -432,33 +432,22 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
 // in the Jaumann rate move sigma_r and sigma_theta by their difference, about
 // 60 % of the centre stress.
 TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
+  // (the coarser run of the convergence check below)
+  double coarse = 0;
+  {
+    problems::SpinningCylinder c5 = problems::spinning_cylinder(5);
+    Sph s5(c5.settings, c5.materials, c5.solids);
+    LeapfrogIntegrator in5(s5, c5.particles);
+    in5.start(0.0);
+    const double t_end = 0.25 * 2 * 3.14159265358979323846 / c5.omega;
+    for (double t = 0; t < t_end;) t += in5.step(t_end - t, Criterion::end_time).dt;
+    coarse = problems::spinning_cylinder_errors(c5, s5)[0];
+  }
   problems::SpinningCylinder cyl = problems::spinning_cylinder(10);
   Sph sph(cyl.settings, cyl.materials, cyl.solids);
   Particles& p = cyl.particles;
   const double scale = cyl.stress(0.0)[0];  // sigma_r = sigma_theta at the centre
-  auto errors = [&]() {
-    std::vector<double> d(p.state.size());
-    sph.derivatives(p, p.state.data(), d.data());
-    double er = 0, et = 0, vr = 0;
-    std::size_t m = 0;
-    for (std::size_t i = 0; i < p.n; ++i) {
-      const double x = p.var(X)[i], y = p.var(Y)[i], r = std::hypot(x, y);
-      if (r > 0.75 * cyl.radius) continue;
-      const SolidState st = sph.solid_state(p, p.state.data(), i, p.var(RHO)[i]);
-      const auto& s = st.sigma;  // xx yy zz xy xz yz
-      const double c = x / r, sn = y / r;
-      const double sr = s[0] * c * c + s[1] * sn * sn + 2 * s[3] * sn * c;
-      const double sth = s[0] * sn * sn + s[1] * c * c - 2 * s[3] * sn * c;
-      const auto ex = cyl.stress(r);
-      er += (sr - ex[0]) * (sr - ex[0]);
-      et += (sth - ex[1]) * (sth - ex[1]);
-      const double v_r = p.var(VX)[i] * c + p.var(VY)[i] * sn;
-      vr += v_r * v_r;
-      ++m;
-    }
-    return std::array<double, 3>{std::sqrt(er / m) / scale, std::sqrt(et / m) / scale,
-                                 std::sqrt(vr / m) / (cyl.omega * cyl.radius)};
-  };
+  auto errors = [&]() { return problems::spinning_cylinder_errors(cyl, sph); };
   const auto e0 = errors();
   LeapfrogIntegrator in(sph, p);
   in.start(0.0);
@@ -471,10 +460,16 @@ TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
       "spinning cylinder (%zu particles, %d steps to a quarter turn): rms error of sigma_r %.2e -> %.2e, "
       "sigma_theta %.2e -> %.2e (of the centre stress %.3g Pa); rms radial speed %.2e of omega R\n",
       p.n, steps, e0[0], e1[0], e0[1], e1[1], scale, e1[2]);
-  // measured 4.62e-2, 4.93e-2 and 4.79e-4: bounds 1.5 times those
-  EXPECT_LT(e1[0], 6.9e-2);
-  EXPECT_LT(e1[1], 7.4e-2);
-  EXPECT_LT(e1[2], 7.2e-4);
+  std::printf("sigma_r error at 5 cells per radius %.4e, at 10 %.4e (eta %.2f)\n", coarse, e1[0], cyl.settings.eta);
+  // measured at the solid default eta 1.5: 3.73e-2, 3.89e-2 and 1.90e-4
+  // (at eta 1.3: 4.62e-2, 4.93e-2, 4.79e-4, and no convergence: 8.4e-2,
+  // 4.6e-2, 4.5e-2 at 5, 10, 20 cells per radius, docs/performance.md);
+  // bounds 1.5 times those. The sigma_r error falls from 5 to 10 cells by
+  // 1.99 (order 1.0): asserted above 1.5.
+  EXPECT_LT(e1[0], 5.6e-2);
+  EXPECT_LT(e1[1], 5.8e-2);
+  EXPECT_LT(e1[2], 2.9e-4);
+  EXPECT_GT(coarse / e1[0], 1.5) << "5 cells: " << coarse << ", 10 cells: " << e1[0];
 }
 
 // Colliding elastic rings (Gray, Monaghan & Swift 2001; problems::

@@ -119,7 +119,7 @@ double elastic_wave_error(const ElasticColumn& c, double t);
 
 // ------------------------------------------------------------------ spinning cylinder
 
-/// A long elastic cylinder (radius R = 1 m, periodic along z, 8 cells thick)
+/// A long elastic cylinder (radius R = 1 m, periodic along z, 10 cells thick)
 /// spinning rigidly at omega about z, started in its stressed equilibrium:
 /// the classical plane-strain solution (Timoshenko & Goodier, Theory of
 /// Elasticity, section 32):
@@ -140,7 +140,13 @@ struct SpinningCylinder {
   /// The analytic (sigma_r, sigma_theta) at radius r.
   std::array<double, 2> stress(double r) const;
 };
-SpinningCylinder spinning_cylinder(int cells_per_radius, KernelKind kernel = KernelKind::wendland_c2, double eta = 1.3);
+SpinningCylinder spinning_cylinder(int cells_per_radius, KernelKind kernel = KernelKind::wendland_c2,
+                                   double eta = solid_eta);
+/// The errors of a spinning cylinder's state against its equilibrium, over
+/// the particles within 0.75 R: rms of sigma_r and of sigma_theta over the
+/// centre stress, rms radial speed over omega R (one evaluation of sph for
+/// the stress state).
+std::array<double, 3> spinning_cylinder_errors(const SpinningCylinder& c, Sph& sph);
 
 // ------------------------------------------------------------------ colliding rings
 
