@@ -9,12 +9,14 @@
 // three quarters of the shock radius at t = 0.6 against 64; problems::noh,
 // radius 1.2, the standard viscosity) and the spinning elastic cylinder (rms
 // error of sigma_r over the centre stress within 0.75 R after a quarter turn;
-// problems::spinning_cylinder), over the Courant constant C of the time step
-// and eta too. Writes CSV to stdout:
+// problems::spinning_cylinder) and the tensile bar's crack onset (relative
+// error of the time the first flaw opens against the analytic onset;
+// problems::tensile_bar_onset, kernel, eta and integrator its own), over the
+// Courant constant C of the time step and eta too. Writes CSV to stdout:
 //   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,
 //   neighbour_limit,neighbours_max,eta
 //
-//   rubble_hydro_accuracy [--problems sod,sedov,wave,noh,cylinder] [--sod-res 20,30,40] [--sedov-res 16,20,24]
+//   rubble_hydro_accuracy [--problems sod,sedov,wave,noh,cylinder,bar] [--sod-res 20,30,40] [--sedov-res 16,20,24]
 //                         [--wave-res 30,60,120] [--noh-res 12,16] [--cylinder-res 5,10,20] [--kernels
 //                         cubic_spline,wendland_c2]
 //                         [--integrators leapfrog,dormand_prince_5_4:1e-3] [--courant 0.3,0.5]
@@ -87,7 +89,8 @@ double run(Integrator& in, const Particles& p, double t_end, double& change) {
 int main(int argc, char** argv) {
   std::vector<std::string> problems_list{"sod", "sedov"}, kernels{"cubic_spline", "wendland_c2", "wendland_c4"};
   std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"}, wave_res{"30", "60", "120"},
-      noh_res{"12", "16"}, cylinder_res{"5", "10", "20"}, courants{"0.3"}, limits{"default"}, etas{"default"};
+      noh_res{"12", "16"}, cylinder_res{"5", "10", "20"}, bar_res{"30", "60", "120"}, courants{"0.3"},
+      limits{"default"}, etas{"default"};
   std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
                                        "dormand_prince_5_4:1e-5"};
   for (int k = 1; k < argc; k += 2) {
@@ -109,6 +112,7 @@ int main(int argc, char** argv) {
     else if (a == "--wave-res") wave_res = split(v);
     else if (a == "--noh-res") noh_res = split(v);
     else if (a == "--cylinder-res") cylinder_res = split(v);
+    else if (a == "--bar-res") bar_res = split(v);
     else if (a == "--courant") courants = split(v);
     else if (a == "--neighbour-limit") limits = split(v);
     else if (a == "--eta") etas = split(v);
@@ -127,6 +131,7 @@ int main(int argc, char** argv) {
                            : prob == "sedov"    ? sedov_res
                            : prob == "noh"      ? noh_res
                            : prob == "cylinder" ? cylinder_res
+                           : prob == "bar"      ? bar_res
                                                 : wave_res)
       for (const auto& kname : kernels)
         for (const auto& ispec : integrators)
@@ -135,8 +140,8 @@ int main(int argc, char** argv) {
               for (const auto& espec : etas) {
                 const double courant = std::stod(cspec);
                 // each problem's own eta (the fluid one; the solid one for the wave) unless given
-                const double eta_of =
-                    espec == "default" ? (prob == "wave" ? solid_eta : SphSettings{}.eta) : std::stod(espec);
+                const bool solid = prob == "wave" || prob == "cylinder" || prob == "bar";
+                const double eta_of = espec == "default" ? (solid ? solid_eta : SphSettings{}.eta) : std::stod(espec);
                 const double limit = lspec == "default" ? SphSettings{}.neighbour_limit : std::stod(lspec);
                 KernelKind kernel;
                 if (!parse_kernel(kname, kernel)) {
@@ -198,6 +203,15 @@ int main(int argc, char** argv) {
                     tally(sph, *in);
                     error = problems::spinning_cylinder_errors(cyl, sph)[0];
                     n = cyl.particles.n;
+                  } else if (prob == "bar") {  // the scene's own kernel, eta and leapfrog: the knob is resolution
+                    if (kernel != SphSettings{}.kernel || c.name != "leapfrog" || espec != "default" ||
+                        cspec != "0.3" || lspec != "default")
+                      continue;  // (one row per resolution: the other knobs are the scene's)
+                    const problems::TensileBarOnset b = problems::tensile_bar_onset(r);
+                    error = std::fabs(b.t_cross / b.t_pred - 1);
+                    if (b.first != b.predicted)
+                      std::fprintf(stderr, "bar %d: the first crack is not the predicted particle\n", r);
+                    n = b.particles;
                   } else if (prob == "sedov") {
                     auto b = problems::sedov(r, 5.0 / 3.0, 1.0, kernel, eta_of);
                     tune(b.settings);
@@ -229,7 +243,7 @@ int main(int argc, char** argv) {
                     error = m ? std::fabs(sum / static_cast<double>(m) / 64.0 - 1.0) : 1.0;
                     n = p.n;
                   } else {
-                    std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh, cylinder)\n", prob.c_str());
+                    std::fprintf(stderr, "unknown problem %s (sod, sedov, wave, noh, cylinder, bar)\n", prob.c_str());
                     return 2;
                   }
                 } catch (const std::exception& e) {  // unstable at this constant: reported, not fatal

@@ -2,12 +2,17 @@
 #include "rubble/hydro/problems.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "rubble/core/constants.hpp"
 #include "rubble/core/random.hpp"
+#include "rubble/core/config.hpp"
+#include "rubble/hydro/integrator.hpp"
 #include "rubble/hydro/lattice.hpp"
+#include "rubble/hydro/scene.hpp"
 
 namespace rubble::hydro::problems {
 
@@ -477,6 +482,76 @@ CollidingRings colliding_rings(double dx, double artificial_stress, KernelKind k
   for (std::size_t i = 0; i < p.n; ++i) p.var(VX)[i] = p.body[i] == 0 ? c.speed : -c.speed;
   p.sort_along_curve();
   return c;
+}
+
+TensileBarOnset tensile_bar_onset(int cells, double A) {
+  const double L = 0.6, dx = L / cells, W = 10 * dx;
+  char text[2048];
+  std::snprintf(text, sizeof text, R"(
+[run]
+end_time = 1
+seed = 3
+[boundaries]
+periodic_y = true
+periodic_z = true
+box_min = [-2, 0, 0]
+box_max = [2, %.17g, %.17g]
+[materials.rock]
+base = "basalt"
+[materials.rock.strength]
+model = "von_mises"
+cohesion = "1 GPa"
+[materials.rock.fracture]
+model = "grady_kipp"
+[bodies.bar]
+shape = "box"
+size = [%.17g, %.17g, %.17g]
+center = [0, %.17g, %.17g]
+material = "rock"
+spacing = %.17g
+[bodies.bar.velocity_wave]
+amplitude = "%.17g m/s"
+wavelength = "%.17g m"
+)",
+                W, W, L, W, W, W / 2, W / 2, dx, A, 2 * L);
+  config::Document doc = config::Document::from_string(text, "tensile_bar");
+  const Scene sc = read_scene(doc, "tensile_bar.toml");
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  LeapfrogIntegrator in(sph, p);
+  in.start(0.0);
+  TensileBarOnset r;
+  r.particles = p.n;
+  const double rho = p.var(RHO)[0], cp = sph.sound_speed()[0], E = sc.materials[0].solid.youngs_modulus();
+  const double k = constants::pi / L, w = cp * k;
+  r.predicted = p.n;
+  r.t_pred = r.t_next = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.n; ++i) {
+    const double s = E * p.flaw_strain[p.flaw_start[i]] / (rho * cp * A * std::cos(k * p.var(X)[i]));
+    if (!(s > 0 && s < 1)) continue;
+    const double ti = std::asin(s) / w;
+    if (ti < r.t_pred) r.t_next = r.t_pred, r.t_pred = ti, r.predicted = i;
+    else r.t_next = std::min(r.t_next, ti);
+  }
+  if (r.predicted == p.n) throw std::invalid_argument("tensile bar: no flaw reachable at this amplitude");
+  const std::size_t i0 = r.predicted;
+  r.x_pred = p.var(X)[i0];
+  // sigma_xx / E of that particle (the largest principal stress in uniaxial strain)
+  auto strain = [&] { return sph.solid_state(p, p.state.data(), i0, p.var(RHO)[i0]).sigma[0] / E; };
+  double t = 0, t_before = 0, s_before = 0, s_after = strain();
+  while (t < 2 * r.t_pred && r.opened == 0) {
+    t_before = t, s_before = s_after;
+    t += in.step(2 * r.t_pred - t, Criterion::end_time).dt;
+    s_after = strain();
+    for (std::size_t i = p.n; i-- > 0;)
+      if (p.active_flaws[i] > 0) ++r.opened, r.first = i;
+  }
+  if (r.opened == 0) throw std::runtime_error("tensile bar: no flaw opened by twice the analytic onset");
+  r.x_first = p.var(X)[r.first];
+  const double eps = p.flaw_strain[p.flaw_start[i0]];
+  r.t_cross = t_before + (eps - s_before) / (s_after - s_before) * (t - t_before);
+  r.stress_ratio = s_after / (rho * cp * A * std::cos(k * r.x_pred) * std::sin(w * t) / E);
+  return r;
 }
 
 }  // namespace rubble::hydro::problems

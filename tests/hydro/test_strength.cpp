@@ -984,82 +984,25 @@ TEST(Strength, EpsilonAlphaElasticBranchCarriesWavesAtThePorousSoundSpeed) {
 // the stress is largest, at the weakest flaw there. The run must open its
 // first flaw at that particle (the runner-up's onset is 10.4 % later) and
 // its stress must cross the flaw's strain at that time. Measured (60
-// particles along, A = 2.5 m/s, default viscosity): onset +0.098 % of the
-// analytic 15.693 us, sigma_xx -0.093 % of the mode's; bounds 1.5 times those.
+// particles along, A = 2.5 m/s, default viscosity; problems::
+// tensile_bar_onset): onset +0.098 % of the analytic 15.693 us, sigma_xx
+// -0.093 % of the mode's; bounds 1.5 times those.
 TEST(Strength, TensileBarCracksWhereAndWhenTheElasticStressReachesItsWeakestFlaw) {
-  const double dx = 0.01, L = 0.6, W = 10 * dx, A = 2.5;
-  char text[2048];
-  std::snprintf(text, sizeof text, R"(
-[run]
-end_time = 1
-seed = 3
-[boundaries]
-periodic_y = true
-periodic_z = true
-box_min = [-2, 0, 0]
-box_max = [2, %.17g, %.17g]
-[materials.rock]
-base = "basalt"
-[materials.rock.strength]
-model = "von_mises"
-cohesion = "1 GPa"
-[materials.rock.fracture]
-model = "grady_kipp"
-[bodies.bar]
-shape = "box"
-size = [%.17g, %.17g, %.17g]
-center = [0, %.17g, %.17g]
-material = "rock"
-spacing = %.17g
-[bodies.bar.velocity_wave]
-amplitude = "%.17g m/s"
-wavelength = "%.17g m"
-)",
-                W, W, L, W, W, W / 2, W / 2, dx, A, 2 * L);
-  Scene sc = scene_of(text);
-  Sph sph = make_sph(sc);
-  Particles p = initial_particles(sc, sph);
-  LeapfrogIntegrator in(sph, p);
-  in.start(0.0);
-  const double rho = p.var(RHO)[0], cp = sph.sound_speed()[0], E = sc.materials[0].solid.youngs_modulus();
-  const double k = M_PI / L, w = cp * k;
-  std::size_t first = p.n;
-  double t_pred = 1e30, t_next = 1e30;  // the smallest onset and the runner-up's
-  for (std::size_t i = 0; i < p.n; ++i) {
-    const double s = E * p.flaw_strain[p.flaw_start[i]] / (rho * cp * A * std::cos(k * p.var(X)[i]));
-    if (!(s > 0 && s < 1)) continue;
-    const double ti = std::asin(s) / w;
-    if (ti < t_pred) t_next = t_pred, t_pred = ti, first = i;
-    else t_next = std::min(t_next, ti);
-  }
-  ASSERT_LT(first, p.n) << "no flaw reachable at this amplitude";
-  const double x_pred = p.var(X)[first];
-  // sigma_xx / E of that particle (the largest principal stress in uniaxial strain)
-  auto strain = [&] { return sph.solid_state(p, p.state.data(), first, p.var(RHO)[first]).sigma[0] / E; };
-  double t = 0, t_before = 0, s_before = 0, s_after = strain();
-  std::vector<std::size_t> opened;
-  while (t < 2 * t_pred && opened.empty()) {
-    t_before = t, s_before = s_after;
-    t += in.step(2 * t_pred - t, Criterion::end_time).dt;
-    s_after = strain();
-    for (std::size_t i = 0; i < p.n; ++i)
-      if (p.active_flaws[i] > 0) opened.push_back(i);
-  }
-  ASSERT_FALSE(opened.empty()) << "no flaw opened by twice the analytic onset " << t_pred << " s";
-  // when the run's stress crossed the flaw's strain, within the step
-  const double eps = p.flaw_strain[p.flaw_start[first]];
-  const double t_cross = t_before + (eps - s_before) / (s_after - s_before) * (t - t_before);
-  const double s_exact = rho * cp * A * std::cos(k * x_pred) * std::sin(w * t) / E;
+  const problems::TensileBarOnset r = problems::tensile_bar_onset(60);
   std::printf(
-      "tensile bar: c_p %.1f m/s, E %.3g Pa; analytic onset %.3f us at particle %zu (x = %.4f m, weakest flaw "
-      "%.3e); run: %zu opened in the step %.3f-%.3f us, first at x = %.4f m (particle %zu); the run's "
-      "stress crossed the flaw at %.4f us (%+.3f %%); its sigma_xx at the step's end %+.3f %% of the mode's\n",
-      cp, E, 1e6 * t_pred, first, x_pred, eps, opened.size(), 1e6 * t_before, 1e6 * t, p.var(X)[opened[0]], opened[0],
-      1e6 * t_cross, 100 * (t_cross / t_pred - 1), 100 * (s_after / s_exact - 1));
-  std::printf("the runner-up particle's analytic onset: %.3f us (%+.2f %% later)\n", 1e6 * t_next,
-              100 * (t_next / t_pred - 1));
-  ASSERT_EQ(opened.size(), 1u) << "more than the predicted particle opened in the first step with an open flaw";
-  EXPECT_EQ(opened[0], first) << "first crack at x = " << p.var(X)[opened[0]] << " m, predicted " << x_pred << " m";
-  EXPECT_NEAR(t_cross / t_pred, 1.0, 1.5e-3) << "onset " << t_cross << " s, analytic " << t_pred << " s";
-  EXPECT_NEAR(s_after / s_exact, 1.0, 1.4e-3) << "sigma_xx / E " << s_after << ", the mode's " << s_exact;
+      "tensile bar, %zu particles: analytic onset %.3f us at x = %.4f m (the runner-up %+.2f %% later); "
+      "the run opened %zu flaw(s), first at x = %.4f m; its stress crossed the flaw at %.4f us (%+.3f %%), "
+      "sigma_xx %+.3f %% of the mode's\n",
+      r.particles, 1e6 * r.t_pred, r.x_pred, 100 * (r.t_next / r.t_pred - 1), r.opened, r.x_first, 1e6 * r.t_cross,
+      100 * (r.t_cross / r.t_pred - 1), 100 * (r.stress_ratio - 1));
+  ASSERT_EQ(r.opened, 1u) << "more than the predicted particle opened in the first step with an open flaw";
+  EXPECT_EQ(r.first, r.predicted) << "first crack at x = " << r.x_first << " m, predicted " << r.x_pred << " m";
+  EXPECT_NEAR(r.t_cross / r.t_pred, 1.0, 1.5e-3) << "onset " << r.t_cross << " s, analytic " << r.t_pred << " s";
+  EXPECT_NEAR(r.stress_ratio, 1.0, 1.4e-3);
+  // Convergence: at 30 particles along the onset error is 3.29e-3 (3.4 times
+  // the 60-particle one; 4.3e-4 at 120, 3.2e-4 at 240, docs/performance.md).
+  const problems::TensileBarOnset c = problems::tensile_bar_onset(30);
+  EXPECT_EQ(c.first, c.predicted);
+  EXPECT_GT(std::fabs(c.t_cross / c.t_pred - 1), 2 * std::fabs(r.t_cross / r.t_pred - 1))
+      << "onset error at 30 particles " << c.t_cross / c.t_pred - 1 << ", at 60 " << r.t_cross / r.t_pred - 1;
 }

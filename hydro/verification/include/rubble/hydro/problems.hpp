@@ -167,4 +167,27 @@ struct CollidingRings {
 CollidingRings colliding_rings(double spacing, double artificial_stress, KernelKind kernel = KernelKind::wendland_c2,
                                double eta = 1.3);
 
+// ------------------------------------------------------------------ tensile bar
+
+/// A free-free basalt bar (length 0.6 m, `cells` particles along it, 10
+/// across, periodic across: uniaxial strain) in its fundamental elastic
+/// mode, v = A sin(kx) cos(wt), sigma_xx = rho c_p A cos(kx) sin(wt), k =
+/// pi/L, w = c_p k (Kolsky 1963), with von Mises strength (1 GPa: elastic)
+/// and the library basalt's Grady-Kipp flaws (seed 3), the default
+/// viscosity and the solid default eta. Each particle's analytic onset is
+/// t_i = asin(E eps_i / (rho c_p A cos(k x_i))) / w from its weakest flaw
+/// eps_i; the run goes on until a flaw opens.
+struct TensileBarOnset {
+  std::size_t particles = 0;
+  std::size_t predicted = 0;  ///< the particle with the smallest analytic onset
+  std::size_t first = 0;      ///< the (lowest-index) particle the run opened first
+  std::size_t opened = 0;     ///< how many opened in that step
+  double t_pred = 0;          ///< its analytic onset [s]
+  double t_next = 0;          ///< the runner-up particle's [s]
+  double t_cross = 0;         ///< when the run's sigma_xx / E of `predicted` crossed its flaw (within the step) [s]
+  double stress_ratio = 0;    ///< the run's sigma_xx of `predicted` at that step's end over the mode's
+  double x_pred = 0, x_first = 0;
+};
+TensileBarOnset tensile_bar_onset(int cells, double amplitude = 2.5);
+
 }  // namespace rubble::hydro::problems
