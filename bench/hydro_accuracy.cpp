@@ -14,13 +14,14 @@
 // problems::tensile_bar_onset, kernel, eta and integrator its own), over the
 // Courant constant C of the time step and eta too. Writes CSV to stdout:
 //   problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,
-//   neighbour_limit,neighbours_max,eta
+//   neighbour_limit,neighbours_max,eta,viscosity
 //
 //   rubble_hydro_accuracy [--problems sod,sedov,wave,noh,cylinder,bar] [--sod-res 20,30,40] [--sedov-res 16,20,24]
 //                         [--wave-res 30,60,120] [--noh-res 12,16] [--cylinder-res 5,10,20] [--kernels
 //                         cubic_spline,wendland_c2]
 //                         [--integrators leapfrog,dormand_prince_5_4:1e-3] [--courant 0.3,0.5]
 //                         [--neighbour-limit default,0,2] [--eta default,1.3,1.5]
+//                         [--viscosity standard|balsara|reconstruction]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -91,6 +92,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sod_res{"20", "30", "40"}, sedov_res{"16", "20", "24"}, wave_res{"30", "60", "120"},
       noh_res{"12", "16"}, cylinder_res{"5", "10", "20"}, bar_res{"30", "60", "120"}, courants{"0.3"},
       limits{"default"}, etas{"default"};
+  std::string viscosity = "standard";  // or balsara, reconstruction (every run of the call)
   std::vector<std::string> integrators{"leapfrog", "bogacki_shampine_3_2:1e-3", "dormand_prince_5_4:1e-3",
                                        "dormand_prince_5_4:1e-5"};
   for (int k = 1; k < argc; k += 2) {
@@ -102,7 +104,7 @@ int main(int argc, char** argv) {
           "16,20]\n  [--wave-res 30,60] [--noh-res 12,16] [--cylinder-res 5,10,20] [--kernels wendland_c2,...] "
           "[--integrators "
           "leapfrog,dormand_prince_5_4:1e-3,...]\n  [--courant 0.3,...] [--neighbour-limit default,0,2,...] "
-          "[--eta default,1.3,1.5,...]   (CSV on stdout)\n");
+          "[--eta default,1.3,1.5,...]\n  [--viscosity standard|balsara|reconstruction]   (CSV on stdout)\n");
       return a == "--help" || a == "-h" ? 0 : 2;
     }
     const std::string v = argv[k + 1];
@@ -116,7 +118,13 @@ int main(int argc, char** argv) {
     else if (a == "--courant") courants = split(v);
     else if (a == "--neighbour-limit") limits = split(v);
     else if (a == "--eta") etas = split(v);
-    else if (a == "--kernels") kernels = split(v);
+    else if (a == "--viscosity") {
+      viscosity = v;
+      if (v != "standard" && v != "balsara" && v != "reconstruction") {
+        std::fprintf(stderr, "--viscosity %s: expected standard, balsara or reconstruction\n", v.c_str());
+        return 2;
+      }
+    } else if (a == "--kernels") kernels = split(v);
     else if (a == "--integrators") integrators = split(v);
     else {
       std::fprintf(stderr, "unknown option %s\n", a.c_str());
@@ -125,7 +133,7 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "problem,resolution,kernel,integrator,rtol,particles,evaluations,wall_s,error,courant,energy_change,"
-      "neighbour_limit,neighbours_max,eta\n");
+      "neighbour_limit,neighbours_max,eta,viscosity\n");
   for (const auto& prob : problems_list)
     for (const auto& res : prob == "sod"        ? sod_res
                            : prob == "sedov"    ? sedov_res
@@ -161,6 +169,8 @@ int main(int argc, char** argv) {
                 auto tune = [&](SphSettings& s) {
                   s.courant = courant;
                   s.neighbour_limit = limit;
+                  s.balsara = viscosity == "balsara";
+                  s.reconstruction = viscosity == "reconstruction";
                 };
                 auto tally = [&](const Sph& sph, const Integrator& in) {
                   evals = in.evaluations();
@@ -252,8 +262,9 @@ int main(int argc, char** argv) {
                   error = std::numeric_limits<double>::infinity();
                 }
                 double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g,%g,%.3e,%g,%u,%g\n", prob.c_str(), r, kname.c_str(),
-                            c.name.c_str(), c.rtol, n, evals, wall, error, courant, change, limit, most, eta_of);
+                std::printf("%s,%d,%s,%s,%g,%zu,%zu,%.4f,%.6g,%g,%.3e,%g,%u,%g,%s\n", prob.c_str(), r, kname.c_str(),
+                            c.name.c_str(), c.rtol, n, evals, wall, error, courant, change, limit, most, eta_of,
+                            viscosity.c_str());
                 std::fflush(stdout);
               }
   return 0;
