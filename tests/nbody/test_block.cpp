@@ -97,9 +97,12 @@ TEST(BlockSteps, TwoBinariesEachKeepTheirOwnStep) {
 // 0.01, body radius 0.05) over 5 crossing times, both ways: the virial ratio
 // within 5 % of 1, momentum to 1e-3 of sqrt(2 T0) (tree forces are not
 // pairwise symmetric). With block steps each body takes its own step instead
-// of the smallest one: the energy error is larger (measured 2.4e-4 against
-// 5.3e-5; bound 1e-3, the Dynamics test's 2e-3 over 10 crossing times) for
-// at most 0.7 of the force evaluations (measured 0.56).
+// of the smallest one: the energy error is larger (measured 2.37e-4 against
+// 5.29e-5) for at most 0.7 of the force evaluations (measured 0.56).
+// Momentum: measured 2.8e-5 (block) and 2.2e-5 (global). The energy and
+// momentum bounds are twice the measures, not 1.5 times: the tree's sums are
+// compiled per instruction set, and the same runs move by up to 45 % between
+// an AVX2 and an AVX-512 host (the Plummer virial ratio: 0.6 % and 0.87 %).
 TEST(BlockSteps, PlummerSphereStaysInEquilibriumWithFewerForces) {
   const double G = 1.0, rv = 16.0 / (3 * M_PI), t_cr = std::sqrt(rv * rv * rv / G);
   double err[2] = {0, 0};
@@ -131,16 +134,17 @@ TEST(BlockSteps, PlummerSphereStaysInEquilibriumWithFewerForces) {
                 static_cast<unsigned long long>(evals[mode]), err[mode], worst_q,
                 std::sqrt(dp) / std::sqrt(2 * t0.kinetic));
     EXPECT_LT(worst_q, 0.05);
-    EXPECT_LT(std::sqrt(dp) / std::sqrt(2 * t0.kinetic), 1e-3);
+    EXPECT_LT(std::sqrt(dp) / std::sqrt(2 * t0.kinetic), 5.6e-5);
   }
-  EXPECT_LT(err[1], 1e-3);
+  EXPECT_LT(err[1], 4.7e-4);
   EXPECT_LT(static_cast<double>(evals[1]), 0.7 * static_cast<double>(evals[0]));
 }
 
 // A cold uniform cloud of 1000 spheres reaccumulates with perfect merging
 // and block steps (as Dynamics.ColdCloudReaccumulatesIntoOneBody does with
 // one step): one body holding the cloud's mass (exactly), E + dissipated
-// conserved to 2e-3, angular momentum to 1e-3.
+// conserved to 3.4e-4 (measured 1.7e-4; twice, for the tree's per-ISA sums
+// as in the test above), angular momentum to 1e-3 (measured 5.3e-4).
 TEST(BlockSteps, ColdCloudReaccumulatesThroughMergers) {
   Bodies b = uniform_cloud(1000, 6.7e10, 500, 2000, 0.0, 2e-5, 4);
   Settings s;
@@ -159,7 +163,7 @@ TEST(BlockSteps, ColdCloudReaccumulatesThroughMergers) {
               static_cast<long long>(sys.steps()), static_cast<unsigned long long>(sys.force_evaluations()),
               std::sqrt(dL / L), (t.energy() + sys.dissipated()) / t0.energy() - 1);
   EXPECT_LT(std::sqrt(dL / L), 1e-3);
-  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 2e-3 * std::abs(t0.energy()));
+  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 3.4e-4 * std::abs(t0.energy()));
 }
 
 namespace {
