@@ -152,8 +152,12 @@ TEST(Dynamics, ColdCloudReaccumulatesIntoOneBody) {
   double dL = 0, L = 0;
   for (int k = 0; k < 3; ++k)
     dL += std::pow(t.angular_momentum[k] - t0.angular_momentum[k], 2), L += std::pow(t0.angular_momentum[k], 2);
-  EXPECT_LT(std::sqrt(dL / L), 1e-3);  // tree forces: not exact; merges: exact
-  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 2e-3 * std::abs(t0.energy()));
+  std::printf("cold cloud, one step: %lld steps, dL/L %.2e, d(E + D)/E0 %.2e\n", static_cast<long long>(sys.steps()),
+              std::sqrt(dL / L), (t.energy() + sys.dissipated()) / t0.energy() - 1);
+  // measured dL/L 1.24e-4 and 2.00e-5; bounds twice those (the tree's sums
+  // are compiled per instruction set and move between hosts: BlockSteps)
+  EXPECT_LT(std::sqrt(dL / L), 2.5e-4);  // tree forces: not exact; merges: exact
+  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 4e-5 * std::abs(t0.energy()));
   EXPECT_GT(std::abs(sys.bodies().w[2]), 0);  // the cloud's rotation became the body's spin
 }
 
@@ -191,7 +195,8 @@ TEST(Dynamics, DenseColdCollapseOfBouncingSpheresStaysStable) {
               static_cast<long long>(sys.steps()), collisions, merges, sys.bodies().size(),
               (t.energy() + sys.dissipated()) / t0.energy() - 1);
   EXPECT_GT(collisions, 5000u);
-  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 1e-2 * std::abs(t0.energy()));
+  // measured -3.75e-4; twice that (per-instruction-set tree sums, as above)
+  EXPECT_NEAR(t.energy() + sys.dissipated(), t0.energy(), 7.5e-4 * std::abs(t0.energy()));
   EXPECT_LT(relative_momentum(t, t0, t.mass * std::sqrt(2 * std::abs(t0.energy()) / t0.mass)), 1e-3);
 }
 
