@@ -86,8 +86,10 @@ double kepler(double e, int steps_per_orbit, double energy_bound) {
 // mean energy offset lengthens the radial period) and falls by 4 (±15 %)
 // when the step is halved.
 TEST(Dynamics, KeplerCircularOrbitFor1000Orbits) {
+  // energy: measured 2.43e-7 and 1.52e-8 (the leapfrog's bounded error;
+  // fourth order in dt on a circle), bounds 1.5 times those
   const double w_dt = 2 * M_PI / 200;
-  const double e1 = kepler(0.0, 200, 1e-6), e2 = kepler(0.0, 400, 1e-6 / 4);
+  const double e1 = kepler(0.0, 200, 3.6e-7), e2 = kepler(0.0, 400, 2.3e-8);
   EXPECT_LT(std::abs(e1), w_dt * w_dt);
   EXPECT_NEAR(e1 / e2, 4.0, 0.6);
 }
