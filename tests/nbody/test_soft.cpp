@@ -66,7 +66,7 @@ TEST(Soft, HeadOnContactHasTheRequestedRestitutionAndDuration) {
     // missing or double-counted loss.
     const double budget = std::abs(sys.totals().energy() + sys.dissipated() - E0) / E0;
     std::printf("eps_n %.1f: loss %.4f of E0, |E + D - E0|/E0 = %.2e\n", en, 1 - sys.totals().energy() / E0, budget);
-    EXPECT_LT(budget, 1e-2);
+    EXPECT_LT(budget, 7.8e-3);  // 1.5 times the largest measure (5.19e-3 at eps_n = 0.2)
     if (en == 1.0) {
       EXPECT_EQ(sys.dissipated(), 0.0);
     }
@@ -90,7 +90,7 @@ TEST(Soft, DissipatedEnergyClosesTheBudgetAtSecondOrder) {
   }
   std::printf("|E + D - E0|/E0: %.2e at tc/20, %.2e at tc/40 (ratio %.1f)\n", err[0], err[1], err[0] / err[1]);
   EXPECT_GT(err[0] / err[1], 3.0);
-  EXPECT_LT(err[1], 3e-3);
+  EXPECT_LT(err[1], 2.2e-3);  // measured 1.44e-3
 }
 
 TEST(Soft, ElasticContactConservesEnergyAndMomentum) {
@@ -102,9 +102,13 @@ TEST(Soft, ElasticContactConservesEnergyAndMomentum) {
     sys.step(1e30);
     worst = std::max(worst, std::abs(sys.totals().energy() / t0.energy() - 1));  // includes the spring energy
   }
-  EXPECT_LT(worst, 1e-2);
+  const double end = std::abs(sys.totals().energy() / t0.energy() - 1);
+  std::printf("elastic contact: largest |E/E0 - 1| during it %.3e, at the end %.3e\n", worst, end);
+  // measured 5.26e-3 (the leapfrog's bounded error while the spring acts)
+  // and 2.05e-4 after the contact; bounds 1.5 times those
+  EXPECT_LT(worst, 7.9e-3);
   EXPECT_NEAR(sys.totals().momentum[0], 0.0, 1e-14);
-  EXPECT_NEAR(sys.totals().energy(), t0.energy(), 1e-3 * t0.energy());
+  EXPECT_LT(end, 3.1e-4);
 }
 
 TEST(Soft, SlidingContactObeysCoulombFriction) {
@@ -127,7 +131,7 @@ TEST(Soft, SlidingContactObeysCoulombFriction) {
   std::printf("sliding contact: friction dissipated %.4f of E0, |E + D - E0|/E0 = %.2e\n", D / E0,
               std::abs(E + D - E0) / E0);
   EXPECT_GT(D, 0.01 * E0);
-  EXPECT_LT(std::abs(E + D - E0), 1e-3 * E0);
+  EXPECT_LT(std::abs(E + D - E0), 1.2e-4 * E0);  // measured 7.59e-5
   const double dvx = sys.bodies().v[3] - (-0.5), dvy = sys.bodies().v[4] - 3.0;
   EXPECT_GT(dvx, 0);                            // pushed back
   EXPECT_LT(dvy, 0);                            // slowed by friction
@@ -159,9 +163,10 @@ TEST(Soft, CohesiveSpringHoldsBelowItsStrainAndBreaksAbove) {
     const double E = sys.totals().energy(), D = sys.dissipated();
     std::printf("u = %.1f: dissipated %.4f of E0, |E + D - E0|/E0 = %.2e\n", u, D / E0, std::abs(E + D - E0) / E0);
     // Breaking is a jump the leapfrog resolves to first order (the step keeps
-    // a spring's stretch per step under eta_c of its breaking stretch): 4.8e-2
-    // measured; uncounted, the spring's energy would leave 0.49 of E0 open.
-    EXPECT_LT(std::abs(E + D - E0), (u < 1 ? 1e-2 : 0.1) * E0);
+    // a spring's stretch per step under eta_c of its breaking stretch): 4.75e-2
+    // measured (3.64e-3 where the spring holds); uncounted, the spring's
+    // energy would leave 0.49 of E0 open. Bounds 1.5 times the measures.
+    EXPECT_LT(std::abs(E + D - E0), (u < 1 ? 5.5e-3 : 7.1e-2) * E0);
     if (u < 1) {
       EXPECT_EQ(sys.springs(), 1u);
       EXPECT_LT(std::abs(gap), 0.02 * 1.01);
@@ -205,7 +210,9 @@ TEST(Soft, SelfGravitatingRubblePileSettles) {
               static_cast<long long>(sys.steps()), peak_ke, sys.totals().kinetic, rmax);
   const double budget = std::abs(sys.totals().energy() + sys.dissipated() - E0) / std::abs(E0);
   std::printf("pile: |E + D - E0|/|E0| = %.2e (dissipated %.3e J, E0 %.3e J)\n", budget, sys.dissipated(), E0);
-  EXPECT_LT(budget, 2e-3);  // dashpots and friction (5.0e-4 measured)
+  // dashpots and friction: 5.04e-4 measured; twice that (the pile's tree
+  // gravity sums are compiled per instruction set and move between hosts)
+  EXPECT_LT(budget, 1e-3);
   EXPECT_GT(n, 300u);
   EXPECT_LT(sys.totals().kinetic, 0.05 * peak_ke);
   EXPECT_LT(rmax, 50.0);
