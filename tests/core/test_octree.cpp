@@ -123,8 +123,10 @@ TEST(Octree, TreeForceErrorAgainstDirectSummation) {
     EXPECT_GT(med[1], previous_quad_median) << "error must grow with theta";
     previous_quad_median = med[1];
     if (theta == 0.5) {
-      EXPECT_LT(med[1], 5e-4);
-      EXPECT_LT(p99[1], 1e-2);
+      // measured 1.75e-4 and 1.40e-3 (one evaluation on fixed positions:
+      // the same on any host to rounding); bounds 1.5 times those
+      EXPECT_LT(med[1], 2.6e-4);
+      EXPECT_LT(p99[1], 2.1e-3);
     }
   }
 }
@@ -150,8 +152,10 @@ TEST(Octree, SmallOpeningAngleConvergesToDirectAndSplineSofteningToo) {
     auto e = relative_errors(acc, ref);
     std::printf("%s: 99%% %.2e max %.2e\n", soft == Softening::plummer ? "plummer" : "spline", percentile(e, 0.99),
                 e.back());
-    EXPECT_LT(percentile(e, 0.99), 2e-5);
-    EXPECT_LT(e.back(), 2e-4);
+    // measured 99 %: 7.51e-6 (Plummer), 7.31e-6 (spline); largest 1.82e-5,
+    // 1.97e-5; bounds 1.5 times the larger of each
+    EXPECT_LT(percentile(e, 0.99), 1.13e-5);
+    EXPECT_LT(e.back(), 3e-5);
   }
 }
 
