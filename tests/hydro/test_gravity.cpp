@@ -84,6 +84,31 @@ TEST(SelfGravity, UniformSphereFollowsTheShellTheorem) {
 }
 
 namespace {
+// A self-gravitating collapse of p with the settings s (self-gravity on) to
+// t_end: the energy change (E - E0)/|W0|, the kinetic energy at the end over
+// |W0|, the steps and particle updates it took.
+struct Collapse {
+  double dE = 0, kinetic = 0, W0 = 0, W1 = 0, T1 = 0;
+  int steps = 0;
+  std::uint64_t updates = 0;
+};
+Collapse collapse(Particles& p, const SphSettings& s, double t_end) {
+  Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
+  Leapfrog lf(sph, p);
+  lf.start();
+  Totals t0 = totals(p, p.state.data());
+  t0.potential_energy = sph.potential_energy();
+  Collapse c;
+  for (double t = 0; t < t_end; ++c.steps) t += lf.step(t_end - t).dt;
+  Totals t1 = totals(p, p.state.data());
+  t1.potential_energy = sph.potential_energy();
+  c.W0 = t0.potential_energy, c.W1 = t1.potential_energy, c.T1 = t1.kinetic_energy;
+  c.dE = (t1.total_energy() - t0.total_energy()) / std::abs(t0.potential_energy);
+  c.kinetic = t1.kinetic_energy / std::abs(t0.potential_energy);
+  c.updates = lf.updates();
+  return c;
+}
+
 // Relative energy change (E - E0)/|W0| of a collapsing gas ball followed to
 // 0.8 free-fall times with the given acceleration step factor (and time
 // bins; the particle updates it took in *updates).
@@ -101,28 +126,18 @@ double collapse_energy_error(double acceleration_factor, double fixed_softening,
   s.gravity_softening = fixed_softening;
   s.gravity_softening_correction = correction;
   s.time_bins = bins;
-  Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
-  Leapfrog lf(sph, p);
-  lf.start();
-  Totals t0 = totals(p, p.state.data());
-  t0.potential_energy = sph.potential_energy();
-  const double t_ff = std::sqrt(3 * M_PI / (32 * constants::G * rho)), t_end = 0.8 * t_ff;
-  double t = 0;
-  int steps = 0;
-  while (t < t_end) t += lf.step(t_end - t).dt, ++steps;
-  Totals t1 = totals(p, p.state.data());
-  t1.potential_energy = sph.potential_energy();
-  const double dE = (t1.total_energy() - t0.total_energy()) / std::abs(t0.potential_energy);
+  const double t_ff = std::sqrt(3 * M_PI / (32 * constants::G * rho));
+  const Collapse c = collapse(p, s, 0.8 * t_ff);
   std::printf(
       "softening %s, acceleration factor %.3f: %d steps to 0.8 t_ff: kinetic %.3e J, potential %.4e -> %.4e J, "
       "(E - E0)/|W0| = %+.2e\n",
       fixed_softening > 0 ? "fixed"
       : correction        ? "2h (corrected)"
                           : "2h (uncorrected)",
-      acceleration_factor, steps, t1.kinetic_energy, t0.potential_energy, t1.potential_energy, dE);
-  EXPECT_GT(t1.kinetic_energy, 0.2 * std::abs(t0.potential_energy));  // it does fall
-  if (updates) *updates = lf.updates();
-  return dE;
+      acceleration_factor, c.steps, c.T1, c.W0, c.W1, c.dE);
+  EXPECT_GT(c.kinetic, 0.2);  // it does fall
+  if (updates) *updates = c.updates;
+  return c.dE;
 }
 }  // namespace
 
@@ -209,25 +224,14 @@ double core_collapse_energy_error(int bins, std::uint64_t& updates, double& kine
   s.self_gravity = true;
   s.acceleration_factor = 0.1;
   s.time_bins = bins;
-  Sph sph(s, {IdealGas{5.0 / 3.0, 0.0}});
-  Leapfrog lf(sph, p);
-  lf.start();
-  Totals t0 = totals(p, p.state.data());
-  t0.potential_energy = sph.potential_energy();
-  const double t_end = 0.34 * std::sqrt(3 * M_PI / (32 * constants::G * rho));
-  double t = 0;
-  int steps = 0;
-  while (t < t_end) t += lf.step(t_end - t).dt, ++steps;
-  Totals t1 = totals(p, p.state.data());
-  t1.potential_energy = sph.potential_energy();
-  updates = lf.updates();
-  kinetic_fraction = t1.kinetic_energy / std::abs(t0.potential_energy);
-  const double dE = (t1.total_energy() - t0.total_energy()) / std::abs(t0.potential_energy);
+  const Collapse c = collapse(p, s, 0.34 * std::sqrt(3 * M_PI / (32 * constants::G * rho)));
+  updates = c.updates;
+  kinetic_fraction = c.kinetic;
   std::printf(
       "core and envelope, %zu particles, %d bins: %d steps, %llu updates, kinetic %.5e of |W0|, "
       "(E - E0)/|W0| = %+.2e\n",
-      p.n, bins, steps, static_cast<unsigned long long>(updates), kinetic_fraction, dE);
-  return dE;
+      p.n, bins, c.steps, static_cast<unsigned long long>(updates), kinetic_fraction, c.dE);
+  return c.dE;
 }
 }  // namespace
 
