@@ -3,7 +3,8 @@
 # The price of accuracy, one page (docs/workflows.md): runs each stage's
 # accuracy-versus-time study and what the knobs do to the end result.
 #   ./workflows/accuracy.sh [--out DIR] [--quick]     (default runs/accuracy)
-# hydro:  rubble_hydro_accuracy  (resolution, kernel, integrator, tolerance; Sod, Sedov, elastic wave)
+# hydro:  rubble_hydro_accuracy  (resolution, kernel, eta, integrator, tolerance; Sod, Sedov, Noh,
+#         elastic wave, spinning cylinder, tensile bar; --quick: Sod, the wave and the bar)
 # nbody:  rubble_nbody_accuracy  (opening angle, multipole order, time step; Plummer sphere)
 # orbits: rubble_orbits_accuracy (model, stepper, tolerance; the orbit of ADRC n.d.)
 # end result: workflows/studies/accuracy_end_result.toml (the impacting mass
@@ -24,12 +25,12 @@ done
 bin="${RUBBLE_BUILD_DIR:-$root/build}/bin"
 py=/usr/bin/python3
 mkdir -p "$out"
-echo "accuracy: hydro (Sod, Sedov, elastic wave)"
+echo "accuracy: hydro (Sod, Sedov, Noh, elastic wave, spinning cylinder, tensile bar)"
 if [ $quick = 1 ]; then
-  "$bin/rubble_hydro_accuracy" --problems sod,wave --sod-res 16,20 --wave-res 30,60 \
+  "$bin/rubble_hydro_accuracy" --problems sod,wave,bar --sod-res 16,20 --wave-res 30,60 --bar-res 30,60 \
     --kernels cubic_spline,wendland_c2 --integrators leapfrog,dormand_prince_5_4:1e-3 > "$out/hydro.csv"
 else
-  "$bin/rubble_hydro_accuracy" > "$out/hydro.csv"
+  "$bin/rubble_hydro_accuracy" --problems sod,sedov,noh,wave,cylinder,bar > "$out/hydro.csv"
 fi
 $py "$root/workflows/plots/hydro_accuracy.py" "$out/hydro.csv" "$out/hydro.png"
 echo "accuracy: nbody (Plummer sphere)"
@@ -58,7 +59,8 @@ md = ["# rubble: the price of accuracy", "",
       "knobs do to the end result. Regenerate with `./workflows/accuracy.sh`; the knobs and the advice are in",
       "docs/hydro.md, docs/nbody.md and docs/orbits.md.", "",
       "## hydro: resolution, kernel, integrator, tolerance", "", "![hydro](hydro.png)", "",
-      "Data: hydro.csv (Sod and Sedov: L1 density error; elastic wave: L2 error of v_x; Noh: post-shock density).", ""]
+      "Data: hydro.csv (Sod and Sedov: L1 density error; Noh: post-shock density; elastic wave: L2 error of v_x;",
+      "spinning cylinder: rms sigma_r error; tensile bar: crack-onset time error).", ""]
 md += halve("hydro.csv", ["problem", "kernel", "integrator", "rtol", "courant", "eta"], "resolution", "wall_s", "error",
             order=True)
 md += ["## nbody: opening angle, multipole order, time step", "", "![nbody](nbody.png)", "", "Data: nbody.csv.", ""]

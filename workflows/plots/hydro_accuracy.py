@@ -20,7 +20,10 @@ colours = {"cubic_spline": "tab:blue", "wendland_c2": "tab:orange", "wendland_c4
            "wendland_c6": "tab:red"}
 markers = ["o", "s", "^", "v", "D", "x"]
 labels = {"sod": "Sod: L1 density error, t = 0.2", "sedov": "Sedov: L1 density error (r < 1.5 R), t = 0.035",
-          "wave": "elastic P wave: L2 error of v_x / A, t = 0.8 L/c_p"}
+          "wave": "elastic P wave: L2 error of v_x / A, t = 0.8 L/c_p",
+          "noh": "Noh: post-shock density error against 64, t = 0.6",
+          "cylinder": "spinning cylinder: rms sigma_r error, a quarter turn",
+          "bar": "tensile bar: crack-onset time error"}
 for ax, prob in zip(axes[0], problems):
     series = defaultdict(list)
     for r in rows:
