@@ -302,7 +302,7 @@ void Sph::mark_needed(std::size_t n) {
   needed_ = nullptr;
   const bool worth = effects_.density_summation || effects_.balsara || effects_.reconstruction || effects_.strength ||
                      needs_predicted_h_rates();
-  if (!active_ || !worth || 2 * active_count_ > n) return;
+  if (!worth || !few_active(n)) return;
   needed_mask_.assign(n, 0);
   char* need = needed_mask_.data();
   const char* active = active_;

@@ -340,8 +340,7 @@ TimestepLimit Sph::force_loop(const Particles& p, const double* y, double* dydt)
   // adds to that side's unused rate slots too, harmlessly); where few are,
   // each active particle gathers its full list. The choice depends on the
   // state and the active set only, never on the thread count.
-  const std::size_t n_active = active_count_;  // (with at most half, Sph::mark_needed's passes skip the rest)
-  const bool half = cells_.half_lists() && cells_.largest_slab() * 6 <= n && 2 * n_active > n;
+  const bool half = cells_.half_lists() && cells_.largest_slab() * 6 <= n && !few_active(n);
   slab_tokens_.resize(slabs);
   char* tok = slab_tokens_.data();  // task dependencies, one address per slab
   TimestepLimit best;

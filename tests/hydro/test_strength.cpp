@@ -432,30 +432,26 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
 // in the Jaumann rate move sigma_r and sigma_theta by their difference, about
 // 60 % of the centre stress.
 TEST(Strength, SpinningCylinderKeepsTheAnalyticStresses) {
-  // (the coarser run of the convergence check below)
-  double coarse = 0;
-  {
-    problems::SpinningCylinder c5 = problems::spinning_cylinder(5);
-    Sph s5(c5.settings, c5.materials, c5.solids);
-    LeapfrogIntegrator in5(s5, c5.particles);
-    in5.start(0.0);
-    const double t_end = 0.25 * 2 * 3.14159265358979323846 / c5.omega;
-    for (double t = 0; t < t_end;) t += in5.step(t_end - t, Criterion::end_time).dt;
-    coarse = problems::spinning_cylinder_errors(c5, s5)[0];
-  }
+  // A quarter turn with the leapfrog; returns the steps it took.
+  auto quarter_turn = [](problems::SpinningCylinder& c, Sph& sph) {
+    LeapfrogIntegrator in(sph, c.particles);
+    in.start(0.0);
+    const double t_end = 0.25 * 2 * 3.14159265358979323846 / c.omega;
+    int steps = 0;
+    for (double t = 0; t < t_end; ++steps) t += in.step(t_end - t, Criterion::end_time).dt;
+    return steps;
+  };
+  problems::SpinningCylinder c5 = problems::spinning_cylinder(5);  // the coarser run of the convergence check
+  Sph s5(c5.settings, c5.materials, c5.solids);
+  quarter_turn(c5, s5);
+  const double coarse = problems::spinning_cylinder_errors(c5, s5)[0];
   problems::SpinningCylinder cyl = problems::spinning_cylinder(10);
   Sph sph(cyl.settings, cyl.materials, cyl.solids);
-  Particles& p = cyl.particles;
+  const Particles& p = cyl.particles;
   const double scale = cyl.stress(0.0)[0];  // sigma_r = sigma_theta at the centre
-  auto errors = [&]() { return problems::spinning_cylinder_errors(cyl, sph); };
-  const auto e0 = errors();
-  LeapfrogIntegrator in(sph, p);
-  in.start(0.0);
-  const double t_end = 0.25 * 2 * 3.14159265358979323846 / cyl.omega;
-  double t = 0;
-  int steps = 0;
-  while (t < t_end) t += in.step(t_end - t, Criterion::end_time).dt, ++steps;
-  const auto e1 = errors();
+  const auto e0 = problems::spinning_cylinder_errors(cyl, sph);
+  const int steps = quarter_turn(cyl, sph);
+  const auto e1 = problems::spinning_cylinder_errors(cyl, sph);
   std::printf(
       "spinning cylinder (%zu particles, %d steps to a quarter turn): rms error of sigma_r %.2e -> %.2e, "
       "sigma_theta %.2e -> %.2e (of the centre stress %.3g Pa); rms radial speed %.2e of omega R\n",

@@ -312,6 +312,10 @@ class Sph {
   // One variant of the pair loop; Terms is a PairTerms (hydro/src/sph_force.hpp).
   template <class K, auto Terms>
   TimestepLimit force_loop(const Particles& p, const double* y, double* dydt);
+  // An evaluation with at most half the particles active: the pair loop then
+  // gathers the active particles' full lists (never the half lists, which
+  // read every particle), so the passes before it may skip the rest.
+  bool few_active(std::size_t n) const { return active_ && 2 * active_count_ <= n; }
   void mark_needed(std::size_t n);
   void equation_of_state(const Particles& p, const double* y, std::size_t& bad);
   void stress_pass(const Particles& p, const double* y);
