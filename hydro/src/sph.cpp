@@ -269,13 +269,14 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
   const std::size_t mi = static_cast<std::size_t>(p.material[i]);
   const SolidModel& s = solids_[mi];
   SolidState ls;
+  const double u = y[U * n + i];
+  const double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout[Field::distention]) * n + i] : 1.0;
   if (pressure) {
     ls.eos.pressure = pressure[i];  // from this evaluation's EOS pass
   } else if (const FillingFactor* f = s.filling_factor()) {
     ls.eos.pressure = ff_pressure(*f, rho, y[static_cast<std::size_t>(p.layout[Field::reference_density]) * n + i]);
   } else {
-    double alpha = s.porous() ? y[static_cast<std::size_t>(p.layout[Field::distention]) * n + i] : 1.0;
-    ls.eos = evaluate_porous(materials_[mi], rho, y[U * n + i], alpha);
+    ls.eos = evaluate_porous(materials_[mi], rho, u, alpha);
   }
   const double P = ls.eos.pressure;
   TensorDamageState td{};
@@ -292,7 +293,11 @@ SolidState Sph::solid_state(const Particles& p, const double* y, std::size_t i, 
     double sxx = S[0], syy = S[n], sxy = S[2 * n], sxz = S[3 * n], syz = S[4 * n];
     ls.S = {sxx, syy, -(sxx + syy), sxy, sxz, syz};
     double j2 = second_invariant(ls.S);
-    const double Y = yield_stress(s, P, D, rho);
+    // Cavitated or vaporised matter holds no shear stress (eos.hpp's
+    // shear_free): without this a jetted particle at a few per cent of its
+    // reference density kept the yield stress, whose work on it (S/rho^2)
+    // heated it to vapour and broke the energy budget (docs/solid.md).
+    const double Y = shear_free(materials_[mi], alpha * rho, u) ? 0.0 : yield_stress(s, P, D, rho);
     ls.yield = Y;
     if (3.0 * j2 > Y * Y) {
       ls.limiter = j2 > 0.0 ? Y / std::sqrt(3.0 * j2) : 0.0;

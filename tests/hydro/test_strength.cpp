@@ -222,6 +222,52 @@ spacing = 0.1
 }
 }  // namespace
 
+// Matter that has come apart or turned to vapour holds no shear stress
+// (eos.hpp's shear_free): a Tillotson nylon block with von Mises strength,
+// every particle given a deviatoric stress of 10 MPa (below its 50 MPa
+// yield), evaluated at four states. Intact at rho0 and at 0.97 rho0
+// (above its rho_limit 0.95) it keeps Y = 50 MPa and the stress; cavitated
+// at 0.9 rho0 (no pressure either) and vapour at 0.5 rho0 with u above
+// E_cv (2.4 MJ/kg) its yield is zero and so is the limited stress.
+TEST(Strength, CavitatedAndVaporisedMatterHoldsNoShearStress) {
+  Scene sc = scene_of(R"(
+[run]
+end_time = 1
+[materials.nylon]
+base = "nylon"
+rho_limit = 0.95
+[materials.nylon.strength]
+model = "von_mises"
+shear_modulus = "1.1 GPa"
+cohesion = "50 MPa"
+[bodies.block]
+shape = "box"
+size = [1, 1, 1]
+material = "nylon"
+spacing = 0.25
+)");
+  Sph sph = make_sph(sc);
+  Particles p = initial_particles(sc, sph);
+  const int S = p.layout[Field::stress];
+  for (std::size_t i = 0; i < p.n; ++i) p.var(S)[i] = 10e6, p.var(S + 1)[i] = -10e6;  // sqrt(3 J2) = 17.3 MPa
+  struct Case {
+    const char* what;
+    double rho_over_rho0, u, yield;
+  };
+  const Case cases[] = {{"intact at rho0", 1.0, 1e3, 50e6},
+                        {"intact above rho_limit", 0.97, 1e3, 50e6},
+                        {"cavitated below rho_limit", 0.9, 1e3, 0.0},
+                        {"vapour above E_cv", 0.5, 3e6, 0.0}};
+  for (const Case& c : cases) {
+    const std::size_t i = 0;
+    p.var(U)[i] = c.u;
+    const SolidState st = sph.solid_state(p, p.state.data(), i, c.rho_over_rho0 * 1185.0);
+    EXPECT_EQ(st.yield, c.yield) << c.what;
+    const double sxx = c.yield > 0 ? 10e6 : 0.0;
+    EXPECT_EQ(st.S[0], sxx) << c.what << ": the limited stress";
+  }
+}
+
 // Damage under tension (Grady-Kipp, Benz & Asphaug 1995): in [0, 1],
 // never decreasing, never above (n_active / n_flaws); activated flaws never
 // decrease; a block pulled apart at 100 /s breaks; fully damaged material
@@ -431,9 +477,13 @@ TEST(StrengthHardCase, HypervelocityImpactsIntoPorousFracturingRockStayStable) {
 // (0.5 m): particle masses 68 times apart. With the continuity equation
 // over the neighbours' masses the impactor's particles, whose kernels hold
 // at most one or two target particles, are driven to zero density as the
-// crater opens, and their h over the whole body: the energy is off by
-// +1.1e-2 at 3.06 ms and +0.59 at 3.2 ms (checked here: it must exceed
-// 1e-2 by then), and the step fell to 1e-14 s at 3.95 ms (the run failed).
+// crater opens, and their h over the whole body: 757 neighbours at 3.2 ms
+// (checked here: more than 500), 2,160 (the whole body) by 4 ms, and the
+// step falls to 0.016 of the first by 20 ms (15,466 steps against 894).
+// Before cavitated matter lost its shear stress the yield stress's work on
+// those particles also broke the energy budget (+0.59 at 3.2 ms) and the
+// step fell to 1e-14 s at 3.95 ms; now the mass form keeps the energy to
+// 8.4e-4 but not the neighbour counts.
 // The scene's automatic choice takes the neighbours' volumes at that mass
 // ratio, and the run must reach its 20 ms with every step above 1e-3 of
 // the first (the stall criterion), energy to 1.3e-3 and at most 111
@@ -471,7 +521,33 @@ TEST(StrengthHardCase, LightImpactorParticlesAmongHeavyTargetParticlesStayStable
   EXPECT_LE(lg.neighbours_max, 111.0) << "a particle's support spread";
   const auto [lg_m, de_m, volume_m] = run("mass", "3.2 ms");
   EXPECT_FALSE(volume_m);
-  EXPECT_GT(std::fabs(de_m), 1e-2) << "the mass form no longer shows the failure this test guards against";
+  EXPECT_GT(lg_m.neighbours_max, 500.0) << "the mass form no longer shows the runaway this test guards against";
+}
+
+// The laboratory scene (Nakamura & Fujiwara 1991, the shipped 1.5 mm
+// spacing, 47,453 particles) to 9 us: the nylon projectile's jetted
+// particles fall to a few per cent of its density. While they kept the
+// 50 MPa von Mises yield stress its work on them (S/rho^2) heated them past
+// complete vaporisation and the total energy grew by +0.83 by 9.1 us (+0.29
+// at half the Courant number: not an error of the step). Cavitated and
+// vaporised matter holding no shear stress, energy is conserved (the scene
+// has no energy source): measured +1.46e-4; bound 2e-4.
+TEST(StrengthHardCase, LaboratoryProjectileKeepsTheEnergyBudget) {
+  auto file = fs::path(RUBBLE_SOURCE_DIR) / "workflows/scenes/nakamura_fujiwara_1991.toml";
+  auto doc = config::Document::from_file(file);
+  for (const char* o : {"run.end_time=9 us", "output.every=9 us"}) doc.apply_override(o);
+  Scene scene = read_scene(doc, file);
+  auto dir = samples::temp_dir("rubble_nf91");
+  RunOptions o;
+  o.out_dir = dir;
+  RunSummary s = run_scene(scene, doc, o);
+  EXPECT_EQ(s.end, RunEnd::finished);
+  const samples::StepLog log = samples::read_step_log(dir / "steps.csv");
+  fs::remove_all(dir);
+  const double de = (log.e_last - log.e0) / log.e0;
+  std::printf("Nakamura & Fujiwara scene to 9 us: %d steps, energy change %+.3e, most neighbours %.0f\n", log.rows, de,
+              log.neighbours_max);
+  EXPECT_LT(std::fabs(de), 2e-4) << "energy change";
 }
 
 // A spinning elastic cylinder in its stressed equilibrium (plane strain,

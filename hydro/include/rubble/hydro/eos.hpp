@@ -53,6 +53,16 @@ inline EosState evaluate_porous(const EquationOfState& eos, double rho, double u
   return s;
 }
 
+/// Whether material at (matrix) density rho and energy u can carry no shear
+/// stress: Tillotson material that has come apart (below rho_limit rho0 with
+/// u < E_cv, where it carries no pressure either) or is vapour (expanded with
+/// u >= E_cv). The other models describe intact matter: never.
+inline bool shear_free(const EquationOfState& eos, double rho, double u) {
+  const Tillotson* t = std::get_if<Tillotson>(&eos);
+  if (!t || rho >= t->rho0) return false;
+  return u >= t->E_cv || rho < t->rho_limit * t->rho0;
+}
+
 /// The model's name as scenes write it ("ideal_gas", ..., "tillotson").
 std::string_view eos_name(const EquationOfState& eos);
 
