@@ -310,7 +310,7 @@ foreach(example kepler plummer)
 endforeach()
 
 # orbits stage
-add_executable(rubble_orbits_tests orbits/test_kepler.cpp orbits/test_population.cpp orbits/test_propagate.cpp
+add_executable(rubble_orbits_tests orbits/test_kepler.cpp orbits/test_optimise.cpp orbits/test_population.cpp orbits/test_propagate.cpp
   orbits/test_solver.cpp)
 target_link_libraries(rubble_orbits_tests PRIVATE rubble_orbits GTest::gtest_main)
 gtest_discover_tests(rubble_orbits_tests TEST_FILTER "-*Validation.*" PROPERTIES LABELS "verification" DISCOVERY_TIMEOUT 60)

@@ -19,13 +19,12 @@ namespace {
 constexpr double deg = constants::pi / 180.0;
 
 struct Objective {
-  const Propagator* p;
-  const Debris* reference;
+  const std::function<double(double, double)>* cost;
   int* evaluations;
   std::exception_ptr error;  ///< an exception inside GSL's callback, rethrown after
   double operator()(double az, double el) const {
     ++*evaluations;
-    return disperse(*p, rotate_cloud(*reference, asymptote_direction(az, el))).impacting_mass_fraction;
+    return (*cost)(az, el);
   }
 };
 
@@ -65,30 +64,30 @@ Debris rotate_cloud(const Debris& reference, const Vec3& axis) {
   return d;
 }
 
-AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, const SearchSettings& s) {
+SphereSearch minimise_on_sphere(const std::function<double(double, double)>& cost, const SearchSettings& s) {
   if (!(s.azimuth_step_deg > 0 && s.azimuth_step_deg <= 180 && s.elevation_step_deg > 0 && s.elevation_step_deg <= 90))
     throw InputError("search: azimuth_step_deg must be in (0, 180] and elevation_step_deg in (0, 90]");
-  AsymptoteSearch out;
+  SphereSearch out;
   const int naz = std::max(1, static_cast<int>(std::lround(360.0 / s.azimuth_step_deg)));
   const int nel = std::max(1, static_cast<int>(std::lround(180.0 / s.elevation_step_deg)));
   for (int a = 0; a < naz; ++a) out.azimuth_deg.push_back((a + 0.5) * 360.0 / naz);
   for (int e = 0; e < nel; ++e) out.elevation_deg.push_back(-90 + (e + 0.5) * 180.0 / nel);
-  Objective f{&p, &reference, &out.evaluations, nullptr};
-  out.fraction.resize(static_cast<std::size_t>(naz) * nel);
+  Objective f{&cost, &out.evaluations, nullptr};
+  out.cost.resize(static_cast<std::size_t>(naz) * nel);
   for (int e = 0; e < nel; ++e)
-    for (int a = 0; a < naz; ++a) out.fraction[e * naz + a] = f(out.azimuth_deg[a], out.elevation_deg[e]);
-  std::vector<std::size_t> order(out.fraction.size());
+    for (int a = 0; a < naz; ++a) out.cost[e * naz + a] = f(out.azimuth_deg[a], out.elevation_deg[e]);
+  std::vector<std::size_t> order(out.cost.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) { return out.fraction[x] < out.fraction[y]; });
+  std::stable_sort(order.begin(), order.end(), [&](auto x, auto y) { return out.cost[x] < out.cost[y]; });
   const std::size_t worst =
-      static_cast<std::size_t>(std::max_element(out.fraction.begin(), out.fraction.end()) - out.fraction.begin());
+      static_cast<std::size_t>(std::max_element(out.cost.begin(), out.cost.end()) - out.cost.begin());
   out.worst_azimuth_deg = out.azimuth_deg[worst % naz];
   out.worst_elevation_deg = out.elevation_deg[worst / naz];
-  out.worst_fraction = out.fraction[worst];
+  out.worst_cost = out.cost[worst];
   out.best_azimuth_deg = out.azimuth_deg[order[0] % naz];
   out.best_elevation_deg = out.elevation_deg[order[0] / naz];
-  out.best_fraction = out.fraction[order[0]];
-  if (!s.refine || out.best_fraction == 0) return out;  // nothing left to lower
+  out.best_cost = out.cost[order[0]];
+  if (!s.refine) return out;
   gsl_set_error_handler_off();
   const gsl_multimin_fminimizer_type* T = gsl_multimin_fminimizer_nmsimplex2;
   gsl_multimin_function F{&gsl_objective, 2, &f};
@@ -106,13 +105,50 @@ AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, c
       if (gsl_multimin_test_size(gsl_multimin_fminimizer_size(m.get()), 0.1) == GSL_SUCCESS) break;
     }
     if (f.error) std::rethrow_exception(f.error);
-    if (m->fval < out.best_fraction) {
-      out.best_fraction = m->fval;
+    if (m->fval < out.best_cost) {
+      out.best_cost = m->fval;
       out.best_azimuth_deg = gsl_vector_get(m->x, 0);
       out.best_elevation_deg = gsl_vector_get(m->x, 1);
     }
   }
   normalise(out.best_azimuth_deg, out.best_elevation_deg);
+  return out;
+}
+
+AsymptoteSearch search_asymptote(const Propagator& p, const Debris& reference, const SearchSettings& s) {
+  if (reference.size() == 0) throw InputError("search: the cloud has no fragments");
+  const auto [lightest, heaviest] = std::minmax_element(reference.mass.begin(), reference.mass.end());
+  const std::size_t largest = static_cast<std::size_t>(heaviest - reference.mass.begin());
+  const double total = std::accumulate(reference.mass.begin(), reference.mass.end(), 0.0);
+  const double eps = 0.5 * *lightest / total, R = constants::R_earth;
+  // Every evaluation's fraction and miss distance, in the order made: the
+  // first ones are the grid's cells.
+  struct Seen {
+    double cost, fraction, miss;
+  };
+  std::vector<Seen> seen;
+  const std::function<double(double, double)> cost = [&](double az, double el) {
+    const Dispersion r = disperse(p, rotate_cloud(reference, asymptote_direction(az, el)));
+    const double miss = r.encounters[largest].distance;
+    seen.push_back({r.impacting_mass_fraction + eps * R / (R + miss), r.impacting_mass_fraction, miss});
+    return seen.back().cost;
+  };
+  const SphereSearch g = minimise_on_sphere(cost, s);
+  AsymptoteSearch out;
+  out.azimuth_deg = g.azimuth_deg;
+  out.elevation_deg = g.elevation_deg;
+  out.evaluations = g.evaluations;
+  for (std::size_t k = 0; k < g.cost.size(); ++k) out.fraction.push_back(seen[k].fraction);
+  const auto best = std::find_if(seen.begin(), seen.end(), [&](const Seen& x) { return x.cost == g.best_cost; });
+  out.best_azimuth_deg = g.best_azimuth_deg;
+  out.best_elevation_deg = g.best_elevation_deg;
+  out.best_fraction = best->fraction;
+  out.best_largest_miss = best->miss;
+  const std::size_t worst =
+      static_cast<std::size_t>(std::max_element(out.fraction.begin(), out.fraction.end()) - out.fraction.begin());
+  out.worst_azimuth_deg = out.azimuth_deg[worst % out.azimuth_deg.size()];
+  out.worst_elevation_deg = out.elevation_deg[worst / out.azimuth_deg.size()];
+  out.worst_fraction = out.fraction[worst];
   return out;
 }
 

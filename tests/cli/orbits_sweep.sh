@@ -7,7 +7,7 @@ set -euo pipefail
 rubble=$1; mpirun=$2; config=$3; work=$4
 rm -rf "$work"; mkdir -p "$work"
 # Every column but the wall time must agree.
-strip() { cut -d, -f1-18 "$1"; }
+strip() { cut -d, -f1-19 "$1"; }
 "$rubble" orbits sweep "$config" --out "$work/one" --threads 1 > "$work/one.log" 2>&1
 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 \
   "$mpirun" --oversubscribe -np 2 "$rubble" orbits sweep "$config" --out "$work/two" --threads 2 > "$work/two.log" 2>&1

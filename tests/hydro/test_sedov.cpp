@@ -128,22 +128,36 @@ TEST(Sedov, NeighbourLimitKeepsTheHotCoresNeighboursBounded) {
 // 32^3 and 0.2437 at 48^3 (0.2270 at 64^3), the shell at 0.97-1.00 R.
 // Asserted: a fall of at least 1.07 from 32^3 to 48^3 (measured 1.11)
 // and the 48^3 error below 0.26 (6 % above its measure).
+namespace {
+double summed_density_l1(int cells) {
+  auto b = problems::sedov(cells, 5.0 / 3.0, 1.0);
+  b.settings.density_summation = true;
+  b.settings.neighbour_limit = 2;
+  Sph sph(b.settings, b.materials);
+  Leapfrog lf(sph, b.particles);
+  lf.start();
+  double t = 0.0;
+  while (t < 0.035) t += lf.step(0.035 - t, Criterion::end_time).dt;
+  lf.start();
+  const double e = problems::sedov_density_l1(b.particles, sph.density(), 5.0 / 3.0, 1.0, t);
+  std::printf("Sedov %d^3, summed density: L1 %.4f\n", cells, e);
+  return e;
+}
+}  // namespace
+
 TEST(Sedov, SummedDensityConverges) {
-  auto l1 = [](int cells) {
-    auto b = problems::sedov(cells, 5.0 / 3.0, 1.0);
-    b.settings.density_summation = true;
-    b.settings.neighbour_limit = 2;
-    Sph sph(b.settings, b.materials);
-    Leapfrog lf(sph, b.particles);
-    lf.start();
-    double t = 0.0;
-    while (t < 0.035) t += lf.step(0.035 - t, Criterion::end_time).dt;
-    lf.start();
-    const double e = problems::sedov_density_l1(b.particles, sph.density(), 5.0 / 3.0, 1.0, t);
-    std::printf("Sedov %d^3, summed density: L1 %.4f\n", cells, e);
-    return e;
-  };
-  const double coarse = l1(32), fine = l1(48);
+  const double coarse = summed_density_l1(32), fine = summed_density_l1(48);
   EXPECT_GT(coarse / fine, 1.07) << "the L1 error should fall from 32^3 (" << coarse << ") to 48^3 (" << fine << ")";
   EXPECT_LT(fine, 0.26) << "the 48^3 L1 error";
+}
+
+// The same at 64^3 and 96^3 (262,144 and 884,736 particles; about 2.5 and
+// 9 minutes on 2 threads): the error keeps falling (0.2270 at 64^3, 0.1759
+// at 96^3, measured with the same problem in a driver) and reaches the 0.2
+// that the study asks for at 96^3. Asserted: falling from 64^3 to 96^3 by
+// at least 1.2 (measured 1.29) and the 96^3 error below 0.19 (8 % above).
+TEST(SedovValidation, SummedDensityReachesTwoTenthsAt96) {
+  const double coarse = summed_density_l1(64), fine = summed_density_l1(96);
+  EXPECT_GT(coarse / fine, 1.2) << "the L1 error should fall from 64^3 (" << coarse << ") to 96^3 (" << fine << ")";
+  EXPECT_LT(fine, 0.19) << "the 96^3 L1 error";
 }

@@ -338,3 +338,77 @@ TEST(Propagation, CloudFromACatalogueKeepsItsFragments) {
   EXPECT_LT(p_left, 1e-6) << "momentum after recentre";
   fs::remove(path);
 }
+
+namespace {
+/// The impacting fraction of an isotropic shell of fragments, all at speed s
+/// relative to a nominal orbit that meets Earth's centre with the relative
+/// velocity v_inf, released a lead time T before, under straight-line
+/// relative motion: a fragment moving at u = v_inf + dv from -v_inf T
+/// passes Earth's centre at b = T |v_inf x dv| / |u|, and hits where b is
+/// below the capture radius R sqrt(1 + v_esc^2/|u|^2) (focus) or R (none).
+/// Averaged over mu = cos(v_inf, dv), uniform on [-1, 1] for an isotropic
+/// shell, by the midpoint rule on 2e6 intervals (the hit set is two
+/// intervals of mu, so the rule's error is below 1e-6).
+double shell_fraction(double v_inf, double s, double T, bool focus) {
+  const int n = 2'000'000;
+  const double R = constants::R_earth, vesc2 = 2 * constants::GM_earth / R;
+  long hits = 0;
+  for (int k = 0; k < n; ++k) {
+    const double mu = -1 + (k + 0.5) * 2.0 / n;
+    const double u2 = v_inf * v_inf + s * s + 2 * v_inf * s * mu;
+    const double b = T * v_inf * s * std::sqrt(1 - mu * mu) / std::sqrt(u2);
+    const double cap = focus ? R * std::sqrt(1 + vesc2 / u2) : R;
+    hits += b < cap;
+  }
+  return static_cast<double>(hits) / n;
+}
+}  // namespace
+
+// The impacting-mass score against the geometry of the impact cross-section
+// (an independent computation: shell_fraction above). An orbit meeting
+// Earth at v_inf = 13.96 km/s (a = 1.5 au, e = 0.4, i = 20 deg); 200,000
+// equal fragments at 200 m/s in directions of a Fibonacci sphere (uniform
+// to 1/N, no sampling noise), one day before: the shell is 1.73e7 m across,
+// 2.7 R_E, and starts 1.2e9 m out, beyond the sphere of influence, so
+// patched conics is the straight line and then the hyperbola. Expected:
+// two-body 0.0706 (the cross-section pi R_E^2), patched conics and the
+// numerical model 0.1189 (focusing to 1.28 R_E). What the closed form
+// leaves out is the Sun's tide over the lead time, (n T)^2 = 3e-4 of the
+// shell's size at one day, 1.2e-3 at two (100 m/s, the same shell), and
+// for the numerical model Earth's pull before the sphere of influence: the
+// measured differences are of that order (bounds below).
+TEST(Scoring, IsotropicShellMatchesTheImpactCrossSection) {
+  const double jd = parse_epoch("2030-01-03");
+  const auto sol = solve_impacting_orbits({1.5, 0.4, 20.0}, earth_state(jd).r, constants::GM_sun);
+  const std::size_t n = 200'000;
+  Debris d;
+  d.mass.assign(n, 1.0);
+  d.radius.assign(n, 1.0);
+  d.dv.resize(3 * n);
+  const double golden = constants::pi * (3 - std::sqrt(5.0));
+  for (std::size_t k = 0; k < n; ++k) {
+    const double z = 1 - (k + 0.5) * 2.0 / n, r = std::sqrt(1 - z * z), phi = golden * static_cast<double>(k);
+    d.dv[3 * k] = r * std::cos(phi), d.dv[3 * k + 1] = r * std::sin(phi), d.dv[3 * k + 2] = z;
+  }
+  for (double days : {1.0, 2.0}) {
+    const double T = days * constants::day, s = 200.0 / days;
+    const Scenario sc = make_scenario(sol.front(), jd, T, false);
+    const double v_inf = (sc.nominal.v - sc.earth.v).norm();
+    Debris shell = d;
+    for (double& x : shell.dv) x *= s;
+    for (Model m : {Model::two_body, Model::patched_conics, Model::numerical}) {
+      const auto p = Propagator::make(sc, settings(m, 1e-8));
+      const Dispersion r = disperse(*p, shell);
+      const double expected = shell_fraction(v_inf, s, T, m != Model::two_body);
+      const double rel = r.impacting_mass_fraction / expected - 1;
+      std::printf("%s, %.0f d, %.0f m/s, v_inf %.1f m/s: impacting mass fraction %.6f, cross-section %.6f (%+.2e)\n",
+                  model_name(m), days, s, v_inf, r.impacting_mass_fraction, expected, rel);
+      EXPECT_DOUBLE_EQ(r.impacting_mass_fraction, r.impacting_number_fraction) << "equal masses";
+      // Measured (1 d, 2 d): two-body +7.9e-4, -7.8e-4; patched conics
+      // +1.3e-5, +1.4e-4; numerical (Earth's pull from the start too, Sun's
+      // tide; dopri5 at 1e-8) -1.9e-3, -7.8e-4. Bounds 1.5 times the larger.
+      const double bound = m == Model::two_body ? 1.2e-3 : m == Model::patched_conics ? 2.2e-4 : 2.8e-3;
+      EXPECT_LT(std::fabs(rel), bound) << model_name(m) << " at " << days << " d: the score against the cross-section";
+    }
+  }
+}

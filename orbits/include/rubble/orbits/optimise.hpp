@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,13 +24,33 @@ struct SearchSettings {
   bool refine = true;
 };
 
-/// The cost map over the approach-asymptote sphere (cell centres; row-major
-/// by elevation) and the optimum: the impacting mass fraction, least at
-/// `best` (after the local searches) and largest at `worst` (grid).
+/// A cost over the sphere of directions (azimuth, elevation in degrees) and
+/// its minimum: the map at the grid's cell centres (row-major by
+/// elevation), the least value after GSL's Nelder-Mead simplex
+/// (nmsimplex2, initial step half a cell, stopping at 0.1 deg) from the
+/// `starts` best cells, and the grid's largest value.
+struct SphereSearch {
+  std::vector<double> azimuth_deg, elevation_deg;  ///< grid axes
+  std::vector<double> cost;                        ///< [elevation][azimuth]
+  double best_azimuth_deg = 0, best_elevation_deg = 0, best_cost = 0;
+  double worst_azimuth_deg = 0, worst_elevation_deg = 0, worst_cost = 0;
+  int evaluations = 0;
+};
+SphereSearch minimise_on_sphere(const std::function<double(double az_deg, double el_deg)>& cost,
+                                const SearchSettings& s);
+
+/// The cost map over the approach-asymptote sphere and the optimum: the
+/// impacting mass fraction, least at `best` and largest at `worst` (grid).
+/// Ties are broken by the largest fragment's miss distance (docs/orbits.md):
+/// the search minimises fraction + eps R_E / (R_E + d), d the most massive
+/// fragment's closest approach and eps half the lightest fragment's share
+/// of the mass, so the term orders directions of equal impacting mass (a
+/// region where nothing hits, above all) and never outweighs a fragment.
 struct AsymptoteSearch {
   std::vector<double> azimuth_deg, elevation_deg;  ///< grid axes
   std::vector<double> fraction;                    ///< [elevation][azimuth]
   double best_azimuth_deg = 0, best_elevation_deg = 0, best_fraction = 1;
+  double best_largest_miss = 0;  ///< the most massive fragment's closest approach at `best` [m]
   double worst_azimuth_deg = 0, worst_elevation_deg = 0, worst_fraction = 0;
   int evaluations = 0;
 };
