@@ -69,6 +69,10 @@ set_tests_properties(python.gadget_header_and_yt PROPERTIES FIXTURES_REQUIRED te
 # What halving an error costs (workflows/accuracy.sh), on studies with a closed-form answer.
 add_test(NAME python.halving COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_halving.py)
 set_tests_properties(python.halving PROPERTIES LABELS "python")
+# The validation page's generator (workflows/validation_report.py) on a made-up run.
+add_test(NAME python.validation_report
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_validation_report.py)
+set_tests_properties(python.validation_report PROPERTIES LABELS "python")
 
 # docs/formats.md embeds the schemas; it must match the code.
 add_test(NAME docs.formats_schema

@@ -100,7 +100,8 @@ SweepConfig read_config(config::Document& doc) {
 
 const char* header =
     "task,orbit,a_au,e,i_deg,branch,node,lead_time_d,model,fragments,best_azimuth_deg,best_elevation_deg,"
-    "best_fraction,best_largest_miss_m,worst_azimuth_deg,worst_elevation_deg,worst_fraction,along_track_fraction,evaluations,wall_s\n";
+    "best_fraction,best_largest_miss_m,worst_azimuth_deg,worst_elevation_deg,worst_fraction,along_track_fraction,"
+    "evaluations,wall_s\n";
 
 std::string task_name(std::size_t task) {
   char buf[32];
@@ -202,8 +203,9 @@ SweepSummary run_sweep(const fs::path& config_path, const std::vector<std::strin
     row << task << "," << k << "," << sample.a_au << "," << sample.e << "," << sample.i_deg << ","
         << branch_name(orbit->branch) << "," << node_name(orbit->node) << "," << c.lead_times[j] / constants::day << ","
         << model_name(c.propagation.model) << "," << ref.size() << "," << s.best_azimuth_deg << ","
-        << s.best_elevation_deg << "," << s.best_fraction << "," << s.best_largest_miss << "," << s.worst_azimuth_deg << "," << s.worst_elevation_deg
-        << "," << s.worst_fraction << "," << along << "," << s.evaluations << "," << wall << "\n";
+        << s.best_elevation_deg << "," << s.best_fraction << "," << s.best_largest_miss << "," << s.worst_azimuth_deg
+        << "," << s.worst_elevation_deg << "," << s.worst_fraction << "," << along << "," << s.evaluations << ","
+        << wall << "\n";
     std::ostringstream map;
     map.precision(10);
     map << "azimuth_deg,elevation_deg,impacting_mass_fraction\n";

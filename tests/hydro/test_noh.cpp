@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../support/validation_record.hpp"
 #include "rubble/hydro/leapfrog.hpp"
 #include "rubble/hydro/problems.hpp"
 
@@ -128,8 +129,10 @@ TEST(Noh, TimeBinsKeepTheGlobalStepsShell) {
   EXPECT_LT(saved, 0.4) << "share of the updates one global step needs";
 }
 
+// Measured 55.8 (12.8 % below 64); bound 15 %.
 TEST(NohValidation, NohDensity) {
+  rubble::samples::ValidationRecord record("noh_exact", "40 cells per radius, reconstructed viscosity");
   NohResult r = run_noh(40, true);  // spacing 0.03
   ASSERT_GT(r.shell, 100u);
-  EXPECT_NEAR(r.mean_shell_density, 64.0, 0.15 * 64.0);
+  record.near("mean post-shock density", r.mean_shell_density, 64.0, 0.15 * 64.0, "exact");
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "../support/validation_record.hpp"
 #include "rubble/hydro/leapfrog.hpp"
 #include "rubble/hydro/problems.hpp"
 
@@ -157,7 +158,8 @@ TEST(Sedov, SummedDensityConverges) {
 // that the study asks for at 96^3. Asserted: falling from 64^3 to 96^3 by
 // at least 1.2 (measured 1.29) and the 96^3 error below 0.19 (8 % above).
 TEST(SedovValidation, SummedDensityReachesTwoTenthsAt96) {
+  rubble::samples::ValidationRecord record("sedov_similarity_96", "64^3 and 96^3 particles");
   const double coarse = summed_density_l1(64), fine = summed_density_l1(96);
-  EXPECT_GT(coarse / fine, 1.2) << "the L1 error should fall from 64^3 (" << coarse << ") to 96^3 (" << fine << ")";
-  EXPECT_LT(fine, 0.19) << "the 96^3 L1 error";
+  record.above("L1 density error, 64^3 over 96^3", coarse / fine, 1.2, "falling with resolution");
+  record.below("L1 density error at 96^3", fine, 0.19, "similarity profile");
 }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../support/validation_record.hpp"
 #include "rubble/core/constants.hpp"
 #include "rubble/orbits/orbits.hpp"
 
@@ -28,6 +29,7 @@ double angle_deg(const Vec3& a, const Vec3& b) {
 // the target. Measured: 0.049, 0.013 and 0.026 deg off (the simplex's
 // 0.1 deg size); bound 0.075 deg.
 TEST(Optimise, FindsAKnownMinimumOnTheSphere) {
+  samples::ValidationRecord record("asymptote_optimum_known", "15 deg grid, simplex to 0.1 deg");
   const double targets[][2] = {{123.4, 37.8}, {301.7, -81.2}, {358.9, 2.0}};
   for (const auto& t : targets) {
     const Vec3 target = asymptote_direction(t[0], t[1]);
@@ -38,7 +40,9 @@ TEST(Optimise, FindsAKnownMinimumOnTheSphere) {
     const double off = angle_deg(asymptote_direction(s.best_azimuth_deg, s.best_elevation_deg), target);
     std::printf("target (%g, %g): found (%.4f, %.4f), %.4f deg off, %d evaluations\n", t[0], t[1], s.best_azimuth_deg,
                 s.best_elevation_deg, off, s.evaluations);
-    EXPECT_LT(off, 0.075) << "target (" << t[0] << ", " << t[1] << ")";
+    char what[80];
+    std::snprintf(what, sizeof what, "angle off the target (%g, %g) [deg]", t[0], t[1]);
+    record.below(what, off, 0.075, "the known minimum");
     EXPECT_GE(s.best_azimuth_deg, 0.0);
     EXPECT_LT(s.best_azimuth_deg, 360.0);
     EXPECT_NEAR(s.worst_cost, 2.0, 0.02) << "the grid's worst cell is near the antipode";
@@ -92,6 +96,7 @@ TEST(Optimise, BreaksTiesOnAPlateauByTheLargestFragmentsMiss) {
       best_scan, psi_scan, s.best_largest_miss / best_scan - 1);
   EXPECT_GT(zero, s.fraction.size() / 2) << "most directions should score zero (the plateau)";
   EXPECT_EQ(s.best_fraction, 0.0);
-  EXPECT_NEAR(psi, psi_scan, 0.1) << "the optimum should be on the ring of the largest miss";
-  EXPECT_NEAR(s.best_largest_miss / best_scan, 1.0, 2e-6) << "the optimum's miss against the scan's largest";
+  samples::ValidationRecord record("asymptote_optimum_plateau", "15 deg grid, simplex to 0.1 deg");
+  record.near("push angle to the relative velocity at the optimum [deg]", psi, psi_scan, 0.1, "scan's ring at");
+  record.near("optimum's miss / the scan's largest", s.best_largest_miss / best_scan, 1.0, 2e-6, "the scan:");
 }

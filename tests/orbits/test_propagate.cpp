@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "../support/validation_record.hpp"
 #include "rubble/core/constants.hpp"
 #include "rubble/core/formats.hpp"
 #include "rubble/orbits/orbits.hpp"
@@ -390,6 +391,7 @@ TEST(Scoring, IsotropicShellMatchesTheImpactCrossSection) {
     const double z = 1 - (k + 0.5) * 2.0 / n, r = std::sqrt(1 - z * z), phi = golden * static_cast<double>(k);
     d.dv[3 * k] = r * std::cos(phi), d.dv[3 * k + 1] = r * std::sin(phi), d.dv[3 * k + 2] = z;
   }
+  samples::ValidationRecord record("impacting_mass_cross_section", "200,000 fragments");
   for (double days : {1.0, 2.0}) {
     const double T = days * constants::day, s = 200.0 / days;
     const Scenario sc = make_scenario(sol.front(), jd, T, false);
@@ -408,7 +410,10 @@ TEST(Scoring, IsotropicShellMatchesTheImpactCrossSection) {
       // +1.3e-5, +1.4e-4; numerical (Earth's pull from the start too, Sun's
       // tide; dopri5 at 1e-8) -1.9e-3, -7.8e-4. Bounds 1.5 times the larger.
       const double bound = m == Model::two_body ? 1.2e-3 : m == Model::patched_conics ? 2.2e-4 : 2.8e-3;
-      EXPECT_LT(std::fabs(rel), bound) << model_name(m) << " at " << days << " d: the score against the cross-section";
+      char what[96];
+      std::snprintf(what, sizeof what, "relative error of the score, %s, %.0f d (share %.4f)", model_name(m), days,
+                    expected);
+      record.below(what, std::fabs(rel), bound, "closed-form share");
     }
   }
 }

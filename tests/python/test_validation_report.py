@@ -1,0 +1,74 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""workflows/validation_report.py on a made-up run: a passing case with two
+checks, a failing one, one that did not run (--quick) and one not built must
+each appear as such on the page, with the measured values and bounds."""
+import os
+import subprocess
+import sys
+import tempfile
+
+here = os.path.dirname(os.path.abspath(__file__))
+script = os.path.join(here, "..", "..", "workflows", "validation_report.py")
+cases = '''
+[cases.good]
+title = "Good case"
+reference = "Someone 2000"
+tests = ["Suite.Good"]
+quick = true
+setup = "as published"
+[cases.bad]
+title = "Bad case"
+reference = "Other 2001"
+tests = ["Suite.Bad"]
+quick = true
+setup = "coarser"
+[cases.slow]
+title = "Slow case"
+reference = "Third 2002"
+tests = ["validation.Slow"]
+setup = "long"
+[cases.missing]
+title = "Missing case"
+reference = "Fourth 2003"
+status = "not built"
+missing = "everything"
+'''
+junit = '''<?xml version="1.0" encoding="UTF-8"?>
+<testsuite name="x" tests="2" failures="1">
+<testcase name="Suite.Good" classname="Suite.Good" time="1.5" status="run"/>
+<testcase name="Suite.Bad" classname="Suite.Bad" time="2.0" status="fail"><failure message="Failed"/></testcase>
+</testsuite>
+'''
+failures = []
+with tempfile.TemporaryDirectory() as d:
+    open(os.path.join(d, "cases.toml"), "w").write(cases)
+    open(os.path.join(d, "ctest.xml"), "w").write(junit)
+    open(os.path.join(d, "good.json"), "w").write(
+        '{"case": "good", "resolution": "32^3", "checks": ['
+        '{"quantity": "error", "measured": 0.0123, "reference": "exact", "bound": "< 0.02", "pass": true}, '
+        '{"quantity": "order", "measured": 1.9, "reference": "", "bound": "> 1.5", "pass": true}]}')
+    open(os.path.join(d, "bad.json"), "w").write(
+        '{"case": "bad", "resolution": "8 cells", "checks": ['
+        '{"quantity": "beta", "measured": 3.2, "reference": "published 2.1", "bound": "± 0.2", "pass": false}]}')
+    out = os.path.join(d, "validation.md")
+    r = subprocess.run([sys.executable, script, os.path.join(d, "cases.toml"), d, os.path.join(d, "ctest.xml"), out,
+                        "--quick"], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: validation_report.py exited {r.returncode}: {r.stderr}")
+    page = open(out).read()
+    expect = [
+        "| Good case | Someone 2000 | error | 0.0123 | exact < 0.02 | pass | 32^3 | 1.5 s |",
+        "|  |  | order | 1.9 | > 1.5 | pass |  |  |",
+        "| Bad case | Other 2001 | beta | 3.2 | published 2.1 ± 0.2 | FAIL | 8 cells | 2.0 s |",
+        "1 case(s) passed, 1 failed, 1 not run here, 1 not built yet",
+        "- **Slow case** (`validation.Slow`): in the full set only",
+        "- **Missing case** (Fourth 2003): everything",
+    ]
+    for e in expect:
+        if e not in page:
+            failures.append(e)
+if failures:
+    print(page)
+    sys.exit("FAIL: the page lacks:\n  " + "\n  ".join(failures))
+print("validation_report.py: every case appears as it should")
