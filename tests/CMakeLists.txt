@@ -245,6 +245,19 @@ file(MAKE_DIRECTORY ${HANDOFF_OUT})
 rubble_cli_test(handoff_solid 0 "handoff: [0-9]+ particles .*rubble-state.*fragments: [0-9]+ from [0-9]+ particles; largest remnant.*momentum transfer: target body 1 .*beta = [0-9.]+.*catalogue: .*fragments.h5, bodies: .*bodies.h5"
                 ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/fragments.h5 --bodies ${HANDOFF_OUT}/bodies.h5)
 set_tests_properties(cli.handoff_solid PROPERTIES DEPENDS cli.hydro_solid_log)
+# beta along a given surface normal (--surface-normal), against the catalogue's own momenta.
+add_test(NAME cli.handoff_surface_normal
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/handoff_normal.py ${RUBBLE}
+                 ${SCENES}/kinetic_impactor_porous_45deg.toml ${HANDOFF_OUT}/normal)
+set_tests_properties(cli.handoff_surface_normal PROPERTIES LABELS "cli")
+rubble_cli_test(handoff_bad_normal 2 "--surface-normal: '0,0' is not three numbers 'x,y,z'"
+                ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/bad.h5
+                --surface-normal 0,0)
+set_tests_properties(cli.handoff_bad_normal PROPERTIES DEPENDS cli.hydro_solid_log)
+rubble_cli_test(handoff_perpendicular_normal 2 "surface normal is perpendicular to the impactor's momentum"
+                ${RUBBLE} handoff ${HANDOFF_OUT}/normal/hydro/state_0001.h5 --out ${HANDOFF_OUT}/bad.h5
+                --surface-normal 0,1,0)
+set_tests_properties(cli.handoff_perpendicular_normal PROPERTIES DEPENDS cli.handoff_surface_normal)
 rubble_cli_test(handoff_fragments_valid 0 "valid rubble-fragments" ${RUBBLE} inspect --validate ${HANDOFF_OUT}/fragments.h5)
 set_tests_properties(cli.handoff_fragments_valid PROPERTIES DEPENDS cli.handoff_solid)
 rubble_cli_test(handoff_bodies_valid 0 "valid rubble-bodies" ${RUBBLE} inspect --validate ${HANDOFF_OUT}/bodies.h5)
@@ -375,6 +388,9 @@ add_test(NAME workflows.campaign_report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/campaign_report.sh ${CMAKE_SOURCE_DIR} ${RUBBLE}
                  ${CMAKE_CURRENT_BINARY_DIR}/campaign_out)
 set_tests_properties(workflows.campaign_report PROPERTIES LABELS "cli" TIMEOUT 600)
+rubble_cli_test(campaign_bad_normal 2 "bad_normal_campaign.toml: \\[handoff\\] surface_normal = \\[1, 0\\]: give three numbers"
+                ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/workflows/campaign.py check
+                ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_normal_campaign.toml)
 
 # hydro energy sources
 add_test(NAME cli.hydro_energy_source

@@ -35,6 +35,8 @@ SCHEMA = {
         "damage_threshold": (float, 0.99),
         "bound": (bool, False),
         "bodies_per": (("fragment", "particle"), "fragment"),
+        "target_radius": (str, ""),     # the ejecta boundary for beta, e.g. "3.75 m" (default: volume-equivalent)
+        "surface_normal": (list, []),   # outward normal at the impact site for beta_n, [x, y, z] (default: against the impact)
     },
     "nbody": {
         "enabled": (bool, True),
@@ -154,6 +156,10 @@ def resolve(raw, path):
             raise CampaignError(f"{path}: [orbits]/[sweep] count must be at least 1")
     if out["sweep"]["ranks"] < 1:
         raise CampaignError(f"{path}: [sweep] ranks must be at least 1")
+    normal = out["handoff"]["surface_normal"]
+    if normal and (len(normal) != 3 or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in normal)
+                   or not any(normal)):
+        raise CampaignError(f"{path}: [handoff] surface_normal = {normal!r}: give three numbers [x, y, z], not all zero")
     return out
 
 

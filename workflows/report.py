@@ -25,6 +25,24 @@ def fragments(path):
     return m, mt
 
 
+def validation_rows():
+    """Per stage, the validation suite's cases that check its answers
+    (workflows/validation_cases.toml): those with a test, and those the
+    plan has that are not built yet."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    cases = tomllib.load(open(os.path.join(here, "validation_cases.toml"), "rb"))["cases"]
+    page = os.path.join(os.path.dirname(here), "docs", "validation.md")
+    rows = []
+    for stage in ("hydro", "handoff", "nbody", "orbits"):
+        built = [c["title"] for c in cases.values() if c.get("stage") == stage and c.get("status") != "not built"]
+        plan = [c["title"] for c in cases.values() if c.get("stage") == stage and c.get("status") == "not built"]
+        text = ("checked: " + "; ".join(built) if built else "no validation case checks it yet")
+        if plan:
+            text += ". Not built yet, so not validated: " + "; ".join(plan)
+        rows.append((stage, text))
+    return rows, page
+
+
 def atomic_write(path, text):
     with open(path + ".tmp", "w") as f:
         f.write(text)
@@ -200,6 +218,12 @@ def main(run):
            "Each stage's resolution, and the error the project's accuracy studies measured there "
            "(docs/performance.md).", "", "| stage | resolution and error |", "|---|---|"]
     md += [f"| {k} | {v} |" for k, v in res_rows]
+    val_rows, val_page = validation_rows()
+    md += ["", "## Validation", "",
+           f"What the validation suite compares each stage's answers with ({val_page}; "
+           "./workflows/validate.sh). This campaign's numbers are validated only as far as these cases "
+           "reach: beta and the fragment statistics are not.", "", "| stage | validation cases |", "|---|---|"]
+    md += [f"| {k} | {v} |" for k, v in val_rows]
     md += ["", "## Figures", ""]
     for f, c in figs:
         md += [f"### {c}", "", f"![{c}](figures/{f})", ""]
@@ -218,6 +242,12 @@ def main(run):
     h += ["</table>", "<h2>Resolution and expected error</h2>",
           "<table><tr><th>stage</th><th>resolution and error</th></tr>"]
     h += [f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>" for k, v in res_rows]
+    h += ["</table>", "<h2>Validation</h2>",
+          f"<p>What the validation suite compares each stage's answers with (<a href='{html.escape(val_page)}'>"
+          f"{html.escape(val_page)}</a>; ./workflows/validate.sh). This campaign's numbers are validated only as far "
+          "as these cases reach: beta and the fragment statistics are not.</p>",
+          "<table><tr><th>stage</th><th>validation cases</th></tr>"]
+    h += [f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>" for k, v in val_rows]
     h += ["</table>", "<h2>Figures</h2>"]
     for f, c in figs:
         h += [f"<h3>{html.escape(c)}</h3>", f"<img src='figures/{f}' alt='{html.escape(c)}'>"]

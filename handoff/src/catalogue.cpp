@@ -113,6 +113,10 @@ Beta momentum_transfer(const Particles& p, const BetaInput& in, double G) {
   Vec n_in = -Vec(in.normal[0], in.normal[1], in.normal[2]);
   if (!(n_in.norm() > 0)) n_in = e;
   n_in.normalize();
+  if (!(std::fabs(P.dot(n_in)) > 1e-9 * P.norm()))
+    throw InputError(
+        "momentum transfer: the surface normal is perpendicular to the impactor's momentum (beta_n "
+        "would divide by zero); give the normal of the struck surface");
   Vec pe = Vec::Zero();
   std::vector<double> momenta;
   std::vector<std::pair<double, double>> by_speed;  // (speed, momentum) of each escaping particle

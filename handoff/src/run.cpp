@@ -210,6 +210,8 @@ Summary run(const fs::path& state, const Options& o) {
     s.beta = momentum_transfer(p, o.beta, o.cluster.G);
     for (int c = 0; c < 3; ++c) axis[c] = s.beta.impactor_momentum[c];
   } catch (const InputError& e) {
+    // A normal asked for beta_n: without beta the run has not done what was asked.
+    if (o.beta.normal[0] != 0 || o.beta.normal[1] != 0 || o.beta.normal[2] != 0) throw;
     log::warn("no momentum transfer: ", e.what());
   }
   auto stats = statistics(f, axis);
