@@ -422,5 +422,5 @@ set_tests_properties(validation.contact_binary PROPERTIES LABELS "validation")
 # (./workflows/test.sh --validation).
 add_test(NAME validation.beta_structures
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/beta_structures.sh ${RUBBLE} ${CMAKE_SOURCE_DIR}/workflows/scenes/beta_structures
-                 ${CMAKE_CURRENT_BINARY_DIR}/beta_structures_out 1.5)
-set_tests_properties(validation.beta_structures PROPERTIES LABELS "validation")
+                 ${CMAKE_CURRENT_BINARY_DIR}/beta_structures_out 2 1.5 1)
+set_tests_properties(validation.beta_structures PROPERTIES LABELS "validation" TIMEOUT 3600)

@@ -36,7 +36,8 @@ def validation_rows():
     for stage in ("hydro", "handoff", "nbody", "orbits"):
         built = [c["title"] for c in cases.values() if c.get("stage") == stage and c.get("status") != "not built"]
         plan = [c["title"] for c in cases.values() if c.get("stage") == stage and c.get("status") == "not built"]
-        text = ("checked: " + "; ".join(built) if built else "no validation case checks it yet")
+        text = ("cases with a test (docs/validation.md gives what each asserts and what it misses): "
+                + "; ".join(built) if built else "no validation case checks it yet")
         if plan:
             text += ". Not built yet, so not validated: " + "; ".join(plan)
         rows.append((stage, text))

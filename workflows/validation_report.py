@@ -87,7 +87,8 @@ def main():
                 rows.append("| {} | {} | {} | {} | {} | {} | {} | {} |".format(
                     c["title"] if first else "", c["reference"] if first else "", chk["quantity"],
                     "—" if chk["measured"] is None else f"{chk['measured']:.6g}",
-                    f"{chk['reference']} {chk['bound']}".strip(), "pass" if chk["pass"] else "FAIL",
+                    f"{chk['reference']} {chk['bound']}".strip(),
+                    "reported, not asserted" if chk["pass"] is None else "pass" if chk["pass"] else "FAIL",
                     record["resolution"] if first else "", f"{wall:.1f} s" if first else ""))
         notes.append(f"- **{c['title']}**: {' '.join(c['setup'].split())}")
 
@@ -101,7 +102,9 @@ def main():
         f"Generated {now} by `{a.command}` at rubble {git_describe(root)} on {platform.node()} "
         f"({os.cpu_count()} cores){', the reduced set (--quick)' if a.quick else ''}: "
         f"{passed} case(s) passed, {failed} failed, {len(not_run)} not run here, {len(not_built)} not built yet. "
-        "Every comparison is asserted by its test; the references are in [references.md](references.md).",
+        "Every comparison marked pass or FAIL is asserted by its test; those marked \"reported, not asserted\" are "
+        "measured against a reference whose set-up differs or a target not yet reached (each case's notes say which); "
+        "the references are in [references.md](references.md).",
         "",
         "| case | reference | quantity | measured | bound | result | resolution | wall time |",
         "|---|---|---|---|---|---|---|---|",

@@ -36,8 +36,10 @@ assert abs(r["orbits_fraction_error"] - 0.00262666) < 1e-9, r
 PY
 grep -q "^## Resolution and expected error" "$work/tiny/report.md" || { echo "report.md has no resolution section"; exit 1; }
 grep -q "^## Validation" "$work/tiny/report.md" || { echo "report.md has no validation section"; exit 1; }
-grep -q "| handoff | no validation case checks it yet. Not built yet, so not validated: Momentum transfer" \
-  "$work/tiny/report.md" || { echo "report.md's validation section should say beta is not validated"; exit 1; }
+grep -q "| handoff | cases with a test .*: Momentum transfer of the four target structures. Not built yet" \
+  "$work/tiny/report.md" || { echo "report.md's validation section should list the handoff's cases"; exit 1; }
+grep -q "beta and the fragment statistics are not" "$work/tiny/report.md" \
+  || { echo "report.md should say that beta is not validated"; exit 1; }
 grep -q "not yet shown to converge with resolution" "$work/tiny/report.md" || { echo "report.md does not say beta's convergence is open"; exit 1; }
 # Nothing changed: nothing runs.
 run "$root/tests/campaign/tiny.toml" --out "$work/tiny" > "$work/again.log" 2>&1

@@ -47,7 +47,8 @@ with tempfile.TemporaryDirectory() as d:
     open(os.path.join(d, "good.json"), "w").write(
         '{"case": "good", "resolution": "32^3", "checks": ['
         '{"quantity": "error", "measured": 0.0123, "reference": "exact", "bound": "< 0.02", "pass": true}, '
-        '{"quantity": "order", "measured": 1.9, "reference": "", "bound": "> 1.5", "pass": true}]}')
+        '{"quantity": "order", "measured": 1.9, "reference": "", "bound": "> 1.5", "pass": true}, '
+        '{"quantity": "beta", "measured": 5.7, "reference": "published 2.13", "bound": "", "pass": null}]}')
     open(os.path.join(d, "bad.json"), "w").write(
         '{"case": "bad", "resolution": "8 cells", "checks": ['
         '{"quantity": "beta", "measured": 3.2, "reference": "published 2.1", "bound": "± 0.2", "pass": false}]}')
@@ -60,6 +61,7 @@ with tempfile.TemporaryDirectory() as d:
     expect = [
         "| Good case | Someone 2000 | error | 0.0123 | exact < 0.02 | pass | 32^3 | 1.5 s |",
         "|  |  | order | 1.9 | > 1.5 | pass |  |  |",
+        "|  |  | beta | 5.7 | published 2.13 | reported, not asserted |  |  |",
         "| Bad case | Other 2001 | beta | 3.2 | published 2.1 ± 0.2 | FAIL | 8 cells | 2.0 s |",
         "1 case(s) passed, 1 failed, 1 not run here, 1 not built yet",
         "- **Slow case** (`validation.Slow`): in the full set only",
