@@ -250,7 +250,7 @@ add_test(NAME cli.handoff_surface_normal
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli/handoff_normal.py ${RUBBLE}
                  ${SCENES}/kinetic_impactor_porous_45deg.toml ${HANDOFF_OUT}/normal)
 set_tests_properties(cli.handoff_surface_normal PROPERTIES LABELS "cli")
-rubble_cli_test(handoff_bad_normal 2 "--surface-normal: '0,0' is not three numbers 'x,y,z'"
+rubble_cli_test(handoff_bad_normal 2 "--surface-normal: At least 3 required but received 2"
                 ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/bad.h5
                 --surface-normal 0,0)
 set_tests_properties(cli.handoff_bad_normal PROPERTIES DEPENDS cli.hydro_solid_log)

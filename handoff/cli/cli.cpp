@@ -4,9 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <omp.h>
+#include <algorithm>
 #include <cmath>
 #include <memory>
-#include <sstream>
+#include <vector>
 #include <string>
 
 #include "rubble/core/constants.hpp"
@@ -23,7 +24,8 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
     double threshold = 0.99;
     bool bound = false, no_damage = false;
     int target = -1, threads = 0;
-    std::string target_mass, target_radius, normal;
+    std::string target_mass, target_radius;
+    std::vector<double> normal;
   };
   auto c = std::make_shared<Cli>();
   auto* h = app.add_subcommand("handoff",
@@ -49,7 +51,9 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
                 "Target radius for beta, e.g. '75 m' (default: volume-equivalent)");
   h->add_option("--surface-normal", c->normal,
                 "Outward surface normal at the impact site for beta_n, 'x,y,z' (any length; default: against the "
-                "impactor's momentum)");
+                "impactor's momentum)")
+      ->delimiter(',')
+      ->expected(3);
   h->add_option("--threads", c->threads, "OpenMP threads");
   h->callback([c, &exit_code] {
     if (c->threads > 0) omp_set_num_threads(c->threads);
@@ -89,23 +93,10 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
       throw InputError(std::string("--target-mass/--target-radius: ") + e.what());
     }
     if (!c->normal.empty()) {
-      std::stringstream ss(c->normal);
-      std::string cell;
-      int k = 0;
-      while (std::getline(ss, cell, ',')) {
-        std::size_t used = 0;
-        double x = 0;
-        try {
-          x = std::stod(cell, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (k >= 3 || used == 0 || cell.find_first_not_of(" ", used) != std::string::npos || !std::isfinite(x))
-          throw InputError("--surface-normal: '" + c->normal + "' is not three numbers 'x,y,z'");
-        o.beta.normal[k++] = x;
-      }
-      if (k != 3) throw InputError("--surface-normal: '" + c->normal + "' is not three numbers 'x,y,z'");
-      if (!(o.beta.normal[0] != 0 || o.beta.normal[1] != 0 || o.beta.normal[2] != 0))
+      std::copy(c->normal.begin(), c->normal.end(), o.beta.normal);
+      if (!std::all_of(c->normal.begin(), c->normal.end(), [](double x) { return std::isfinite(x); }))
+        throw InputError("--surface-normal: give three finite numbers 'x,y,z'");
+      if (std::all_of(c->normal.begin(), c->normal.end(), [](double x) { return x == 0; }))
         throw InputError("--surface-normal: the normal must not be zero");
     }
     log::banner(current_provenance());
