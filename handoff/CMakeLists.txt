@@ -3,6 +3,7 @@
 add_library(rubble_handoff
   src/catalogue.cpp
   src/cluster.cpp
+  src/outcome.cpp
   src/read.cpp
   src/run.cpp)
 target_include_directories(rubble_handoff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

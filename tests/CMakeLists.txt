@@ -246,7 +246,7 @@ gtest_discover_tests(rubble_handoff_tests PROPERTIES LABELS "verification" DISCO
 # handoff from the command line, and the chain hydro -> handoff -> nbody
 set(HANDOFF_OUT ${CMAKE_CURRENT_BINARY_DIR}/handoff_out)
 file(MAKE_DIRECTORY ${HANDOFF_OUT})
-rubble_cli_test(handoff_solid 0 "handoff: [0-9]+ particles .*rubble-state.*fragments: [0-9]+ from [0-9]+ particles; largest remnant.*momentum transfer: target body 1 .*beta = [0-9.]+.*catalogue: .*fragments.h5, bodies: .*bodies.h5"
+rubble_cli_test(handoff_solid 0 "handoff: [0-9]+ particles .*rubble-state.*fragments: [0-9]+ from [0-9]+ particles; largest remnant.*momentum transfer: target body 1 .*beta = [0-9.]+.*collision outcome: (stick|bounce|fragment|mass transfer) \\(target body 1, projectile body 0.*catalogue: .*fragments.h5, bodies: .*bodies.h5"
                 ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/fragments.h5 --bodies ${HANDOFF_OUT}/bodies.h5)
 set_tests_properties(cli.handoff_solid PROPERTIES DEPENDS cli.hydro_solid_log)
 # beta along a given surface normal (--surface-normal), against the catalogue's own momenta.
@@ -258,6 +258,10 @@ rubble_cli_test(handoff_bad_normal 2 "--surface-normal: At least 3 required but 
                 ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/bad.h5
                 --surface-normal 0,0)
 set_tests_properties(cli.handoff_bad_normal PROPERTIES DEPENDS cli.hydro_solid_log)
+rubble_cli_test(handoff_bad_outcome_tolerance 2 "--outcome-tolerance: must be in \\(0, 1\\)"
+                ${RUBBLE} handoff ${CMAKE_CURRENT_BINARY_DIR}/solid_run/state_0002.h5 --out ${HANDOFF_OUT}/bad.h5
+                --outcome-tolerance 1)
+set_tests_properties(cli.handoff_bad_outcome_tolerance PROPERTIES DEPENDS cli.hydro_solid_log)
 rubble_cli_test(handoff_perpendicular_normal 2 "surface normal is perpendicular to the impactor's momentum"
                 ${RUBBLE} handoff ${HANDOFF_OUT}/normal/hydro/state_0001.h5 --out ${HANDOFF_OUT}/bad.h5
                 --surface-normal 0,1,0)

@@ -103,7 +103,8 @@ def main():
                 first = k == 0
                 rows.append("| {} | {} | {} | {} | {} | {} | {} | {} |".format(
                     c["title"] if first else "", c["reference"] if first else "", chk["quantity"],
-                    "—" if chk["measured"] is None else f"{chk['measured']:.6g}",
+                    "—" if chk["measured"] is None else chk["measured"] if isinstance(chk["measured"], str)
+                    else f"{chk['measured']:.6g}",
                     f"{chk['reference']} {chk['bound']}".strip(),
                     "reported, not asserted" if chk["pass"] is None else "pass" if chk["pass"] else "FAIL",
                     record["resolution"] if first else "", f"{wall:.1f} s{earlier}" if first else ""))

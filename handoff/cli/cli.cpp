@@ -21,7 +21,7 @@ namespace rubble::handoff {
 void add_handoff_command(CLI::App& app, int& exit_code) {
   struct Cli {
     std::string state, out = "fragments.h5", bodies, label, linking = "1.5h", per = "fragment";
-    double threshold = 0.99;
+    double threshold = 0.99, outcome_tolerance = 0.1;
     bool bound = false, no_damage = false;
     int target = -1, threads = 0;
     std::string target_mass, target_radius;
@@ -54,6 +54,10 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
                 "impactor's momentum)")
       ->delimiter(',')
       ->expected(3);
+  h->add_option("--outcome-tolerance", c->outcome_tolerance,
+                "For a state of two bodies, the share of a body's mass the collision outcome (stick, bounce, "
+                "fragment, mass transfer) allows it to lose or leave (docs/handoff.md)")
+      ->capture_default_str();
   h->add_option("--threads", c->threads, "OpenMP threads");
   h->callback([c, &exit_code] {
     if (c->threads > 0) omp_set_num_threads(c->threads);
@@ -82,6 +86,9 @@ void add_handoff_command(CLI::App& app, int& exit_code) {
     }
     if (!(c->threshold > 0 && c->threshold <= 1)) throw InputError("--damage-threshold: must be in (0, 1]");
     o.cluster.damage_threshold = c->threshold;
+    if (!(c->outcome_tolerance > 0 && c->outcome_tolerance < 1))
+      throw InputError("--outcome-tolerance: must be in (0, 1), e.g. 0.1");
+    o.outcome_tolerance = c->outcome_tolerance;
     o.cluster.bound = c->bound;
     o.cluster.G = constants::G;
     o.use_damage = !c->no_damage;

@@ -25,6 +25,7 @@ Particles read_rubble(const std::filesystem::path& path) {
   if (g.has_dataset("BodyIDs")) p.body = formats::read_field<std::int32_t>(f, "PartType0", "BodyIDs", 1);
   else p.body.assign(p.m.size(), -1);
   if (g.has_dataset("Damage")) p.damage = formats::read_field<double>(f, "PartType0", "Damage", 1);
+  if (g.has_dataset("Distention")) p.distention = formats::read_field<double>(f, "PartType0", "Distention", 1);
   return p;
 }
 
@@ -88,6 +89,9 @@ Particles read_particles(const std::filesystem::path& path) {
       throw InputError(path.string() + ": particle " + std::to_string(p.id[i]) +
                        " has a non-positive or non-finite mass, density or smoothing length");
     if (!p.damage.empty()) p.damage[i] = std::min(1.0, std::max(0.0, p.damage[i]));
+    if (!p.distention.empty() && !(p.distention[i] > 0 && std::isfinite(p.distention[i])))
+      throw InputError(path.string() + ": particle " + std::to_string(p.id[i]) + " has Distention " +
+                       std::to_string(p.distention[i]) + "; a distention is finite and positive");
   }
   return p;
 }

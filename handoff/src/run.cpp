@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <sstream>
 
 #include "rubble/core/constants.hpp"
@@ -33,13 +34,14 @@ std::string describe(const Options& o) {
   else s << "linking_length_h = " << o.cluster.linking_factor << "\n";
   s << "damage_threshold = " << o.cluster.damage_threshold << "\nuse_damage = " << (o.use_damage ? "true" : "false")
     << "\nbound = " << (o.cluster.bound ? "true" : "false") << "\ntarget_body = " << o.beta.target_body
-    << "\nbodies = \"" << (o.bodies_mode == BodiesMode::fragment ? "fragment" : "particle") << "\"\n";
+    << "\nbodies = \"" << (o.bodies_mode == BodiesMode::fragment ? "fragment" : "particle") << "\"\n"
+    << "outcome_tolerance = " << o.outcome_tolerance << "\n";
   return s.str();
 }
 
 void write_fragments(const fs::path& path, const Particles& p, const std::vector<std::int64_t>& frag,
                      const std::vector<Fragment>& f, const std::vector<formats::Distribution>& stats, const Beta& b,
-                     const Options& o) {
+                     const std::optional<CollisionOutcome>& outcome, const Options& o) {
   const std::size_t n = f.size();
   std::vector<double> mass(n), x(3 * n), v(3 * n), r(n), L(3 * n), dmg(n), I(6 * n), pm(3 * n), matf(n);
   std::vector<std::int64_t> members(n), ids(n);
@@ -103,6 +105,24 @@ void write_fragments(const fs::path& path, const Particles& p, const std::vector
     g.set_attribute("TargetMass", b.target_mass);
     g.set_attribute("TargetRadius", b.target_radius);
     g.set_attribute("TargetDeltaV", b.delta_v);
+  }
+  if (outcome) {
+    const CollisionOutcome& c = *outcome;
+    auto g = w.file().create_group("CollisionOutcome");
+    g.set_attribute("Outcome", to_string(c.outcome));
+    g.set_attribute("Tolerance", o.outcome_tolerance);
+    g.set_attribute("TargetBody", static_cast<std::int64_t>(c.target_body));
+    g.set_attribute("ProjectileBody", static_cast<std::int64_t>(c.projectile_body));
+    g.set_attribute("TargetMass", c.target_mass);
+    g.set_attribute("ProjectileMass", c.projectile_mass);
+    g.set_attribute("LargestMass", c.m1);
+    g.set_attribute("SecondLargestMass", c.m2);
+    g.set_attribute("PowerLawMass", c.power_law);
+    g.set_attribute("SubResolutionMass", c.sub_resolution);
+    g.set_attribute("LargestTargetShare", c.m1_target_share);
+    g.set_attribute("LargestFillingFactor", c.phi1);
+    g.set_attribute("SecondLargestFillingFactor", c.phi2);
+    g.set_attribute("SeparationSpeed", c.separation_speed);
   }
   w.commit();
 }
@@ -214,8 +234,10 @@ Summary run(const fs::path& state, const Options& o) {
     if (o.beta.normal[0] != 0 || o.beta.normal[1] != 0 || o.beta.normal[2] != 0) throw;
     log::warn("no momentum transfer: ", e.what());
   }
+  if (const std::set<std::int32_t> bodies(p.body.begin(), p.body.end()); bodies.size() == 2 && *bodies.begin() >= 0)
+    s.outcome = collision_outcome(p, frag, f, o.outcome_tolerance);
   auto stats = statistics(f, axis);
-  write_fragments(o.fragments_out, p, frag, f, stats, s.beta, o);
+  write_fragments(o.fragments_out, p, frag, f, stats, s.beta, s.outcome, o);
   if (!o.bodies_out.empty()) write_bodies(o.bodies_out, p, frag, f, o.bodies_mode);
   if (!o.labelled_out.empty()) {
     if (p.format != "rubble-state")
@@ -232,6 +254,15 @@ Summary run(const fs::path& state, const Options& o) {
         "%.4f along the surface normal; %zu escaping particles (%.4g kg); target dV = %.4g m/s\n",
         s.beta.target_body, s.beta.target_mass, s.beta.target_radius, s.beta.beta, s.beta.beta_normal, s.beta.escaping,
         s.beta.escaping_mass, s.beta.delta_v);
+  if (s.outcome) {
+    const CollisionOutcome& c = *s.outcome;
+    const double M = c.target_mass + c.projectile_mass;
+    std::printf(
+        "collision outcome: %s (target body %d, projectile body %d; largest %.4f, second %.4f, power-law %.4f, "
+        "sub-resolution %.4f of the mass; the two largest recede at %.4g m/s)\n",
+        to_string(c.outcome), c.target_body, c.projectile_body, c.m1 / M, c.m2 / M, c.power_law / M,
+        c.sub_resolution / M, c.separation_speed);
+  }
   std::printf("catalogue: %s%s%s%s%s (%.2f s)\n", o.fragments_out.string().c_str(),
               o.bodies_out.empty() ? "" : ", bodies: ", o.bodies_out.string().c_str(),
               o.labelled_out.empty() ? "" : ", labelled state: ", o.labelled_out.string().c_str(), wall);

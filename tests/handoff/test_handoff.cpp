@@ -411,3 +411,104 @@ TEST(Handoff, MaterialMakeUpOfEachFragment) {
   EXPECT_DOUBLE_EQ(frac[2], 0.0);  // fragment 1 (2 kg)
   EXPECT_DOUBLE_EQ(frac[3], 1.0);
 }
+
+namespace {
+// Target (body 1, radius 5) at the origin and projectile (body 0, radius 3)
+// at x = 8 + gap, lattice spacing 1 and h = 1 (linking length 1.5), the
+// projectile moving at vx; every target particle with x > cut is damaged.
+struct Pair {
+  Particles p;
+  double mt = 0, mp = 0;
+};
+Pair pair(double gap, double vx, double cut = 1e9) {
+  Pair s;
+  sphere(s.p, Vec(0, 0, 0), 5, 1.0, Vec::Zero(), 1);
+  for (std::size_t i = 0; i < s.p.size(); ++i) {
+    s.mt += s.p.m[i];
+    if (s.p.x[3 * i] > cut) s.p.damage[i] = 1.0;
+  }
+  const std::size_t first = s.p.size();
+  sphere(s.p, Vec(8 + gap, 0, 0), 3, 1.0, Vec(vx, 0, 0), 0);
+  s.mp = static_cast<double>(s.p.size() - first);
+  return s;
+}
+CollisionOutcome classify(const Particles& p, double tolerance = 0.1) {
+  std::size_t n = 0;
+  const auto frag = cluster(p, ClusterSettings{}, n);
+  return collision_outcome(p, frag, catalogue(p, frag, n), tolerance);
+}
+}  // namespace
+
+TEST(Handoff, CollisionOutcomeFollowsTheFourPopulationModel) {
+  // Reference: Geretshauser et al. 2011's four-population model (their
+  // Table 3) in the form docs/handoff.md states: stick m1 >= mt + 0.9 mp,
+  // fragment m1 < 0.9 mt, bounce m2 >= 0.9 mp with the two receding, else
+  // mass transfer. Each configuration's populations are counted by hand.
+  {  // touching (a gap of 1.4 < the linking length 1.5): one body, sticking
+    const auto c = classify(pair(1.4, 0.0).p);
+    EXPECT_EQ(c.outcome, Outcome::stick) << to_string(c.outcome);
+    EXPECT_EQ(c.target_body, 1);
+    EXPECT_EQ(c.projectile_body, 0);
+    EXPECT_DOUBLE_EQ(c.m1, c.target_mass + c.projectile_mass);
+    EXPECT_DOUBLE_EQ(c.m2, 0.0);
+    EXPECT_NEAR(c.m1_target_share, c.target_mass / c.m1, 1e-15);
+  }
+  {  // apart, the projectile receding at 0.25: bounce; closing: approaching
+    const Pair s = pair(1.6, 0.25);
+    const auto c = classify(s.p);
+    EXPECT_EQ(c.outcome, Outcome::bounce) << to_string(c.outcome);
+    EXPECT_DOUBLE_EQ(c.target_mass, s.mt);
+    EXPECT_DOUBLE_EQ(c.projectile_mass, s.mp);
+    EXPECT_DOUBLE_EQ(c.m1, s.mt);
+    EXPECT_DOUBLE_EQ(c.m2, s.mp);
+    EXPECT_NEAR(c.separation_speed, 0.25, 1e-14);
+    const auto a = classify(pair(1.6, -0.25).p);
+    EXPECT_EQ(a.outcome, Outcome::approaching) << to_string(a.outcome);
+    EXPECT_NEAR(a.separation_speed, -0.25, 1e-14);
+  }
+  {  // the target's cap beyond x = 2 shattered into single particles: it
+     // keeps 0.9 mt or more only when the cap is under a tenth of it
+    for (double cut : {2.0, 4.0}) {
+      const Pair s = pair(1.6, 0.25, cut);
+      double cap = 0;
+      for (std::size_t i = 0; i < s.p.size(); ++i) cap += s.p.body[i] == 1 && s.p.x[3 * i] > cut ? 1.0 : 0.0;
+      const auto c = classify(s.p);
+      EXPECT_DOUBLE_EQ(c.sub_resolution, cap) << "cut " << cut;
+      EXPECT_DOUBLE_EQ(c.power_law, 0.0);
+      EXPECT_EQ(c.outcome, s.mt - cap < 0.9 * s.mt ? Outcome::fragment : Outcome::bounce)
+          << "cut " << cut << ": cap " << cap / s.mt << " of the target, " << to_string(c.outcome);
+      EXPECT_EQ(cut == 2.0, c.outcome == Outcome::fragment) << "the two cuts must give one of each";
+    }
+  }
+  {  // 0.18 of the projectile split off as a separate clump (the power-law
+     // population): the target keeps its mass, the projectile neither sticks
+     // whole nor leaves whole
+    Pair s = pair(1.6, 0.25);
+    for (std::size_t i = 0; i < s.p.size(); ++i)
+      if (s.p.body[i] == 0 && s.p.x[3 * i] > 10.6) s.p.x[3 * i] += 5.0;
+    const auto c = classify(s.p);
+    EXPECT_EQ(c.outcome, Outcome::mass_transfer) << to_string(c.outcome);
+    EXPECT_GT(c.power_law, 0.0);
+    EXPECT_DOUBLE_EQ(c.m1 + c.m2 + c.power_law + c.sub_resolution, s.mt + s.mp);
+    // a tolerance above the lost share makes it a bounce again
+    EXPECT_EQ(classify(s.p, 1 - (c.m2 - 1e-9) / s.mp).outcome, Outcome::bounce);
+  }
+  {  // filling factors 1/alpha of the two largest, mass-weighted
+    Pair s = pair(1.6, 0.25);
+    for (std::size_t i = 0; i < s.p.size(); ++i) s.p.distention.push_back(s.p.body[i] == 1 ? 2.0 : 4.0);
+    const auto c = classify(s.p);
+    EXPECT_DOUBLE_EQ(c.phi1, 0.5);
+    EXPECT_DOUBLE_EQ(c.phi2, 0.25);
+  }
+  // bad input
+  Particles one;
+  sphere(one, Vec(0, 0, 0), 3, 1.0);
+  try {
+    classify(one);
+    ADD_FAILURE() << "one body classified";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("needs exactly two"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(classify(pair(1.6, 0.25).p, 1.0), InputError);
+  EXPECT_THROW(classify(pair(1.6, 0.25).p, 0.0), InputError);
+}

@@ -19,9 +19,10 @@ namespace rubble::handoff {
 
 /// The particles the handoff needs, from a rubble-state or a miluphcuda file.
 struct Particles {
-  std::vector<double> x, v;       ///< N×3 [m], [m/s]
-  std::vector<double> m, rho, h;  ///< [kg], [kg/m^3], smoothing length [m]
-  std::vector<double> damage;     ///< total damage in [0, 1] (empty: none in the file)
+  std::vector<double> x, v;        ///< N×3 [m], [m/s]
+  std::vector<double> m, rho, h;   ///< [kg], [kg/m^3], smoothing length [m]
+  std::vector<double> damage;      ///< total damage in [0, 1] (empty: none in the file)
+  std::vector<double> distention;  ///< porosity distention alpha = 1/filling factor (empty: none in the file)
   std::vector<std::int64_t> id;
   std::vector<std::int32_t> material, body;  ///< ids (body: -1 where unknown)
   double time = 0;
@@ -101,6 +102,32 @@ std::vector<formats::Distribution> statistics(const std::vector<Fragment>& f, co
 /// tabulated points; a step at the first value).
 double sample(const formats::Distribution& d, double u);
 
+/// The outcome of a two-body collision (docs/handoff.md "Collision outcome"),
+/// after the four-population model of Geretshauser et al. (2011): the
+/// largest and second largest fragments (m1 >= m2), the power-law population
+/// (every other fragment of two or more particles) and the sub-resolution
+/// population (single particles). With the target the more massive body
+/// (mt >= mp) and tolerance d: stick when m1 >= mt + (1 - d) mp; fragment
+/// when m1 < (1 - d) mt; bounce when m2 >= (1 - d) mp and the two largest
+/// recede (approaching when they close); else mass transfer.
+enum class Outcome { stick, bounce, fragment, mass_transfer, approaching };
+const char* to_string(Outcome o);
+
+struct CollisionOutcome {
+  Outcome outcome = Outcome::stick;
+  std::int32_t target_body = -1, projectile_body = -1;
+  double target_mass = 0, projectile_mass = 0;               ///< [kg], from the bodies' particles
+  double m1 = 0, m2 = 0, power_law = 0, sub_resolution = 0;  ///< the four populations' masses [kg]
+  double m1_target_share = 0;                                ///< share of m1 from the target's particles
+  double phi1 = 0, phi2 = 0;    ///< mass-weighted filling factor 1/alpha of the two largest (0: no Distention)
+  double separation_speed = 0;  ///< of the two largest fragments' centres of mass [m/s], > 0 apart
+};
+
+/// Needs exactly two bodies (BodyIDs); `fragment` and `f` from cluster()
+/// and catalogue().
+CollisionOutcome collision_outcome(const Particles& p, const std::vector<std::int64_t>& fragment,
+                                   const std::vector<Fragment>& f, double tolerance);
+
 /// N-body bodies: one per fragment (radius from mass and bulk density, spin
 /// from L and the inertia tensor) or one per particle (radius from m/rho).
 enum class BodiesMode { fragment, particle };
@@ -112,12 +139,14 @@ struct Options {
   BodiesMode bodies_mode = BodiesMode::fragment;
   std::filesystem::path fragments_out, bodies_out;
   std::filesystem::path labelled_out;  ///< a copy of the state with FragmentIDs (empty: none)
+  double outcome_tolerance = 0.1;      ///< collision_outcome()'s d, for states of two bodies
 };
 
 struct Summary {
   std::size_t particles = 0, fragments = 0;
   double largest_fraction = 0;
   Beta beta;
+  std::optional<CollisionOutcome> outcome;  ///< for states of exactly two bodies
 };
 
 Summary run(const std::filesystem::path& state, const Options& o);
