@@ -12,6 +12,18 @@
 
 namespace rubble::handoff {
 
+namespace {
+// The speed at which b moves away from a along the line joining them (> 0 apart).
+double receding(const double xa[3], const double va[3], const double xb[3], const double vb[3]) {
+  double r2 = 0, s = 0;
+  for (int q = 0; q < 3; ++q) {
+    const double dx = xb[q] - xa[q];
+    r2 += dx * dx, s += dx * (vb[q] - va[q]);
+  }
+  return r2 > 0 ? s / std::sqrt(r2) : 0;
+}
+}  // namespace
+
 const char* to_string(Outcome o) {
   switch (o) {
     case Outcome::stick:
@@ -47,20 +59,20 @@ CollisionOutcome collision_outcome(const Particles& p, const std::vector<std::in
   c.m1 = f.empty() ? 0 : f[0].mass;
   c.m2 = f.size() < 2 ? 0 : f[1].mass;
   for (std::size_t k = 2; k < f.size(); ++k) (f[k].members > 1 ? c.power_law : c.sub_resolution) += f[k].mass;
-  double m1_target = 0, phi_m[2] = {0, 0}, m_phi[2] = {0, 0};
+  // the bodies' centres too: a rebound still joined by a neck recedes as bodies, not as fragments
+  double m1_target = 0, phi_m[2] = {0, 0}, m_phi[2] = {0, 0}, xb[2][3] = {}, vb[2][3] = {};
   for (std::size_t i = 0; i < p.size(); ++i) {
     const auto k = fragment[i];
     if (k == 0 && p.body[i] == c.target_body) m1_target += p.m[i];
     if (k < 2 && !p.distention.empty()) phi_m[k] += p.m[i] / p.distention[i], m_phi[k] += p.m[i];
+    const int j = p.body[i] == c.target_body ? 0 : 1;
+    const double w = p.m[i] / (j == 0 ? c.target_mass : c.projectile_mass);
+    for (int q = 0; q < 3; ++q) xb[j][q] += w * p.x[3 * i + q], vb[j][q] += w * p.v[3 * i + q];
   }
   c.m1_target_share = c.m1 > 0 ? m1_target / c.m1 : 0;
   for (int k = 0; k < 2; ++k) (k == 0 ? c.phi1 : c.phi2) = m_phi[k] > 0 ? phi_m[k] / m_phi[k] : 0;
-  if (f.size() >= 2) {
-    double dx[3], dv[3], r2 = 0, s = 0;
-    for (int q = 0; q < 3; ++q) dx[q] = f[1].x[q] - f[0].x[q], dv[q] = f[1].v[q] - f[0].v[q], r2 += dx[q] * dx[q];
-    for (int q = 0; q < 3; ++q) s += dx[q] * dv[q];
-    c.separation_speed = r2 > 0 ? s / std::sqrt(r2) : 0;
-  }
+  if (f.size() >= 2) c.separation_speed = receding(f[0].x, f[0].v, f[1].x, f[1].v);
+  c.bodies_separation_speed = receding(xb[0], vb[0], xb[1], vb[1]);
   const double mt = c.target_mass, mp = c.projectile_mass, d = tolerance;
   if (c.m1 >= mt + (1 - d) * mp) c.outcome = Outcome::stick;
   else if (c.m1 < (1 - d) * mt) c.outcome = Outcome::fragment;

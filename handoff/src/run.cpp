@@ -123,6 +123,7 @@ void write_fragments(const fs::path& path, const Particles& p, const std::vector
     g.set_attribute("LargestFillingFactor", c.phi1);
     g.set_attribute("SecondLargestFillingFactor", c.phi2);
     g.set_attribute("SeparationSpeed", c.separation_speed);
+    g.set_attribute("BodiesSeparationSpeed", c.bodies_separation_speed);
   }
   w.commit();
 }
@@ -259,9 +260,9 @@ Summary run(const fs::path& state, const Options& o) {
     const double M = c.target_mass + c.projectile_mass;
     std::printf(
         "collision outcome: %s (target body %d, projectile body %d; largest %.4f, second %.4f, power-law %.4f, "
-        "sub-resolution %.4f of the mass; the two largest recede at %.4g m/s)\n",
+        "sub-resolution %.4f of the mass; the two largest recede at %.4g m/s, the two bodies at %.4g m/s)\n",
         to_string(c.outcome), c.target_body, c.projectile_body, c.m1 / M, c.m2 / M, c.power_law / M,
-        c.sub_resolution / M, c.separation_speed);
+        c.sub_resolution / M, c.separation_speed, c.bodies_separation_speed);
   }
   std::printf("catalogue: %s%s%s%s%s (%.2f s)\n", o.fragments_out.string().c_str(),
               o.bodies_out.empty() ? "" : ", bodies: ", o.bodies_out.string().c_str(),

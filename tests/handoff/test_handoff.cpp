@@ -452,6 +452,11 @@ TEST(Handoff, CollisionOutcomeFollowsTheFourPopulationModel) {
     EXPECT_DOUBLE_EQ(c.m1, c.target_mass + c.projectile_mass);
     EXPECT_DOUBLE_EQ(c.m2, 0.0);
     EXPECT_NEAR(c.m1_target_share, c.target_mass / c.m1, 1e-15);
+    EXPECT_DOUBLE_EQ(c.separation_speed, 0.0);
+    // touching but receding (a rebound still joined): stick, the bodies' speed says so
+    const auto r = classify(pair(1.4, 0.25).p);
+    EXPECT_EQ(r.outcome, Outcome::stick) << to_string(r.outcome);
+    EXPECT_NEAR(r.bodies_separation_speed, 0.25, 1e-14);
   }
   {  // apart, the projectile receding at 0.25: bounce; closing: approaching
     const Pair s = pair(1.6, 0.25);
@@ -462,6 +467,7 @@ TEST(Handoff, CollisionOutcomeFollowsTheFourPopulationModel) {
     EXPECT_DOUBLE_EQ(c.m1, s.mt);
     EXPECT_DOUBLE_EQ(c.m2, s.mp);
     EXPECT_NEAR(c.separation_speed, 0.25, 1e-14);
+    EXPECT_NEAR(c.bodies_separation_speed, 0.25, 1e-14);
     const auto a = classify(pair(1.6, -0.25).p);
     EXPECT_EQ(a.outcome, Outcome::approaching) << to_string(a.outcome);
     EXPECT_NEAR(a.separation_speed, -0.25, 1e-14);

@@ -119,8 +119,9 @@ struct CollisionOutcome {
   double target_mass = 0, projectile_mass = 0;               ///< [kg], from the bodies' particles
   double m1 = 0, m2 = 0, power_law = 0, sub_resolution = 0;  ///< the four populations' masses [kg]
   double m1_target_share = 0;                                ///< share of m1 from the target's particles
-  double phi1 = 0, phi2 = 0;    ///< mass-weighted filling factor 1/alpha of the two largest (0: no Distention)
-  double separation_speed = 0;  ///< of the two largest fragments' centres of mass [m/s], > 0 apart
+  double phi1 = 0, phi2 = 0;           ///< mass-weighted filling factor 1/alpha of the two largest (0: no Distention)
+  double separation_speed = 0;         ///< of the two largest fragments' centres of mass [m/s], > 0 apart
+  double bodies_separation_speed = 0;  ///< of the two bodies' centres of mass [m/s], > 0 apart (whatever the fragments)
 };
 
 /// Needs exactly two bodies (BodyIDs); `fragment` and `f` from cluster()
