@@ -458,6 +458,13 @@ foreach(case "8;0.04" "12;0.085")
   set_tests_properties(validation.disruption_threshold_${per_radius} PROPERTIES LABELS "validation" TIMEOUT 3600)
 endforeach()
 
+# The example orbit's asymptote optimum over five cloud draws against the linear B-plane map
+# (workflows/example_orbit_study.py, ADRC n.d. section V.B).
+add_test(NAME orbits.example_orbit_study
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/workflows/example_orbit_study.py --rubble ${RUBBLE}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/example_orbit_study --record asymptote_example_orbit --check)
+set_tests_properties(orbits.example_orbit_study PROPERTIES LABELS "verification" TIMEOUT 600)
+
 # Collision outcomes of equal 10 cm dust aggregates against Geretshauser et al. 2013's Fig. 4
 # (workflows/dust_outcomes.py): asserted at the outcomes measured (2026-12-25), which are the paper's for
 # filling factor 0.15 and not for 0.35 and 0.55 (docs/validation.md says why); two runs in the default suite.

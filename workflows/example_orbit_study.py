@@ -20,10 +20,11 @@ displacement runs along v_inf only changes the arrival time.
       [--rubble PATH] [--record CASE] [--check]
 
 Asserted with --check, for every seed: the worst grid cell within 30 deg of
-the orbit normal (the linear map's blind direction is 8.7 deg from it), and
-the optimum within 15 deg of the orbit plane (where the linear map's reach
-is within 4 % of its largest). Reported: the optima's azimuths and values,
-and the along-track push's cost against them.
+the orbit normal (the linear map's blind direction is 8.7 deg from it), the
+optimum within 15 deg of the orbit plane (where the linear map's reach is
+within 4 % of its largest), and within --largest-off of the direction of
+the largest reach (either way: the map is linear). Reported: the optima's
+azimuths and values, and the along-track push's cost against them.
 """
 import argparse
 import csv
@@ -91,6 +92,9 @@ def main():
     ap.add_argument("--config", default=os.path.join(ROOT, "workflows", "orbits", "example_orbit.toml"))
     ap.add_argument("--out", default="example_orbit_study")
     ap.add_argument("--rubble", default=os.path.join(ROOT, "build", "bin", "rubble"))
+    ap.add_argument("--largest-off", type=float, default=34.0,
+                    help="asserted: each optimum within this angle (deg) of the linear map's direction of largest "
+                         "reach, either way (1.5 x the 22.6 deg measured over seeds 1-5)")
     ap.add_argument("--record", help="validation case name: write $RUBBLE_VALIDATION_RECORDS/CASE.json")
     ap.add_argument("--check", action="store_true", help="exit 1 when an asserted comparison fails")
     a = ap.parse_args()
@@ -105,12 +109,16 @@ def main():
     in_plane = [reach(az, 0.0) for az in range(0, 360, 1)]
     _, s, vt = np.linalg.svd(shift)
     blind = vt[2] if vt[2][2] >= 0 else -vt[2]
+    best_u = vt[0]
+    best_az = math.degrees(math.atan2(best_u[1], best_u[0])) % 360
+    best_el = math.degrees(math.asin(max(-1.0, min(1.0, best_u[2]))))
     blind_from_normal = math.degrees(math.acos(min(1.0, blind[2])))
     print(f"v_inf = {vinf:.1f} m/s, LVLH (radial, along-track, normal) = ({w[0]:+.4f}, {w[1]:+.4f}, {w[2]:+.4f}): "
           f"{normal_angle:.1f} deg from the orbit normal; n T = {nt:.3f}")
     print(f"B-plane shift per push x lead time: in the orbit plane {min(in_plane):.3f}-{max(in_plane):.3f} "
-          f"(along-track {reach(90, 0):.3f}), normal to it {reach(0, 90):.3f}; largest {s[0]:.3f}; blind "
-          f"direction {blind_from_normal:.1f} deg from the normal")
+          f"(along-track {reach(90, 0):.3f}), normal to it {reach(0, 90):.3f}; largest {s[0]:.3f} at "
+          f"({best_az:.1f}, {best_el:.1f}) deg or its opposite; blind direction {blind_from_normal:.1f} deg from the "
+          f"normal")
 
     rows = []
     for seed in (int(x) for x in a.seeds.split(",")):
@@ -162,6 +170,9 @@ def main():
               "ADRC n.d.: pushes normal to the plane are worst;", "< 30", worst_from_normal < 30)
         check(f"seed {r['seed']}: optimum's angle to the orbit plane (deg)", abs(r["best_elevation_deg"]),
               "ADRC n.d.: optima near the velocity, in the plane;", "< 15", abs(r["best_elevation_deg"]) < 15)
+        off = math.degrees(math.acos(min(1.0, abs(direction(r["best_azimuth_deg"], r["best_elevation_deg"]) @ best_u))))
+        check(f"seed {r['seed']}: optimum's angle to the linear map's largest reach, either way (deg)", off,
+              "measured:", f"< {a.largest_off:g}", off < a.largest_off)
         check(f"seed {r['seed']}: optimum's azimuth (deg)", r["best_azimuth_deg"], "", "(reported)", None)
         check(f"seed {r['seed']}: along-track push's cost over the optimum's", r["along_track_fraction"] /
               r["best_fraction"], "", "(reported)", None)
@@ -169,7 +180,7 @@ def main():
     along = [r["along_track_fraction"] for r in rows]
     print(f"optimum {np.mean(best):.3f} ± {np.std(best, ddof=1) if len(best) > 1 else 0:.3f} over the seeds, the "
           f"along-track push {np.mean(along):.3f} ± {np.std(along, ddof=1) if len(along) > 1 else 0:.3f}; optimum "
-          f"azimuths {', '.join(f'{r['best_azimuth_deg']:.0f}' for r in rows)} deg")
+          f"azimuths {', '.join('%.0f' % r['best_azimuth_deg'] for r in rows)} deg")
     records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if a.record else None
     if records:
         path = os.path.join(records, a.record + ".json")
