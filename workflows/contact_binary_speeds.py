@@ -26,7 +26,6 @@ writes $RUBBLE_VALIDATION_RECORDS/CASE.json and CASE.png.
 import argparse
 import csv
 import glob
-import json
 import os
 import subprocess
 import sys
@@ -34,6 +33,8 @@ import time
 
 import h5py
 import numpy as np
+
+from validation_checks import Checks, plot_paths
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 SCENE = os.path.join(ROOT, "workflows", "scenes", "contact_binary", "subsurface.toml")
@@ -110,13 +111,8 @@ def main():
         w.writeheader()
         w.writerows(rows)
 
-    checks, failed = [], []
-
-    def check(quantity, measured, reference, bound, ok):
-        checks.append({"quantity": quantity, "measured": measured, "reference": reference, "bound": bound,
-                       "pass": ok})
-        if ok is False:
-            failed.append(f"{quantity} = {measured:.4g}, bound {bound}")
+    checks = Checks()
+    check = checks.add
 
     paper = "ADRC n.d.: peak at 20-70 m/s (2-D)"
     for r in rows:
@@ -137,14 +133,9 @@ def main():
         mode = rows[-1]["mode_m_s"]
         check(f"mode at the finest spacing, {rows[-1]['spacing_m']:g} m (m/s)", mode,
               "measured (the paper: 20-70):", f"{lo:g}-{hi:g}", lo <= mode <= hi)
-    records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if a.record else None
-    if records:
-        path = os.path.join(records, a.record + ".json")
-        res = ", ".join(f"{r['spacing_m']:g} m ({r['particles']:,})" for r in rows) + f", to {a.end_time * 1e3:g} ms"
-        with open(path + ".tmp", "w") as f:
-            json.dump({"case": a.record, "resolution": res, "checks": checks}, f, indent=1)
-        os.replace(path + ".tmp", path)
-    plots = [p for p in (a.plot, os.path.join(records, a.record + ".png") if records else None) if p]
+    res = ", ".join(f"{r['spacing_m']:g} m ({r['particles']:,})" for r in rows) + f", to {a.end_time * 1e3:g} ms"
+    records = checks.write(a.record, res)
+    plots = plot_paths(a.plot, records, a.record)
     if plots:
         import matplotlib
         matplotlib.use("Agg")
@@ -162,10 +153,7 @@ def main():
         fig.tight_layout()
         for p in plots:
             fig.savefig(p, dpi=120)
-    for msg in failed:
-        print("FAIL:", msg)
-    if a.check and failed:
-        sys.exit(1)
+    checks.finish(a.check)
 
 
 if __name__ == "__main__":

@@ -33,7 +33,6 @@ CASE.png (the plot) for docs/validation.md (workflows/validate.sh).
 """
 import argparse
 import csv
-import json
 import math
 import os
 import subprocess
@@ -42,6 +41,8 @@ import time
 
 import h5py
 import numpy as np
+
+from validation_checks import Checks, plot_paths
 
 # Benz & Asphaug (1999), Table III: basalt, Q*_D in erg/g with R in cm,
 # rho in g/cm^3 (Q0 erg/g, a, B erg cm^3/g^2, b).
@@ -278,36 +279,25 @@ def main():
     print(f"slope d log Q*_D / d log R = {slope:.3f} (Benz & Asphaug 1999 between these radii: {slope_ref:.3f}); "
           f"{len(runner.rows)} runs in {wall:.0f} s")
 
-    checks, failed = [], []
-
-    def check(quantity, measured, bound, ok, reference):
-        checks.append({"quantity": quantity, "measured": measured, "reference": reference, "bound": bound,
-                       "pass": ok})
-        if ok is False:
-            failed.append(f"{quantity} = {measured:.4g}, bound {bound} ({reference})")
-
+    checks = Checks()
+    check = checks.add  # (quantity, measured, reference, bound, ok)
     ref = f"Benz & Asphaug 1999 fit, basalt, {a.speed / 1000:g} km/s:"
     for x in results:
         lo, hi = x["ba99_J_per_kg"] / a.factor, x["ba99_J_per_kg"] * a.factor
-        check(f"Q*_D at R = {x['radius_m']:g} m (J/kg)", x["qstar_J_per_kg"], f"{lo:.4g}-{hi:.4g}",
-              lo <= x["qstar_J_per_kg"] <= hi, f"{ref} {x['ba99_J_per_kg']:.4g}")
+        check(f"Q*_D at R = {x['radius_m']:g} m (J/kg)", x["qstar_J_per_kg"], f"{ref} {x['ba99_J_per_kg']:.4g}",
+              f"{lo:.4g}-{hi:.4g}", lo <= x["qstar_J_per_kg"] <= hi)
     if len(results) > 1:
         tol = a.slope_tolerance
-        check("slope of log Q*_D against log R", slope, f"{slope_ref - tol:.3f} to {slope_ref + tol:.3f}",
-              abs(slope - slope_ref) <= tol, f"{ref} {slope_ref:.3f}")
+        check("slope of log Q*_D against log R", slope, f"{ref} {slope_ref:.3f}",
+              f"{slope_ref - tol:.3f} to {slope_ref + tol:.3f}", abs(slope - slope_ref) <= tol)
     for x in results:
         rows = [r for r in runner.rows if r["radius_m"] == x["radius_m"]]
         worst = max(r["change_last_third"] for r in rows)
         check(f"R = {x['radius_m']:g} m: largest change of a largest remnant over a run's last third", worst,
-              "(reported)", None, "fragmentation over:")
-    records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if a.record else None
-    if records:
-        path = os.path.join(records, a.record + ".json")
-        res = f"{a.per_radius:g} particles per target radius ({max(r['particles'] for r in runner.rows)} particles)"
-        with open(path + ".tmp", "w") as f:
-            json.dump({"case": a.record, "resolution": res, "checks": checks}, f, indent=1)
-        os.replace(path + ".tmp", path)
-    plots = [p for p in (a.plot, os.path.join(records, a.record + ".png") if records else None) if p]
+              "fragmentation over:", "(reported)", None)
+    res = f"{a.per_radius:g} particles per target radius ({max(r['particles'] for r in runner.rows)} particles)"
+    records = checks.write(a.record, res)
+    plots = plot_paths(a.plot, records, a.record)
     if plots:
         import matplotlib
         matplotlib.use("Agg")
@@ -326,10 +316,7 @@ def main():
         fig.tight_layout()
         for p in plots:
             fig.savefig(p, dpi=120)
-    for msg in failed:
-        print("FAIL:", msg)
-    if a.check and failed:
-        sys.exit(1)
+    checks.finish(a.check)
 
 
 if __name__ == "__main__":

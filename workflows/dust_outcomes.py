@@ -34,13 +34,14 @@ docs/validation.md (workflows/validate.sh).
 import argparse
 import concurrent.futures
 import csv
-import json
 import os
 import subprocess
 import sys
 import time
 
 import h5py
+
+from validation_checks import Checks, plot_paths
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 SCENE = os.path.join(ROOT, "workflows", "scenes", "dust_aggregates.toml")
@@ -136,29 +137,24 @@ def main():
     agree = sum(r["outcome"] == r["published"] for r in rows)
     print(f"{agree} of {len(rows)} runs give the published outcome; {len(rows)} runs in {wall:.0f} s")
 
-    checks, failed = [], []
+    checks = Checks()
     for k, r in enumerate(rows):
         cell = f"phi = {r['phi']:g}, {r['speed_m_s']:g} m/s"
         want = expect[k] if expect else None
         ok = None if want is None else (r["outcome"] == want and r["settled"])
-        reference = "Geretshauser et al. 2013 Fig. 4:" if want == r["published"] else "measured (the paper:"
-        bound = want if want == r["published"] else f"{r['published']}): {want}"
-        checks.append({"quantity": f"outcome at {cell}", "measured": r["outcome"],
-                       "reference": reference if want else f"Geretshauser et al. 2013 Fig. 4: {r['published']}",
-                       "bound": bound if want else "(reported)", "pass": ok})
-        if ok is False:
-            failed.append(f"{cell}: {r['outcome']} at the end, {r['outcome_before']} at the output before, "
-                          f"asserted {want} (settled at both)")
-    checks.append({"quantity": "runs giving the published outcome", "measured": agree, "reference": "of",
-                   "bound": str(len(rows)), "pass": None})
-    records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if a.record else None
-    if records:
-        path = os.path.join(records, a.record + ".json")
-        res = f"{a.radius / a.spacing:g} particles per radius ({rows[0]['particles']:,} particles), to {a.end_time:g} s"
-        with open(path + ".tmp", "w") as f:
-            json.dump({"case": a.record, "resolution": res, "checks": checks}, f, indent=1)
-        os.replace(path + ".tmp", path)
-    plots = [p for p in (a.plot, os.path.join(records, a.record + ".png") if records else None) if p]
+        if want is None:
+            reference, bound = f"Geretshauser et al. 2013 Fig. 4: {r['published']}", "(reported)"
+        elif want == r["published"]:
+            reference, bound = "Geretshauser et al. 2013 Fig. 4:", want
+        else:
+            reference, bound = "measured (the paper:", f"{r['published']}): {want}"
+        checks.add(f"outcome at {cell}", r["outcome"], reference, bound, ok,
+                   message=f"{cell}: {r['outcome']} at the end, {r['outcome_before']} at the output before, "
+                           f"asserted {want} (settled at both)")
+    checks.add("runs giving the published outcome", agree, "of", str(len(rows)), None)
+    res = f"{a.radius / a.spacing:g} particles per radius ({rows[0]['particles']:,} particles), to {a.end_time:g} s"
+    records = checks.write(a.record, res)
+    plots = plot_paths(a.plot, records, a.record)
     if plots:
         import matplotlib
         matplotlib.use("Agg")
@@ -185,10 +181,7 @@ def main():
         fig.tight_layout()
         for p in plots:
             fig.savefig(p, dpi=120)
-    for msg in failed:
-        print("FAIL:", msg)
-    if a.check and failed:
-        sys.exit(1)
+    checks.finish(a.check)
 
 
 if __name__ == "__main__":

@@ -28,7 +28,6 @@ azimuths and values, and the along-track push's cost against them.
 """
 import argparse
 import csv
-import json
 import math
 import os
 import re
@@ -37,6 +36,8 @@ import sys
 
 import h5py
 import numpy as np
+
+from validation_checks import Checks
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 MU_SUN = 1.32712440018e20  # m^3/s^2
@@ -151,13 +152,8 @@ def main():
               f"({r['worst_azimuth_deg']:6.1f}, {r['worst_elevation_deg']:5.1f}) {r['worst_fraction']:7.4f} "
               f"{r['along_track_fraction']:7.4f} {r['in_plane_mean']:7.4f} {r['normal_mean']:7.4f}")
 
-    checks, failed = [], []
-
-    def check(quantity, measured, reference, bound, ok):
-        checks.append({"quantity": quantity, "measured": measured, "reference": reference, "bound": bound,
-                       "pass": ok})
-        if ok is False:
-            failed.append(f"{quantity} = {measured:.4g}, bound {bound}")
+    checks = Checks()
+    check = checks.add
 
     check("v_inf's angle to the orbit normal (deg)", normal_angle, "linear theory:", "(reported)", None)
     check("B-plane reach of in-plane pushes, smallest over largest", min(in_plane) / max(in_plane), "linear theory:",
@@ -181,17 +177,8 @@ def main():
     print(f"optimum {np.mean(best):.3f} ± {np.std(best, ddof=1) if len(best) > 1 else 0:.3f} over the seeds, the "
           f"along-track push {np.mean(along):.3f} ± {np.std(along, ddof=1) if len(along) > 1 else 0:.3f}; optimum "
           f"azimuths {', '.join('%.0f' % r['best_azimuth_deg'] for r in rows)} deg")
-    records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if a.record else None
-    if records:
-        path = os.path.join(records, a.record + ".json")
-        res = f"{len(rows)} cloud draws of 10,000 fragments, 15 deg grid and simplex"
-        with open(path + ".tmp", "w") as f:
-            json.dump({"case": a.record, "resolution": res, "checks": checks}, f, indent=1)
-        os.replace(path + ".tmp", path)
-    for msg in failed:
-        print("FAIL:", msg)
-    if a.check and failed:
-        sys.exit(1)
+    checks.write(a.record, f"{len(rows)} cloud draws of 10,000 fragments, 15 deg grid and simplex")
+    checks.finish(a.check)
 
 
 if __name__ == "__main__":

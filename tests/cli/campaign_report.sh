@@ -36,7 +36,7 @@ assert abs(r["orbits_fraction_error"] - 0.00262666) < 1e-9, r
 PY
 grep -q "^## Resolution and expected error" "$work/tiny/report.md" || { echo "report.md has no resolution section"; exit 1; }
 grep -q "^## Validation" "$work/tiny/report.md" || { echo "report.md has no validation section"; exit 1; }
-grep -q "| handoff | cases with a test .*: Momentum transfer of the four target structures. Not built yet" \
+grep -q "| handoff | cases with a test .*: Momentum transfer of the four target structures; Dust-aggregate collision outcomes.*Not built yet" \
   "$work/tiny/report.md" || { echo "report.md's validation section should list the handoff's cases"; exit 1; }
 grep -q "beta and the fragment statistics are not" "$work/tiny/report.md" \
   || { echo "report.md should say that beta is not validated"; exit 1; }

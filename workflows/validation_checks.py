@@ -1,0 +1,53 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The comparisons a validation workflow makes and its record for
+docs/validation.md: the Python side of tests/support/validation_record.hpp.
+
+    checks = Checks()
+    checks.add("Q*_D at R = 1 m (J/kg)", 436.0, "Benz & Asphaug 1999 fit: 608", "304-1217", True)
+    checks.add("a figure only reported", 0.5, "", "(reported)", None)
+    folder = checks.write("disruption_threshold_8", "8 particles per radius")
+    checks.finish(exit_on_failure=True)
+
+A check's `ok` is True (pass), False (fail) or None (reported, not
+asserted). write() puts $RUBBLE_VALIDATION_RECORDS/CASE.json (through a
+temporary file) when that variable names a folder and a case is given, and
+returns the folder (None otherwise), where workflows/validate.sh looks for
+CASE.png too. finish() prints every failure and exits 1 on one when asked.
+"""
+import json
+import os
+import sys
+
+
+class Checks:
+    def __init__(self):
+        self.checks, self.failed = [], []
+
+    def add(self, quantity, measured, reference, bound, ok, message=None):
+        """One comparison; `message` replaces the default failure line."""
+        self.checks.append({"quantity": quantity, "measured": measured, "reference": reference, "bound": bound,
+                            "pass": ok})
+        if ok is False:
+            shown = measured if isinstance(measured, str) else f"{measured:.4g}"
+            self.failed.append(message or f"{quantity} = {shown}, bound {bound}" + (f" ({reference})" if reference
+                                                                                     else ""))
+
+    def write(self, case, resolution):
+        records = os.environ.get("RUBBLE_VALIDATION_RECORDS") if case else None
+        if records:
+            path = os.path.join(records, case + ".json")
+            with open(path + ".tmp", "w") as f:
+                json.dump({"case": case, "resolution": resolution, "checks": self.checks}, f, indent=1)
+            os.replace(path + ".tmp", path)
+        return records
+
+    def finish(self, exit_on_failure):
+        for msg in self.failed:
+            print("FAIL:", msg)
+        if exit_on_failure and self.failed:
+            sys.exit(1)
+
+
+def plot_paths(plot, records, case):
+    """Where a workflow's figure goes: --plot, and CASE.png in the records folder."""
+    return [p for p in (plot, os.path.join(records, case + ".png") if records else None) if p]
