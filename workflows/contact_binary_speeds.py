@@ -24,7 +24,6 @@ paper's 20-70 m/s does not contain; docs/validation.md says why). --record
 writes $RUBBLE_VALIDATION_RECORDS/CASE.json and CASE.png.
 """
 import argparse
-import csv
 import glob
 import os
 import subprocess
@@ -34,7 +33,7 @@ import time
 import h5py
 import numpy as np
 
-from validation_checks import Checks, plot_paths
+from validation_checks import Checks, plot_paths, save_figure, write_csv
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 SCENE = os.path.join(ROOT, "workflows", "scenes", "contact_binary", "subsurface.toml")
@@ -106,10 +105,7 @@ def main():
         print(f"spacing {dx:g} m: {len(m)} particles, mode {row['mode_m_s']:.1f}, median {row['median_m_s']:.1f} "
               f"(at half the time {mid['median_m_s']:.1f}), p90 {row['p90_m_s']:.1f} m/s, "
               f"{row['share_20_70']:.3f} of the mass at 20-70 m/s ({wall:.0f} s)", flush=True)
-    with open(os.path.join(a.out, "speeds.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(os.path.join(a.out, "speeds.csv"), rows)
 
     checks = Checks()
     check = checks.add
@@ -150,9 +146,7 @@ def main():
         ax.set_ylabel("cumulative mass share")
         ax.set_title(f"subsurface burst, 80 kt, at {a.end_time * 1e3:g} ms", fontsize=9)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        for p in plots:
-            fig.savefig(p, dpi=120)
+        save_figure(fig, plots)
     checks.finish(a.check)
 
 

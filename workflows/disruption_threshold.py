@@ -32,7 +32,6 @@ failure printed). --record writes $RUBBLE_VALIDATION_RECORDS/CASE.json and
 CASE.png (the plot) for docs/validation.md (workflows/validate.sh).
 """
 import argparse
-import csv
 import math
 import os
 import subprocess
@@ -42,7 +41,7 @@ import time
 import h5py
 import numpy as np
 
-from validation_checks import Checks, plot_paths
+from validation_checks import Checks, plot_paths, save_figure, write_csv
 
 # Benz & Asphaug (1999), Table III: basalt, Q*_D in erg/g with R in cm,
 # rho in g/cm^3 (Q0 erg/g, a, B erg cm^3/g^2, b).
@@ -260,14 +259,8 @@ def main():
         results.append({"radius_m": r, "qstar_J_per_kg": q, "bracket_lo": q_lo, "bracket_hi": q_hi,
                         "ba99_J_per_kg": ba99_qstar(r, a.speed), "ratio_to_ba99": q / ba99_qstar(r, a.speed)})
     wall = time.time() - start
-    with open(os.path.join(a.out, "runs.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(runner.rows[0]))
-        w.writeheader()
-        w.writerows(runner.rows)
-    with open(os.path.join(a.out, "qstar.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(results[0]))
-        w.writeheader()
-        w.writerows(results)
+    write_csv(os.path.join(a.out, "runs.csv"), runner.rows)
+    write_csv(os.path.join(a.out, "qstar.csv"), results)
     print(f"\n{'R (m)':>8} {'Q*_D (J/kg)':>12} {'bracket':>19} {'BA99 fit':>10} {'ratio':>7}")
     for x in results:
         print(f"{x['radius_m']:8g} {x['qstar_J_per_kg']:12.4g} {x['bracket_lo']:9.4g}-{x['bracket_hi']:<9.4g} "
@@ -313,9 +306,7 @@ def main():
         ax.set_xlabel("target radius R (m)")
         ax.set_ylabel("Q*_D (J/kg)")
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        for p in plots:
-            fig.savefig(p, dpi=120)
+        save_figure(fig, plots)
     checks.finish(a.check)
 
 

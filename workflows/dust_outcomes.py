@@ -33,7 +33,6 @@ docs/validation.md (workflows/validate.sh).
 """
 import argparse
 import concurrent.futures
-import csv
 import os
 import subprocess
 import sys
@@ -41,15 +40,19 @@ import time
 
 import h5py
 
-from validation_checks import Checks, plot_paths
+from validation_checks import Checks, plot_paths, save_figure, write_csv
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 SCENE = os.path.join(ROOT, "workflows", "scenes", "dust_aggregates.toml")
 
 
+# Geretshauser et al. (2013), Fig. 4: the outcome at every speed of 0.1-1 m/s.
+PUBLISHED = {0.15: "stick", 0.35: "bounce", 0.55: "bounce"}
+
+
 def published(phi):
-    """Geretshauser et al. (2013), Fig. 4: the outcome at 0.1-1 m/s."""
-    return "stick" if phi < 0.25 else "bounce"
+    """The paper's outcome at this filling factor, or None where it ran none."""
+    return next((o for p, o in PUBLISHED.items() if abs(p - phi) < 1e-9), None)
 
 
 def outcome(rubble, state, out):
@@ -123,35 +126,34 @@ def main():
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
         rows = list(pool.map(lambda c: run_one(a, *c), cells))
     wall = time.time() - start
-    with open(os.path.join(a.out, "outcomes.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
+    write_csv(os.path.join(a.out, "outcomes.csv"), rows)
     print(f"{'phi':>5} {'v (m/s)':>8} {'outcome':>14} {'before':>14} {'published':>10} {'largest':>8} "
           f"{'second':>7} {'debris':>7} {'phi_1':>6} {'v_bodies':>9} {'before':>8} {'wall_s':>7}")
     for r in rows:
-        print(f"{r['phi']:5g} {r['speed_m_s']:8g} {r['outcome']:>14} {r['outcome_before']:>14} {r['published']:>10} "
+        print(f"{r['phi']:5g} {r['speed_m_s']:8g} {r['outcome']:>14} {r['outcome_before']:>14} {r['published'] or '-':>10} "
               f"{r['largest']:8.4f} {r['second']:7.4f} {r['power_law'] + r['sub_resolution']:7.4f} "
               f"{r['phi_largest']:6.3f} {r['bodies_separation_m_s']:+9.4f} {r['bodies_separation_before_m_s']:+8.4f} "
               f"{r['wall_s']:7.0f}")
-    agree = sum(r["outcome"] == r["published"] for r in rows)
-    print(f"{agree} of {len(rows)} runs give the published outcome; {len(rows)} runs in {wall:.0f} s")
+    compared = [r for r in rows if r["published"]]
+    agree = sum(r["outcome"] == r["published"] for r in compared)
+    print(f"{agree} of {len(compared)} runs with a published outcome give it; {len(rows)} runs in {wall:.0f} s")
 
     checks = Checks()
     for k, r in enumerate(rows):
         cell = f"phi = {r['phi']:g}, {r['speed_m_s']:g} m/s"
         want = expect[k] if expect else None
         ok = None if want is None else (r["outcome"] == want and r["settled"])
+        paper = r["published"] or "none at this filling factor"
         if want is None:
-            reference, bound = f"Geretshauser et al. 2013 Fig. 4: {r['published']}", "(reported)"
+            reference, bound = f"Geretshauser et al. 2013 Fig. 4: {paper}", "(reported)"
         elif want == r["published"]:
             reference, bound = "Geretshauser et al. 2013 Fig. 4:", want
         else:
-            reference, bound = "measured (the paper:", f"{r['published']}): {want}"
+            reference, bound = "measured (the paper:", f"{paper}): {want}"
         checks.add(f"outcome at {cell}", r["outcome"], reference, bound, ok,
                    message=f"{cell}: {r['outcome']} at the end, {r['outcome_before']} at the output before, "
                            f"asserted {want} (settled at both)")
-    checks.add("runs giving the published outcome", agree, "of", str(len(rows)), None)
+    checks.add("runs giving the published outcome", agree, "of", str(len(compared)), None)
     res = f"{a.radius / a.spacing:g} particles per radius ({rows[0]['particles']:,} particles), to {a.end_time:g} s"
     records = checks.write(a.record, res)
     plots = plot_paths(a.plot, records, a.record)
@@ -168,6 +170,8 @@ def main():
             ax.scatter(r["speed_m_s"], r["phi"], marker=m, color=c, s=90,
                        label=f"rubble: {r['outcome']}" if ("r", r["outcome"]) not in seen else None)
             seen.add(("r", r["outcome"]))
+            if not r["published"]:
+                continue
             m, c = style[r["published"]]
             ax.scatter(r["speed_m_s"], r["phi"], marker=m, facecolors="none", edgecolors=c, s=260, linewidths=1.5,
                        label=f"Geretshauser et al. 2013: {r['published']}" if ("p", r["published"]) not in seen
@@ -178,9 +182,7 @@ def main():
         ax.set_ylabel("filling factor")
         ax.set_title(f"equal {a.radius * 100:g} cm aggregates, head-on", fontsize=9)
         ax.legend(fontsize=7, loc="center left", bbox_to_anchor=(1.0, 0.5))
-        fig.tight_layout()
-        for p in plots:
-            fig.savefig(p, dpi=120)
+        save_figure(fig, plots)
     checks.finish(a.check)
 
 

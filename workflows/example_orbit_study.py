@@ -37,7 +37,7 @@ import sys
 import h5py
 import numpy as np
 
-from validation_checks import Checks
+from validation_checks import Checks, write_csv
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 MU_SUN = 1.32712440018e20  # m^3/s^2
@@ -141,10 +141,7 @@ def main():
                      "worst_fraction": float(row["worst_fraction"]),
                      "along_track_fraction": float(row["along_track_fraction"]),
                      "in_plane_mean": float(np.mean(plane)), "normal_mean": float(np.mean(pole))})
-    with open(os.path.join(a.out, "seeds.csv"), "w", newline="") as f:
-        wr = csv.DictWriter(f, fieldnames=list(rows[0]))
-        wr.writeheader()
-        wr.writerows(rows)
+    write_csv(os.path.join(a.out, "seeds.csv"), rows)
     print(f"{'seed':>4} {'best (az, el)':>16} {'best':>7} {'worst (az, el)':>16} {'worst':>7} {'along':>7} "
           f"{'plane':>7} {'normal':>7}")
     for r in rows:

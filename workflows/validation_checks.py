@@ -8,12 +8,16 @@ docs/validation.md: the Python side of tests/support/validation_record.hpp.
     folder = checks.write("disruption_threshold_8", "8 particles per radius")
     checks.finish(exit_on_failure=True)
 
+and the workflows' shared output steps: write_csv(path, rows) and
+save_figure(fig, paths), with plot_paths(plot, records, case).
+
 A check's `ok` is True (pass), False (fail) or None (reported, not
 asserted). write() puts $RUBBLE_VALIDATION_RECORDS/CASE.json (through a
 temporary file) when that variable names a folder and a case is given, and
 returns the folder (None otherwise), where workflows/validate.sh looks for
 CASE.png too. finish() prints every failure and exits 1 on one when asked.
 """
+import csv
 import json
 import os
 import sys
@@ -51,3 +55,18 @@ class Checks:
 def plot_paths(plot, records, case):
     """Where a workflow's figure goes: --plot, and CASE.png in the records folder."""
     return [p for p in (plot, os.path.join(records, case + ".png") if records else None) if p]
+
+
+def write_csv(path, rows):
+    """One row per dict (the first's keys as the header), through a temporary file."""
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0]))
+        w.writeheader()
+        w.writerows(rows)
+    os.replace(path + ".tmp", path)
+
+
+def save_figure(fig, paths):
+    fig.tight_layout()
+    for p in paths:
+        fig.savefig(p, dpi=120)

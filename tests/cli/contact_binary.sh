@@ -28,10 +28,12 @@ for c in subsurface standoff surface; do
   "$rubble" hydro run "$scenes/$c.toml" --out "$work/$c" "${set_args[@]}" > "$work/$c.log" 2>&1 \
     || { tail -20 "$work/$c.log"; exit 1; }
   wall=$(( $(date +%s) - start ))
-  /usr/bin/python3 - "$work/$c" "$c" "$wall" "$work/$c.log" <<'PY'
+  /usr/bin/python3 - "$work/$c" "$c" "$wall" "$work/$c.log" "$scenes/../.." <<'PY'
 import csv, glob, re, sys
 import h5py, numpy as np
-d, name, wall, log = sys.argv[1:5]
+d, name, wall, log, workflows = sys.argv[1:6]
+sys.path.insert(0, workflows)
+from contact_binary_speeds import summary  # the validation case's speed distribution
 kt = 4.184e12
 with h5py.File(sorted(glob.glob(d + "/state_*.h5"))[-1]) as f:
     p = f["PartType0"]
@@ -55,14 +57,8 @@ budget = (float(rows[-1]["total_energy"]) - deposited - e0) / deposited
 target = body == body.max()  # bodies are numbered alphabetically: "target" after "penetrator"
 mt, vt = m[target], v[target]
 vc = vt - (mt[:, None] * vt).sum(0) / mt.sum()
-s = np.linalg.norm(vc, axis=1)
-order = np.argsort(s)
-cum = np.cumsum(mt[order]) / mt.sum()
-median, p90 = s[order][np.searchsorted(cum, 0.5)], s[order][np.searchsorted(cum, 0.9)]
-edges = np.logspace(-1, 5, 61)
-hist, _ = np.histogram(s, bins=edges, weights=mt)
-k = int(np.argmax(hist))
-mode = np.sqrt(edges[k] * edges[k + 1])
+dist = summary(np.linalg.norm(vc, axis=1), mt)
+mode, median, p90 = dist["mode_m_s"], dist["median_m_s"], dist["p90_m_s"]
 print(f"{name:<11} {len(m):9d} {len(rows):6d} {int(wall):8d} {deposited / ask:12.7f} {budget:+10.1e} {mode:9.1f} "
       f"{median:9.1f} {p90:9.1f} {u.min():10.2e}")
 PY
