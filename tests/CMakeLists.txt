@@ -69,6 +69,9 @@ set_tests_properties(python.gadget_header_and_yt PROPERTIES FIXTURES_REQUIRED te
 # What halving an error costs (workflows/accuracy.sh), on studies with a closed-form answer.
 add_test(NAME python.halving COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_halving.py)
 set_tests_properties(python.halving PROPERTIES LABELS "python")
+# The 32-run study's crater measure (workflows/porosity_cohesion_study.py) on a made-up crater.
+add_test(NAME python.crater COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_crater.py)
+set_tests_properties(python.crater PROPERTIES LABELS "python")
 # The validation page's generator (workflows/validation_report.py) on a made-up run.
 add_test(NAME python.validation_report
          COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_validation_report.py)
@@ -484,6 +487,32 @@ add_test(NAME validation.dust_outcomes_fine
                  --expect stick,bounce --out ${CMAKE_CURRENT_BINARY_DIR}/validation/dust_outcomes_fine
                  --record dust_aggregate_outcomes_fine)
 set_tests_properties(validation.dust_outcomes_fine PROPERTIES LABELS "validation" TIMEOUT 7200 PROCESSORS 2)
+
+# The miluphcuda thesis's 32-run study (porosity x cohesion x angle) through the campaign machinery and its
+# beta trends (workflows/porosity_cohesion_study.py): beta - 1 at 1 kPa over 1 MPa between 1 and 1.22 (1.5
+# times the largest excess measured at 20 ms, 0.146, 2026-12-25: the cohesion barely acts, docs/validation.md
+# says why), beta falling with porosity (Holsapple & Housen 2012), every beta below 2 (Rutz n.d.). About 45
+# minutes on 2 cores.
+add_test(NAME validation.porosity_cohesion_angle
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/workflows/porosity_cohesion_study.py --run --rubble ${RUBBLE}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/validation/porosity_cohesion_angle
+                 --plot ${CMAKE_CURRENT_BINARY_DIR}/validation/porosity_cohesion_angle.png
+                 --record miluphcuda_32_runs --check)
+set_tests_properties(validation.porosity_cohesion_angle PROPERTIES LABELS "validation" TIMEOUT 5400 PROCESSORS 2)
+
+# The default campaign over target spacing (0.7, 0.5, 0.35 m) x theta (0.8, 0.5, 0.3) x orbit model
+# (workflows/studies/accuracy_end_result.toml, workflows/end_result_convergence.py). Bounds 1.5 times the changes
+# measured between 0.5 and 0.35 m (2026-12-25: beta 8.7e-4, the largest remnant 3.4e-3, the impacting mass
+# fraction 2.0e-5 absolute); theta changes nothing (measured 0: the 10 m target's escape speed, 0.8 cm/s, is
+# far below its fragments' speeds, so gravity moves no merger): bound 1e-6. About 14 minutes on 2 cores.
+add_test(NAME validation.end_result_convergence
+         COMMAND ${RUBBLE_SYSTEM_PYTHON} ${CMAKE_SOURCE_DIR}/workflows/end_result_convergence.py --run --rubble ${RUBBLE}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/validation/end_result_convergence
+                 --plot ${CMAKE_CURRENT_BINARY_DIR}/validation/end_result_convergence.png
+                 --bound beta=1.3e-3,1e-6 --bound largest_remnant_fraction=5.1e-3,1e-6
+                 --bound reaccumulated_largest_fraction=5.1e-3,1e-6 --bound impacting_mass_fraction=2.9e-5,1e-6
+                 --record end_result_convergence --check)
+set_tests_properties(validation.end_result_convergence PROPERTIES LABELS "validation" TIMEOUT 3600 PROCESSORS 2)
 
 # The four target structures of Jutzi & Michel 2014 (Michel 2011) run to their end and their beta
 # (./workflows/test.sh --validation).

@@ -324,3 +324,39 @@ TEST(DustCylinderValidation, SpinUpFailsWhereTheStressReachesTheStrength) {
   record.below("centre von Mises stress over the plane-strain solution's, less 1, at half the closed form's onset",
                std::fabs(run.von_mises_error), 0.21, "measured 0.141:");
 }
+
+// The same spin-up at Table 1's next filling factor, phi_i = 0.25 (omega_dot
+// = 1/s^2): their simulation failed at 9.86/s, 69 % of their eqs 8-9's
+// 14.3/s, which they trace to density waves that rarefy the material (their
+// section 3.3). Reference: that simulated 9.86/s. Measured 11.86/s (+20.3 %,
+// 2026-12-25; 37,220 steps, 15 min on one core), asserted within 1.5 times
+// that miss (30.4 %). Like theirs, the run fails well before the closed
+// form (the model's 19.12/s; their eqs 8-9 give 14.3/s), and its centre
+// stresses at half the closed form are far off the plane-strain solution
+// (pressure +24 %, von Mises stress +259 %): reported, not asserted, since
+// which of the density waves, the artificial stress and the resolution sets
+// them is not separated (docs/validation.md).
+TEST(DustCylinderValidation, QuarterFilledCylinderFailsBelowItsClosedForm) {
+  const FillingFactor m;
+  const double phi = 0.25, omega_dot = 1.0;
+  const Critical c = model_onset(m, phi, 0.1);
+  const SpinUpRun run = spin_up_to_failure(phi, omega_dot, 8.0, 0.5 * c.omega(), 1.3 * c.omega());
+  std::printf(
+      "dust cylinder phi %.2f, omega_dot %g/s^2: %zu particles, %d steps: onset at omega %.4g/s; model's "
+      "closed form %.4g/s (von Mises %.4g, tension %.4g); Geretshauser et al. 2013: theory 14.3, "
+      "simulation 9.86. At omega %.4g/s the centre's pressure and von Mises stress are off the "
+      "plane-strain solution's by %+.3e and %+.3e\n",
+      phi, omega_dot, run.particles, run.steps, run.omega, c.omega(), c.shear, c.tensile, run.omega_half,
+      run.pressure_error, run.von_mises_error);
+  ASSERT_GT(run.omega, 0.0) << "no onset up to 1.3 times the closed form's " << c.omega();
+  rubble::samples::ValidationRecord record("rotating_dust_cylinder_025",
+                                           "8 particles per radius (2,080), long cylinder");
+  record.near("critical spin at phi = 0.25 (1/s)", run.omega, 9.86, 0.304 * 9.86,
+              "Geretshauser et al. 2013 Table 1, simulation:");
+  record.report("critical spin at phi = 0.25 (1/s)", run.omega, "Geretshauser et al. 2013 Table 1, theory: 14.3");
+  record.report("critical spin at phi = 0.25 (1/s)", run.omega, "the model's linear closed form: 19.12");
+  record.report("centre pressure over the plane-strain solution's, less 1, at half the closed form's onset",
+                run.pressure_error, "");
+  record.report("centre von Mises stress over the plane-strain solution's, less 1, at half the closed form's onset",
+                run.von_mises_error, "");
+}
