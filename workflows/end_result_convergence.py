@@ -30,11 +30,10 @@ writes $RUBBLE_VALIDATION_RECORDS/CASE.json and CASE.png.
 import argparse
 import csv
 import os
-import subprocess
 import sys
 import time
 
-from validation_checks import Checks, plot_paths, save_figure, write_csv
+from validation_checks import Checks, plot_paths, save_figure, study_table, write_csv
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 STUDY = os.path.join(ROOT, "workflows", "studies", "accuracy_end_result.toml")
@@ -63,17 +62,7 @@ def main():
     ap.add_argument("--plot", help="write each quantity against the spacing, one line per theta, here")
     a = ap.parse_args()
     start = time.time()
-    if a.run:
-        cmd = [os.path.join(ROOT, "workflows", "campaign.sh"), a.study, "--out", a.out, "--", "--quiet", "all"]
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "study.log"), "w") as log:
-            r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, RUBBLE=a.rubble))
-        if r.returncode != 0:
-            sys.exit(f"end_result_convergence.py: {' '.join(cmd)} failed (exit {r.returncode}); "
-                     f"see {os.path.join(a.out, 'study.log')}")
-    table = os.path.join(a.out, "study.csv")
-    if not os.path.exists(table):
-        sys.exit(f"end_result_convergence.py: {table} does not exist: run the study (--run) first")
+    table = study_table("end_result_convergence.py", a.study, a.out, a.rubble, a.run)
     bounds = {}
     for text in a.bound:
         q, _, values = text.partition("=")

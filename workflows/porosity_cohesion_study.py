@@ -41,14 +41,13 @@ writes $RUBBLE_VALIDATION_RECORDS/CASE.json and CASE.png.
 import argparse
 import csv
 import os
-import subprocess
 import sys
 import time
 
 import h5py
 import numpy as np
 
-from validation_checks import Checks, plot_paths, save_figure, write_csv
+from validation_checks import Checks, plot_paths, save_figure, study_table, write_csv
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 STUDY = os.path.join(ROOT, "workflows", "studies", "porosity_cohesion_angle.toml")
@@ -139,17 +138,7 @@ def main():
                     help="asserted: (beta - 1) at 1 kPa over that at 1 MPa lies between 1 and this in every series")
     a = ap.parse_args()
     start = time.time()
-    if a.run:
-        cmd = [os.path.join(ROOT, "workflows", "campaign.sh"), a.study, "--out", a.out, "--", "--quiet", "all"]
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "study.log"), "w") as log:
-            r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, RUBBLE=a.rubble))
-        if r.returncode != 0:
-            sys.exit(f"porosity_cohesion_study.py: {' '.join(cmd)} failed (exit {r.returncode}); "
-                     f"see {os.path.join(a.out, 'study.log')}")
-    table = os.path.join(a.out, "study.csv")
-    if not os.path.exists(table):
-        sys.exit(f"porosity_cohesion_study.py: {table} does not exist: run the study (--run) first")
+    table = study_table("porosity_cohesion_study.py", a.study, a.out, a.rubble, a.run)
     rows = []
     for r in csv.DictReader(open(table)):
         for k in list(KEYS.values()) + ["beta", "beta_normal"]:

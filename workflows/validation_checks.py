@@ -8,8 +8,9 @@ docs/validation.md: the Python side of tests/support/validation_record.hpp.
     folder = checks.write("disruption_threshold_8", "8 particles per radius")
     checks.finish(exit_on_failure=True)
 
-and the workflows' shared output steps: write_csv(path, rows) and
-save_figure(fig, paths), with plot_paths(plot, records, case).
+and the workflows' shared steps: study_table(...) (a study run through
+workflows/campaign.sh), write_csv(path, rows) and save_figure(fig, paths),
+with plot_paths(plot, records, case).
 
 A check's `ok` is True (pass), False (fail) or None (reported, not
 asserted). write() puts $RUBBLE_VALIDATION_RECORDS/CASE.json (through a
@@ -20,6 +21,7 @@ CASE.png too. finish() prints every failure and exits 1 on one when asked.
 import csv
 import json
 import os
+import subprocess
 import sys
 
 
@@ -70,3 +72,22 @@ def save_figure(fig, paths):
     fig.tight_layout()
     for p in paths:
         fig.savefig(p, dpi=120)
+
+
+def study_table(script, study, out, rubble, run):
+    """DIR/study.csv of a study (workflows/campaign.sh), run first when `run`
+    is set (a rerun redoes only what changed or did not finish; the log is
+    DIR/study.log); exits with a message naming `script` when the run fails
+    or there is no table."""
+    if run:
+        root = os.path.dirname(os.path.abspath(__file__))
+        cmd = [os.path.join(root, "campaign.sh"), study, "--out", out, "--", "--quiet", "all"]
+        os.makedirs(out, exist_ok=True)
+        with open(os.path.join(out, "study.log"), "w") as log:
+            r = subprocess.run(cmd, stdout=log, stderr=subprocess.STDOUT, env=dict(os.environ, RUBBLE=rubble))
+        if r.returncode != 0:
+            sys.exit(f"{script}: {' '.join(cmd)} failed (exit {r.returncode}); see {os.path.join(out, 'study.log')}")
+    table = os.path.join(out, "study.csv")
+    if not os.path.exists(table):
+        sys.exit(f"{script}: {table} does not exist: run the study (--run) first")
+    return table

@@ -280,6 +280,19 @@ angular_acceleration = ["0 rad/s^2", "0 rad/s^2", "%.17g rad/s^2"]
   return run;  // omega = 0: no onset before omega_stop
 }
 
+// One spin-up's figures against Geretshauser et al. 2013's Table 1 (their
+// theory and simulated critical spins).
+void print_run(double phi, double omega_dot, const SpinUpRun& run, const Critical& c, double theory,
+               double simulation) {
+  std::printf(
+      "dust cylinder phi %.2f, omega_dot %g/s^2: %zu particles, %d steps: onset at omega %.4g/s; model's "
+      "closed form %.4g/s (von Mises %.4g, tension %.4g); Geretshauser et al. 2013: theory %.4g, "
+      "simulation %.4g. At omega %.4g/s the centre's pressure and von Mises stress are off the "
+      "plane-strain solution's by %+.3e and %+.3e\n",
+      phi, omega_dot, run.particles, run.steps, run.omega, c.omega(), c.shear, c.tensile, theory, simulation,
+      run.omega_half, run.pressure_error, run.von_mises_error);
+}
+
 }  // namespace
 
 // The spun-up dust cylinder of Geretshauser et al. (2013), section 3.3 and
@@ -306,13 +319,7 @@ TEST(DustCylinderValidation, SpinUpFailsWhereTheStressReachesTheStrength) {
   const double phi = 0.15, omega_dot = 1.0;
   const Critical c = model_onset(m, phi, 0.1);
   const SpinUpRun run = spin_up_to_failure(phi, omega_dot, 8.0, 0.5 * c.omega(), 1.3 * c.omega());
-  std::printf(
-      "dust cylinder phi %.2f, omega_dot %g/s^2: %zu particles, %d steps: onset at omega %.4g/s; model's "
-      "closed form %.4g/s (von Mises %.4g, tension %.4g); Geretshauser et al. 2013: theory 9.52, "
-      "simulation 9.64. At omega %.4g/s the centre's pressure and von Mises stress are off the "
-      "plane-strain solution's by %+.3e and %+.3e\n",
-      phi, omega_dot, run.particles, run.steps, run.omega, c.omega(), c.shear, c.tensile, run.omega_half,
-      run.pressure_error, run.von_mises_error);
+  print_run(phi, omega_dot, run, c, 9.52, 9.64);
   ASSERT_GT(run.omega, 0.0) << "no onset up to 1.3 times the closed form's " << c.omega();
   rubble::samples::ValidationRecord record("rotating_dust_cylinder", "8 particles per radius (2,080), long cylinder");
   record.near("critical spin at phi = 0.15 (1/s)", run.omega, 9.64, 0.175 * 9.64,
@@ -341,13 +348,7 @@ TEST(DustCylinderValidation, QuarterFilledCylinderFailsBelowItsClosedForm) {
   const double phi = 0.25, omega_dot = 1.0;
   const Critical c = model_onset(m, phi, 0.1);
   const SpinUpRun run = spin_up_to_failure(phi, omega_dot, 8.0, 0.5 * c.omega(), 1.3 * c.omega());
-  std::printf(
-      "dust cylinder phi %.2f, omega_dot %g/s^2: %zu particles, %d steps: onset at omega %.4g/s; model's "
-      "closed form %.4g/s (von Mises %.4g, tension %.4g); Geretshauser et al. 2013: theory 14.3, "
-      "simulation 9.86. At omega %.4g/s the centre's pressure and von Mises stress are off the "
-      "plane-strain solution's by %+.3e and %+.3e\n",
-      phi, omega_dot, run.particles, run.steps, run.omega, c.omega(), c.shear, c.tensile, run.omega_half,
-      run.pressure_error, run.von_mises_error);
+  print_run(phi, omega_dot, run, c, 14.3, 9.86);
   ASSERT_GT(run.omega, 0.0) << "no onset up to 1.3 times the closed form's " << c.omega();
   rubble::samples::ValidationRecord record("rotating_dust_cylinder_025",
                                            "8 particles per radius (2,080), long cylinder");
