@@ -32,6 +32,7 @@ import csv
 import os
 import sys
 import time
+import tomllib
 
 from validation_checks import Checks, plot_paths, save_figure, study_table, write_csv
 
@@ -81,7 +82,9 @@ def main():
                 sys.exit(f"end_result_convergence.py: {table}: no column '{k}'; the study must vary {SPACING} and {THETA}")
         if r.get(MODEL, a.model) != a.model:
             continue
-        rows.append({"run": r["run"], "spacing_m": float(r[SPACING].split()[0]), "theta": float(r[THETA]),
+        with open(os.path.join(a.out, "runs", r["run"], "hydro", "scene.resolved.toml"), "rb") as f:
+            spacing = tomllib.load(f)["bodies"]["target"]["spacing"]  # in m, as the hydro stage resolved it
+        rows.append({"run": r["run"], "spacing_m": spacing, "theta": float(r[THETA]),
                      **{q: float(r[q]) for q in QUANTITIES}})
     spacings = sorted({r["spacing_m"] for r in rows}, reverse=True)   # coarse first
     thetas = sorted({r["theta"] for r in rows}, reverse=True)         # loose first

@@ -40,9 +40,11 @@ writes $RUBBLE_VALIDATION_RECORDS/CASE.json and CASE.png.
 """
 import argparse
 import csv
+import math
 import os
 import sys
 import time
+import tomllib
 
 import h5py
 import numpy as np
@@ -51,20 +53,27 @@ from validation_checks import Checks, plot_paths, save_figure, study_table, writ
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 STUDY = os.path.join(ROOT, "workflows", "studies", "porosity_cohesion_angle.toml")
-KEYS = {"porosity": "materials.target.porosity.porosity", "cohesion": "materials.target.strength.cohesion",
-        "angle": "bodies.impactor.impact.angle"}
-SPEED = 6.0e3           # m/s, the default campaign's impactor (workflows/scenes/kinetic_impactor_porous.toml)
 
 
-def pascal(text):
-    value, unit = text.split()
-    return float(value) * {"Pa": 1.0, "kPa": 1e3, "MPa": 1e6, "GPa": 1e9}[unit]
+def run_parameters(hydro):
+    """A run's porosity, cohesion (Pa), impact angle (deg) and speed (m/s),
+    from the scene its hydro stage resolved (SI units)."""
+    path = os.path.join(hydro, "scene.resolved.toml")
+    with open(path, "rb") as f:
+        scene = tomllib.load(f)
+    try:
+        target, impact = scene["materials"]["target"], scene["bodies"]["impactor"]["impact"]
+        return {"porosity": target["porosity"]["porosity"], "cohesion_pa": target["strength"]["cohesion"],
+                "angle_deg": math.degrees(impact["angle"]), "speed_m_s": impact["speed"]}
+    except KeyError as e:
+        sys.exit(f"porosity_cohesion_study.py: {path}: no {e}; the study's scene needs a porous material 'target' "
+                 "with a cohesion and a body 'impactor' with an impact")
 
 
 def read_state(path):
     with h5py.File(path) as f:
         p = f["PartType0"]
-        out = {k: p[k][:] for k in ("Coordinates", "Masses", "Density", "BodyIDs", "ParticleIDs")}
+        out = {k: p[k][:] for k in ("Coordinates", "Masses", "Density", "BodyIDs")}
     if not np.isfinite(out["Coordinates"]).all():
         sys.exit(f"porosity_cohesion_study.py: {path}: Coordinates are not finite")
     return out
@@ -73,22 +82,20 @@ def read_state(path):
 def crater(first, last):
     """The crater at `last` against the target at `first` (module docstring):
     (volume in m^3, depth in m: the most cells of one column below its
-    surface layer's top, times the cell size; the target's bulk density)."""
+    surface layer's top, times the cell size)."""
     target = np.bincount(first["BodyIDs"]).argmax()  # the body with the most particles
     t0 = first["BodyIDs"] == target
     x0 = first["Coordinates"][t0]
     spacing = float(np.median((first["Masses"][t0] / first["Density"][t0]) ** (1.0 / 3.0)))
     cell = 2.0 * spacing
     lo = x0.min(axis=0)
+    shape = np.floor((x0.max(axis=0) - lo) / cell).astype(np.int64) + 1
 
-    def count(x):
+    def count(x):  # target particles per cell of the first state's box
         k = np.floor((x - lo) / cell).astype(np.int64)
-        keep = (k >= 0).all(axis=1)
-        k = k[keep]
-        shape = tuple(int(v) for v in np.floor((x0.max(axis=0) - lo) / cell) + 1)
-        inside = (k < np.array(shape)).all(axis=1)
-        grid = np.zeros(shape, dtype=np.int64)
-        np.add.at(grid, tuple(k[inside].T), 1)
+        k = k[((k >= 0) & (k < shape)).all(axis=1)]
+        grid = np.zeros(tuple(shape), dtype=np.int64)
+        np.add.at(grid, tuple(k.T), 1)
         return grid
 
     n0 = count(x0)
@@ -113,13 +120,18 @@ def crater(first, last):
                 stack.append(c)
     i, j, k = np.nonzero(seen)
     depth = float((top[i, j] - k + 1).max() * cell) if k.size else 0.0  # in whole cells below the surface layer
-    rho = float(np.average(first["Density"][t0], weights=first["Masses"][t0]))  # bulk (porous) density
-    return float(seen.sum() * cell ** 3), depth, rho
+    return float(seen.sum() * cell ** 3), depth
 
 
-def fit_mu(cohesions, betas, density):
+def bulk_density(state):
+    """The mass-weighted density of the body with the most particles (the target)."""
+    t = state["BodyIDs"] == np.bincount(state["BodyIDs"]).argmax()
+    return float(np.average(state["Density"][t], weights=state["Masses"][t]))
+
+
+def fit_mu(cohesions, betas, density, speed):
     """mu from beta - 1 ~ (rho U^2 / Y)^((3 mu - 1)/2) (Holsapple & Housen 2012)."""
-    x = np.log(density * SPEED ** 2 / np.array(cohesions))
+    x = np.log(density * speed ** 2 / np.array(cohesions))
     y = np.log(np.array(betas) - 1.0)
     slope = np.polyfit(x, y, 1)[0]
     return (2.0 * slope + 1.0) / 3.0
@@ -141,23 +153,23 @@ def main():
     table = study_table("porosity_cohesion_study.py", a.study, a.out, a.rubble, a.run)
     rows = []
     for r in csv.DictReader(open(table)):
-        for k in list(KEYS.values()) + ["beta", "beta_normal"]:
+        for k in ("beta", "beta_normal"):
             if k not in r:
-                sys.exit(f"porosity_cohesion_study.py: {table}: no column '{k}'; is {a.study} the 32-run study?")
+                sys.exit(f"porosity_cohesion_study.py: {table}: no column '{k}'; is {a.study} a campaign study?")
         hydro = os.path.join(a.out, "runs", r["run"], "hydro")
         last = open(os.path.join(hydro, "last_state.txt")).read().strip()
         last = last if os.path.isabs(last) else os.path.join(hydro, last)
-        volume, depth, rho = crater(read_state(os.path.join(hydro, "state_0000.h5")), read_state(last))
-        rows.append({"run": r["run"], "porosity": float(r[KEYS["porosity"]]), "cohesion": r[KEYS["cohesion"]],
-                     "cohesion_pa": pascal(r[KEYS["cohesion"]]), "angle_deg": float(r[KEYS["angle"]].split()[0]),
-                     "beta": float(r["beta"]), "beta_normal": float(r["beta_normal"]),
-                     "crater_volume_m3": volume, "crater_depth_m": depth, "target_density": rho})
+        first = read_state(os.path.join(hydro, "state_0000.h5"))
+        volume, depth = crater(first, read_state(last))
+        rows.append({"run": r["run"], **run_parameters(hydro), "beta": float(r["beta"]),
+                     "beta_normal": float(r["beta_normal"]), "crater_volume_m3": volume, "crater_depth_m": depth,
+                     "target_density": bulk_density(first)})
     if len(rows) != 32:
         sys.exit(f"porosity_cohesion_study.py: {table} has {len(rows)} runs, not the study's 32")
     write_csv(os.path.join(a.out, "study_trends.csv"), rows)
-    print(f"{'porosity':>8} {'cohesion':>9} {'angle':>5} {'beta':>7} {'beta_n':>7} {'crater m^3':>10} {'depth m':>7}")
+    print(f"{'porosity':>8} {'Y (Pa)':>9} {'angle':>5} {'beta':>7} {'beta_n':>7} {'crater m^3':>10} {'depth m':>7}")
     for r in rows:
-        print(f"{r['porosity']:8.2f} {r['cohesion']:>9} {r['angle_deg']:5.0f} {r['beta']:7.3f} {r['beta_normal']:7.3f} "
+        print(f"{r['porosity']:8.2f} {r['cohesion_pa']:9.3g} {r['angle_deg']:5.0f} {r['beta']:7.3f} {r['beta_normal']:7.3f} "
               f"{r['crater_volume_m3']:10.2f} {r['crater_depth_m']:7.2f}")
 
     checks = Checks()
@@ -197,7 +209,8 @@ def main():
     for phi in porosities:
         s = series(phi, angles[0])
         if all(r["beta"] > 1 for r in s):
-            mu = fit_mu([r["cohesion_pa"] for r in s], [r["beta"] for r in s], s[0]["target_density"])
+            mu = fit_mu([r["cohesion_pa"] for r in s], [r["beta"] for r in s], s[0]["target_density"],
+                        s[0]["speed_m_s"])
             check(f"coupling exponent mu fitted to beta, porosity {phi:g}, head-on", mu,
                   "Holsapple & Housen 2012: about 0.4 (porous) to 0.55 (non-porous)", "(reported)", None)
     if len(angles) > 1:

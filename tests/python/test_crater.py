@@ -22,7 +22,7 @@ x, y, z = np.meshgrid(g, g, g - 5.0, indexing="ij")  # z from -9.75 to -0.25, th
 pos = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
 n = len(pos)
 first = {"Coordinates": pos, "Masses": np.full(n, 1000.0 * s ** 3), "Density": np.full(n, 1000.0),
-         "BodyIDs": np.ones(n, dtype=np.int32), "ParticleIDs": np.arange(n)}
+         "BodyIDs": np.ones(n, dtype=np.int32)}
 
 
 def inside(p, lo, hi):
@@ -35,7 +35,8 @@ half = inside(pos, [1.25, -0.75, -0.75], [2.25, 0.25, 0.25]) & (pos[:, 0] < 1.75
 moved = pos.copy()
 moved[crater | void | half] += [0.0, 0.0, 100.0]  # thrown far above the target
 last = dict(first, Coordinates=moved)
-volume, depth, rho = study.crater(first, last)
+volume, depth = study.crater(first, last)
+rho = study.bulk_density(first)
 ok = True
 for name, got, want in (("volume (m^3)", volume, 8.0), ("depth (m)", depth, 2.0), ("bulk density", rho, 1000.0)):
     if abs(got - want) > 1e-9 * want:
